@@ -1,0 +1,1 @@
+//! rotorsim: a real-time nonlinear UH-60A flight simulator for research.
