@@ -1,1 +1,20 @@
 //! rotorsim: a real-time nonlinear UH-60A flight simulator for research.
+//!
+//! Architecture (pure modules build with `--no-default-features`):
+//! - [`dynamics`]: the thesis's 6-DoF model — main rotor, tail rotor, fuselage, empennage,
+//!   controls — with RK4 stepping ([`dynamics::Helicopter::step`]) and trim
+//!   ([`dynamics::trim`]). Pure and deterministic: no files, clocks, GPU or window.
+//! - [`analysis`]: linearisation about a trim, eigenvalues with mode names.
+//! - [`autopilot`]: the thesis's PID holds (velocity, heading, height) used by batch runs.
+//! - [`signals`]: open-loop test inputs (steps, doublets).
+//! - [`config`]: reading parameter files with errors that name the file and key.
+//! - [`units`]: unit conversions at the I/O boundaries.
+//!
+//! The `rotorsim` binary (`src/main.rs`, `src/cli/`) is a thin clap front end over these.
+
+pub mod analysis;
+pub mod autopilot;
+pub mod config;
+pub mod dynamics;
+pub mod signals;
+pub mod units;

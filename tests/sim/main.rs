@@ -1,1 +1,13 @@
-//! sim
+//! Test binary for the pure core (no GPU): physics laws, trim validation, behaviour,
+//! robustness, determinism, configuration. Each module's `//!` states its reference and why
+//! its tolerances are what they are.
+
+mod assets;
+mod common;
+mod determinism;
+mod laws;
+mod linearize;
+mod main_rotor;
+mod robustness;
+mod stability;
+mod trim;

@@ -1,0 +1,75 @@
+//! Command-line interface (clap derive); doc comments are the `--help` text.
+
+mod linearize;
+mod simulate;
+mod trim;
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// rotorsim: nonlinear UH-60A flight simulator for flight-dynamics research.
+#[derive(Debug, Parser)]
+#[command(name = "rotorsim", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Trim the helicopter at a list of airspeeds and print the controls, blade angles, attitude and power.
+    Trim(trim::TrimArgs),
+    /// Linearise about a level trim: A, B and the eigenvalues with mode names.
+    Linearize(linearize::LinearizeArgs),
+    /// Fly a headless batch simulation from trim and write a CSV of the whole state.
+    Simulate(simulate::SimulateArgs),
+}
+
+/// Output format for tables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Aligned text columns.
+    Table,
+    /// Comma-separated values with a header line.
+    Csv,
+    /// JSON.
+    Json,
+}
+
+/// Options shared by the model-driven subcommands.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ModelArgs {
+    /// Helicopter parameter file (TOML); default: the bundled UH-60A (assets/helicopters/uh60a.toml).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Gross mass in kg (inertias scale with it); default: the file's (7438.9 kg = 16,400 lb).
+    #[arg(long)]
+    pub weight_kg: Option<f64>,
+}
+
+impl ModelArgs {
+    /// Builds the model.
+    pub fn helicopter(&self) -> anyhow::Result<rotorsim::dynamics::Helicopter> {
+        let mut p = rotorsim::config::load_helicopter(self.config.as_deref())?;
+        if let Some(m) = self.weight_kg {
+            anyhow::ensure!(
+                m.is_finite() && m > 1000.0 && m < 12000.0,
+                "--weight-kg must be within 1000..12000 kg, got {m}"
+            );
+            p = p.with_mass(m);
+        }
+        Ok(rotorsim::dynamics::Helicopter::new(p))
+    }
+}
+
+/// Runs a parsed command line.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Trim(a) => trim::run(&a),
+        Command::Linearize(a) => linearize::run(&a),
+        Command::Simulate(a) => simulate::run(&a),
+    }
+}

@@ -1,0 +1,263 @@
+//! `rotorsim simulate`: headless batch flight from trim.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::Context;
+use clap::ValueEnum;
+use rotorsim::autopilot::{Autopilot, AutopilotGains, Targets};
+use rotorsim::dynamics::{Environment, Evaluation, PilotInputs, State, TrimRequest, trim};
+use rotorsim::signals::{Axis, Shape, TestInput};
+use rotorsim::units::MPS_PER_KT;
+
+use super::ModelArgs;
+
+/// Autopilot modes for `simulate`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AutopilotMode {
+    /// No autopilot: the controls stay at trim plus the test input.
+    None,
+    /// Hold a hover over the start point: zero ground speed, heading and height.
+    Hover,
+    /// Hold the trim: speed, heading and height.
+    Hold,
+}
+
+/// Test input shapes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum InputShape {
+    /// No input.
+    None,
+    /// Step.
+    Step,
+    /// Doublet.
+    Doublet,
+}
+
+/// Test input axes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum InputAxis {
+    /// Lateral cyclic.
+    Lat,
+    /// Longitudinal cyclic.
+    Lon,
+    /// Collective.
+    Coll,
+    /// Pedals.
+    Ped,
+}
+
+/// Arguments of `rotorsim simulate`.
+#[derive(Debug, clap::Args)]
+pub struct SimulateArgs {
+    /// True airspeed of the starting level trim (kt).
+    #[arg(long, default_value_t = 0.0)]
+    pub speed: f64,
+    /// Simulated duration (s).
+    #[arg(long, default_value_t = 10.0)]
+    pub duration: f64,
+    /// Starting height of the CG above the ground (m).
+    #[arg(long, default_value_t = 300.0)]
+    pub altitude_m: f64,
+    /// Integration step (s); default 1/256.
+    #[arg(long, default_value_t = 1.0 / 256.0)]
+    pub dt: f64,
+    /// Autopilot.
+    #[arg(long, value_enum, default_value_t = AutopilotMode::None)]
+    pub autopilot: AutopilotMode,
+    /// Test input shape.
+    #[arg(long, value_enum, default_value_t = InputShape::None)]
+    pub input: InputShape,
+    /// Test input axis.
+    #[arg(long, value_enum, default_value_t = InputAxis::Lat)]
+    pub axis: InputAxis,
+    /// Test input amplitude (% of travel).
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    pub amplitude_pct: f64,
+    /// Test input start (s).
+    #[arg(long, default_value_t = 1.0)]
+    pub input_start_s: f64,
+    /// Doublet half-width (s).
+    #[arg(long, default_value_t = 1.0)]
+    pub input_width_s: f64,
+    /// Output CSV.
+    #[arg(long)]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+const HEADER: &str = "time_s,collective_pct,lon_cyclic_pct,lat_cyclic_pct,pedal_pct,\
+theta0_deg,theta1s_deg,theta1c_deg,theta0t_deg,\
+north_m,east_m,down_m,u_m_s,v_m_s,w_m_s,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,yaw_deg,\
+qw,qx,qy,qz,pitch_bias_pct,beta0_deg,beta1c_deg,beta1s_deg,lambda0,airspeed_m_s,\
+main_rotor_thrust_n,main_rotor_power_kw,tail_rotor_thrust_n,tail_rotor_power_kw,\
+fx_n,fy_n,fz_n,mx_nm,my_nm,mz_nm,\
+mr_fx_n,mr_fy_n,mr_fz_n,tr_fx_n,tr_fy_n,tr_fz_n,fus_fx_n,fus_fy_n,fus_fz_n,\
+tp_fx_n,tp_fy_n,tp_fz_n,fin_fx_n,fin_fy_n,fin_fz_n";
+
+fn write_row(
+    w: &mut impl Write,
+    s: &State,
+    u: &PilotInputs,
+    e: &Evaluation,
+) -> std::io::Result<()> {
+    let (r, p, y) = s.euler();
+    let b = s.blade_pitch;
+    let q = s.world_from_body.quaternion();
+    let d = f64::to_degrees;
+    let l = &e.loads;
+    let mut vals = vec![
+        s.time,
+        u.collective_pct,
+        u.lon_cyclic_pct,
+        u.lat_cyclic_pct,
+        u.pedal_pct,
+        d(b.theta0),
+        d(b.theta1s),
+        d(b.theta1c),
+        d(b.theta0t),
+        s.position_ned.x,
+        s.position_ned.y,
+        s.position_ned.z,
+        s.velocity_body.x,
+        s.velocity_body.y,
+        s.velocity_body.z,
+        d(s.angular_velocity_body.x),
+        d(s.angular_velocity_body.y),
+        d(s.angular_velocity_body.z),
+        d(r),
+        d(p),
+        d(y),
+        q.w,
+        q.i,
+        q.j,
+        q.k,
+        s.pitch_bias_pct,
+        d(e.main_rotor.beta0),
+        d(e.main_rotor.beta1c),
+        d(e.main_rotor.beta1s),
+        e.main_rotor.lambda0,
+        e.air.airspeed,
+        e.main_rotor.thrust,
+        e.main_rotor.power / 1e3,
+        e.tail_rotor.thrust,
+        e.tail_rotor.power / 1e3,
+    ];
+    vals.extend(l.total.force.iter().chain(l.total.moment.iter()));
+    for c in [
+        &l.main_rotor,
+        &l.tail_rotor,
+        &l.fuselage,
+        &l.tailplane,
+        &l.fin,
+    ] {
+        vals.extend(c.force.iter());
+    }
+    let line: Vec<String> = vals.iter().map(|v| format!("{v}")).collect();
+    writeln!(w, "{}", line.join(","))
+}
+
+/// Runs the subcommand.
+pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        a.speed.is_finite() && (0.0..=150.0).contains(&a.speed),
+        "--speed must be within 0..150 kt"
+    );
+    anyhow::ensure!(
+        a.duration.is_finite() && a.duration > 0.0 && a.duration <= 1e5,
+        "--duration must be within (0, 1e5] s"
+    );
+    anyhow::ensure!(
+        a.dt.is_finite() && a.dt > 0.0 && a.dt <= 0.05,
+        "--dt must be within (0, 0.05] s"
+    );
+    anyhow::ensure!(
+        a.altitude_m.is_finite() && a.altitude_m > 2.0,
+        "--altitude-m must be above 2 m (ground contact is not modelled yet)"
+    );
+    let heli = a.model.helicopter()?;
+    let env = Environment::default();
+    let mut req = TrimRequest::level(a.speed * MPS_PER_KT);
+    req.altitude = a.altitude_m;
+    let t = trim(&heli, &req, &env)?;
+    let file = std::fs::File::create(&a.out).with_context(|| {
+        format!(
+            "cannot create {} (check the directory exists and is writable)",
+            a.out.display()
+        )
+    })?;
+    let mut out = std::io::BufWriter::new(file);
+    writeln!(out, "{HEADER}")?;
+    let input = TestInput {
+        shape: match a.input {
+            InputShape::None => Shape::None,
+            InputShape::Step => Shape::Step,
+            InputShape::Doublet => Shape::Doublet,
+        },
+        axis: match a.axis {
+            InputAxis::Lat => Axis::Lateral,
+            InputAxis::Lon => Axis::Longitudinal,
+            InputAxis::Coll => Axis::Collective,
+            InputAxis::Ped => Axis::Pedal,
+        },
+        amplitude_pct: a.amplitude_pct,
+        start_s: a.input_start_s,
+        width_s: a.input_width_s,
+    };
+    let (_, _, yaw0) = t.state.euler();
+    let targets = match a.autopilot {
+        AutopilotMode::None => None,
+        AutopilotMode::Hover => Some(Targets {
+            forward_speed: Some(0.0),
+            lateral_speed: Some(0.0),
+            heading: Some(yaw0),
+            height: Some(a.altitude_m),
+            ..Default::default()
+        }),
+        AutopilotMode::Hold => Some(Targets {
+            forward_speed: Some(a.speed * MPS_PER_KT),
+            lateral_speed: Some(0.0),
+            heading: Some(yaw0),
+            height: Some(a.altitude_m),
+            ..Default::default()
+        }),
+    };
+    let mut ap = Autopilot::new(AutopilotGains::uh60a(), t.inputs);
+    let mut state = t.state;
+    let n = (a.duration / a.dt).round() as u64;
+    let started = Instant::now();
+    let mut steps = 0u64;
+    for _ in 0..n {
+        let mut u = match &targets {
+            Some(tg) => ap.update(&state, tg, &t.inputs, a.dt),
+            None => t.inputs,
+        };
+        let mut arr = u.to_array();
+        arr[input.axis.index()] += input.value(state.time);
+        u = PilotInputs::from_array(arr);
+        let step = heli.step(&state, &u, &env, a.dt)?;
+        write_row(&mut out, &state, &u, &step.at_start)?;
+        state = step.state;
+        steps += 1;
+        if state.altitude() < 1.0 {
+            eprintln!(
+                "stopped at t = {:.2} s: the aircraft reached the ground (ground contact comes with `fly`)",
+                state.time
+            );
+            break;
+        }
+    }
+    out.flush()
+        .with_context(|| format!("writing {}", a.out.display()))?;
+    let wall = started.elapsed().as_secs_f64();
+    println!(
+        "simulated {:.2} s in {steps} steps ({} steps/s, real-time factor {:.1}) -> {}",
+        steps as f64 * a.dt,
+        (steps as f64 / wall).round(),
+        steps as f64 * a.dt / wall,
+        a.out.display()
+    );
+    Ok(())
+}

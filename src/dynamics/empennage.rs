@@ -1,0 +1,132 @@
+//! Empennage: horizontal stabilator and vertical fin (thesis section 2-6), with the UH-60
+//! stabilator schedule (TM-85890 Fig. 10) as an option.
+//!
+//! Both surfaces use the thesis's saturated-sine normal-force law C = a0 sin α, limited to
+//! ±C_max (Loftin). Corrections to the PDF text: eq. 2-89 is written so that positive
+//! incidence (air from below) lifts the tail (force −z); eq. 2-91 uses atan2 of the local
+//! velocities, which equals the thesis's arcsine for u > 0 and stays defined in reverse flow.
+
+use nalgebra::Vector3;
+
+use super::loads::Loads;
+use super::params::{FinParams, TailplaneParams};
+
+/// Half-width of the smooth edge of the wake window (rad): the downwash on the tailplane is
+/// blended in over χ1 ± 2° and χ2 ± 2° instead of switching, which keeps trim Newton and the
+/// finite-difference linearisation well posed.
+const WAKE_EDGE: f64 = 2.0 * std::f64::consts::PI / 180.0;
+
+/// Inputs of the empennage.
+#[derive(Debug, Clone, Copy)]
+pub struct EmpennageInputs {
+    /// CG velocity relative to the air, body axes (m/s).
+    pub velocity_body: Vector3<f64>,
+    /// Angular velocity, body axes (rad/s).
+    pub angular_velocity_body: Vector3<f64>,
+    /// Air density (kg/m³).
+    pub density: f64,
+    /// Main-rotor downwash λ0 ΩR (m/s, + down).
+    pub main_rotor_downwash: f64,
+    /// Main-rotor wake skew angle χ (rad).
+    pub wake_skew: f64,
+    /// Equivalent airspeed (m/s), for the stabilator schedule.
+    pub equivalent_airspeed: f64,
+    /// Collective stick (% of travel), for the stabilator schedule.
+    pub collective_pct: f64,
+}
+
+/// Empennage results.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct EmpennageOutput {
+    /// Tailplane loads about the CG.
+    pub tailplane: Loads,
+    /// Fin loads about the CG.
+    pub fin: Loads,
+    /// Stabilator incidence used (rad, + trailing edge down).
+    pub stabilator_incidence: f64,
+    /// Tailplane angle of attack (rad).
+    pub tailplane_alpha: f64,
+    /// Fin sideslip (rad).
+    pub fin_beta: f64,
+}
+
+/// Tailplane and fin.
+#[derive(Debug, Clone)]
+pub struct Empennage {
+    tp: TailplaneParams,
+    fin: FinParams,
+    /// Wake-window limits χ1, χ2 (eq. 2-88).
+    chi: (f64, f64),
+}
+
+impl Empennage {
+    /// Builds the model; `hub_body` and `radius` of the main rotor set the wake window.
+    pub fn new(tp: TailplaneParams, fin: FinParams, hub_body: Vector3<f64>, radius: f64) -> Self {
+        let l_tp = hub_body.x - tp.ac_body.x; // hub-to-tailplane distance aft (m)
+        let h = tp.ac_body.z - hub_body.z; // tailplane below the hub (m)
+        let chi = ((l_tp - radius).atan2(h), l_tp.atan2(h));
+        Self { tp, fin, chi }
+    }
+
+    /// Wake-window limits (χ1, χ2) in rad.
+    pub fn wake_window(&self) -> (f64, f64) {
+        self.chi
+    }
+
+    /// The UH-60 stabilator schedule (TM-85890 Fig. 10 as coded in S2 `stabSched.jl`), rad.
+    /// The lateral-acceleration term (at most 0.0433·30·0.13 = 0.17°) is left out: it would
+    /// make the loads depend on the accelerations they produce (an algebraic loop).
+    pub fn scheduled_incidence(&self, veq: f64, q: f64, collective_pct: f64) -> f64 {
+        let veq_kt = veq / crate::units::MPS_PER_KT;
+        let q_deg = q.to_degrees();
+        let c = collective_pct;
+        let deg = 42.0 + 0.16 * q_deg
+            - (veq_kt - 30.0).clamp(0.0, 50.0)
+                * (0.67 + 0.003286 * ((70.0 - c).clamp(0.0, 20.0) + (50.0 - c).clamp(0.0, 50.0)))
+            - 0.1119 * (veq_kt - 80.0).clamp(0.0, 67.0);
+        deg.to_radians()
+            .clamp(self.tp.incidence_min, self.tp.incidence_max)
+    }
+
+    /// Fraction of the downwash factor applied at wake skew χ (0 outside χ1…χ2).
+    fn wake_weight(&self, chi: f64) -> f64 {
+        let ramp = |x: f64| ((x + WAKE_EDGE) / (2.0 * WAKE_EDGE)).clamp(0.0, 1.0);
+        ramp(chi - self.chi.0) * ramp(self.chi.1 - chi)
+    }
+
+    /// Evaluates both surfaces.
+    pub fn evaluate(&self, inp: &EmpennageInputs) -> EmpennageOutput {
+        let incidence = if self.tp.schedule {
+            self.scheduled_incidence(
+                inp.equivalent_airspeed,
+                inp.angular_velocity_body.y,
+                inp.collective_pct,
+            )
+        } else {
+            self.tp.incidence
+        };
+        // Tailplane (eq. 2-84…2-89, 2-95, 2-97).
+        let mut v = inp.velocity_body + inp.angular_velocity_body.cross(&self.tp.ac_body);
+        v.z -= self.tp.downwash_factor * self.wake_weight(inp.wake_skew) * inp.main_rotor_downwash;
+        let v2 = v.x * v.x + v.z * v.z;
+        let alpha = incidence + v.z.atan2(v.x);
+        let cn = (self.tp.lift_slope * alpha.sin()).clamp(-self.tp.cl_max, self.tp.cl_max);
+        let z = -0.5 * inp.density * self.tp.dynamic_pressure_ratio * self.tp.area * v2 * cn;
+        let tailplane = Loads::at_point(Vector3::new(0.0, 0.0, z), self.tp.ac_body);
+
+        // Fin (eq. 2-91…2-94, 2-96, 2-98).
+        let vf = inp.velocity_body + inp.angular_velocity_body.cross(&self.fin.ac_body);
+        let vf2 = vf.x * vf.x + vf.y * vf.y;
+        let beta = self.fin.zero_lift_sideslip + vf.y.atan2(vf.x);
+        let cy = (self.fin.lift_slope * beta.sin()).clamp(-self.fin.cl_max, self.fin.cl_max);
+        let y = -0.5 * inp.density * self.fin.dynamic_pressure_ratio * self.fin.area * vf2 * cy;
+        let fin = Loads::at_point(Vector3::new(0.0, y, 0.0), self.fin.ac_body);
+        EmpennageOutput {
+            tailplane,
+            fin,
+            stabilator_incidence: incidence,
+            tailplane_alpha: alpha,
+            fin_beta: beta,
+        }
+    }
+}

@@ -1,0 +1,482 @@
+//! Main rotor: quasi-steady flapping, Newton–Raphson uniform inflow, ground effect, hub loads.
+//!
+//! Thesis section 2-3 (after Padfield, *Helicopter Flight Dynamics*, ch. 3). Conventions:
+//! hub axes are body axes rotated by the forward shaft tilt γs about y; hub/wind axes are hub
+//! axes rotated about the shaft by the sideslip ψw so that x points along the in-plane hub
+//! velocity. The rotor turns anticlockwise seen from above (UH-60, Padfield); azimuth ψ is zero
+//! over the tail (downwind in wind axes) and 90° on the advancing (starboard) side.
+//! β1c > 0 tilts the disc forward, β1s > 0 tilts it to port; θ1s < 0 tilts it forward.
+//!
+//! Corrections to the PDF text of the thesis, each checked by derivation (see the tests):
+//! * eq. 2-29…2-31 (flapping) are the centre-spring, zero-rate special case; the general
+//!   quasi-steady solution below keeps λβ² (hub stiffness), the p̄, q̄ rate terms, λ1c, λ1s and
+//!   the µ² terms (Padfield eq. 3.66ff.).
+//! * eq. 2-15…2-24 (in-plane force coefficients): the extracted F1s(2), F1c(2) are garbled. The
+//!   harmonic averages here were regenerated symbolically from the same blade-element
+//!   assumptions (linear lift, uniform + first-harmonic inflow, constant δ, small angles):
+//!   the forces are exact for that model and reduce to Padfield's F-terms.
+//! * eq. 2-38/2-39 need Kβ ≠ 0: the thesis's statement that the UH-60 has Kβ = 0 ignores the
+//!   flap-hinge offset e = 0.381 m; with λβ² = 1 + e Mβ/Iβ the hub moment is 214 kN m/rad and
+//!   it is what makes the hover attitude ≈ 5° nose-up instead of ≈ 14°.
+//! * eq. 2-47 (torque-tilt pitching moment): the sign is + (M = +Q β1s/2); the moment of the
+//!   blade drag forces about the hub is Q (−β1c/2, +β1s/2, 1) in hub axes.
+//! * eq. 2-57/2-58 (ground effect): the thrust-ratio form T_IGE/T_OGE = 1/(1 − (R/4z)²) is
+//!   applied as λ_IGE = λ_OGE (1 − (R/4z)² / (1 + (µ/λ)²)) (Cheeseman & Bennett, forward-speed
+//!   form); the exponent 3/2 in the extracted text is an artefact.
+
+use nalgebra::Vector3;
+
+use super::loads::Loads;
+use super::params::MainRotorParams;
+
+/// Lowest hub height ratio z/R the ground-effect formula is evaluated at (it is singular at 1/4).
+const MIN_GROUND_HEIGHT_RATIO: f64 = 0.35;
+/// Convergence tolerance on λ0.
+const INFLOW_TOL: f64 = 1e-12;
+/// Newton iterations before the bracketing fallback.
+const INFLOW_MAX_ITER: usize = 60;
+
+/// What the main rotor needs from the executive.
+#[derive(Debug, Clone, Copy)]
+pub struct MainRotorInputs {
+    /// CG velocity relative to the air, body axes (m/s).
+    pub velocity_body: Vector3<f64>,
+    /// Angular velocity, body axes (rad/s).
+    pub angular_velocity_body: Vector3<f64>,
+    /// Root collective θ0 (rad).
+    pub theta0: f64,
+    /// Longitudinal cyclic θ1s (rad), hub axes.
+    pub theta1s: f64,
+    /// Lateral cyclic θ1c (rad), hub axes.
+    pub theta1c: f64,
+    /// Air density (kg/m³).
+    pub density: f64,
+    /// Height of the hub above the ground below it (m); `f64::INFINITY` out of ground effect.
+    pub hub_height_above_ground: f64,
+    /// Starting guess for λ0 (the previous solution).
+    pub lambda0_guess: f64,
+}
+
+/// Everything the main rotor computed, for loads, displays and recording.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MainRotorOutput {
+    /// Loads about the CG, body axes.
+    pub loads: Loads,
+    /// Thrust T (N), along the shaft.
+    pub thrust: f64,
+    /// Thrust coefficient CT.
+    pub ct: f64,
+    /// Shaft torque Q (N m).
+    pub torque: f64,
+    /// Shaft power Q Ω (W).
+    pub power: f64,
+    /// Uniform inflow λ0 (normalised by ΩR), ground effect included.
+    pub lambda0: f64,
+    /// Advance ratio µ.
+    pub mu: f64,
+    /// Normal velocity µz.
+    pub mu_z: f64,
+    /// Coning β0 (rad).
+    pub beta0: f64,
+    /// Longitudinal flapping β1c (rad), hub axes, + forward.
+    pub beta1c: f64,
+    /// Lateral flapping β1s (rad), hub axes, + to port.
+    pub beta1s: f64,
+    /// Wake skew angle χ from the shaft (rad), 0 in hover.
+    pub wake_skew: f64,
+    /// Ground-effect inflow factor λ_IGE/λ_OGE (1 out of ground effect).
+    pub ground_effect_factor: f64,
+    /// Newton iterations used; 0 when the fallback solved the inflow.
+    pub inflow_iterations: u32,
+}
+
+/// Main-rotor model (stateless: quasi-steady).
+#[derive(Debug, Clone)]
+pub struct MainRotor {
+    p: MainRotorParams,
+    /// Hub axes from body axes: (cos γs, sin γs); x_h = (c, 0, s), z_h = (−s, 0, c).
+    tilt: (f64, f64),
+}
+
+impl MainRotor {
+    /// Builds the model from its parameters.
+    pub fn new(p: MainRotorParams) -> Self {
+        let tilt = (p.shaft_tilt.cos(), p.shaft_tilt.sin());
+        Self { p, tilt }
+    }
+
+    /// Parameters.
+    pub fn params(&self) -> &MainRotorParams {
+        &self.p
+    }
+
+    /// Body vector → hub axes.
+    fn to_hub(&self, v: Vector3<f64>) -> Vector3<f64> {
+        let (c, s) = self.tilt;
+        Vector3::new(c * v.x + s * v.z, v.y, -s * v.x + c * v.z)
+    }
+
+    /// Hub vector → body axes.
+    fn to_body(&self, v: Vector3<f64>) -> Vector3<f64> {
+        let (c, s) = self.tilt;
+        Vector3::new(c * v.x - s * v.z, v.y, s * v.x + c * v.z)
+    }
+
+    /// Evaluates the rotor for one set of inputs.
+    pub fn evaluate(&self, inp: &MainRotorInputs) -> MainRotorOutput {
+        let p = &self.p;
+        let omega_r = p.omega * p.radius;
+        let v_hub = self.to_hub(inp.velocity_body + inp.angular_velocity_body.cross(&p.hub_body));
+        let w_hub = self.to_hub(inp.angular_velocity_body);
+        let mu = (v_hub.x * v_hub.x + v_hub.y * v_hub.y).sqrt() / omega_r;
+        let mu_z = v_hub.z / omega_r;
+        // Wind-axis rotation ψw (eq. 2-25): x_w along the in-plane hub velocity.
+        let (sw, cw) = if mu > 1e-9 {
+            let inv = 1.0 / (mu * omega_r);
+            (v_hub.y * inv, v_hub.x * inv)
+        } else {
+            (0.0, 1.0)
+        };
+        let rot =
+            |s_comp: f64, c_comp: f64| (cw * s_comp + sw * c_comp, -sw * s_comp + cw * c_comp);
+        let (pw, qw) = rot(w_hub.x / p.omega, w_hub.y / p.omega);
+        let (th1sw, th1cw) = rot(inp.theta1s, inp.theta1c);
+        // First-harmonic inflow from the rates (eq. 2-32/2-33).
+        let (l1sw, l1cw) = (p.inflow_rate_factor * pw, p.inflow_rate_factor * qw);
+        let ws = pw - l1sw;
+        let a0s = p.lift_slope * p.solidity;
+        let (th0, thtw) = (inp.theta0, p.twist);
+        let mu2 = mu * mu;
+
+        // CT(λ0) is linear in λ0 (eq. 2-54): CT = ct_at_zero − (a0 s / 4) λ0.
+        // λ1c does not enter CT, so the skew term can be added after the inflow solve.
+        let f0_no_lambda = th0 * (1.0 / 3.0 + 0.5 * mu2)
+            + 0.5 * mu * (th1sw + 0.5 * ws)
+            + 0.5 * mu_z
+            + 0.25 * (1.0 + mu2) * thtw;
+        let ct_at_zero = 0.5 * a0s * f0_no_lambda;
+        let ct_slope = 0.25 * a0s;
+
+        let z_ratio = inp.hub_height_above_ground / p.radius;
+        let ge = GroundEffect::new(p.ground_effect, z_ratio, mu);
+        let (lambda0, iters) = solve_inflow(
+            InflowProblem {
+                ct_at_zero,
+                ct_slope,
+                mu,
+                mu_z,
+                ground: ge,
+                damping: p.inflow_damping,
+            },
+            inp.lambda0_guess,
+        );
+        let lz = mu_z - lambda0;
+        let wake_skew = mu.atan2(lambda0 - mu_z);
+        // Wake-skew longitudinal inflow gradient (Coleman: λ1c = λ0 tan(χ/2), χ ≤ 90°).
+        let l1cw = if p.inflow_skew_gradient {
+            l1cw + lambda0 * (0.5 * wake_skew.min(std::f64::consts::FRAC_PI_2)).tan()
+        } else {
+            l1cw
+        };
+        let wc = qw - l1cw;
+        let ct = ct_at_zero - ct_slope * lambda0;
+        let ground_effect_factor = ge.factor(lambda0);
+
+        // Quasi-steady flapping in wind axes (harmonic balance of the centre-spring flap
+        // equation β'' + λβ² β = γ/2 ∫ r̄ (ū_T² θ + ū_T ū_P) dr̄ + 2(p̄ cos ψ − q̄ sin ψ)).
+        let g2 = 0.5 * p.lock_number;
+        let lb2 = p.flap_frequency_ratio_sq;
+        let kb = lb2 - 1.0;
+        let m0 = lz / 3.0
+            + th0 * (0.25 + 0.25 * mu2)
+            + thtw * (0.2 + mu2 / 6.0)
+            + mu * th1sw / 3.0
+            + mu * ws / 6.0;
+        let beta0 = g2 * m0 / lb2;
+        let rc = g2 * (-mu * beta0 / 3.0 + th1cw * (0.25 + 0.125 * mu2) + 0.25 * wc) + 2.0 * pw;
+        let rs = g2
+            * (0.5 * mu * lz
+                + th1sw * (0.25 + 0.375 * mu2)
+                + 2.0 * mu * th0 / 3.0
+                + 0.5 * mu * thtw
+                + 0.25 * ws)
+            - 2.0 * qw;
+        let a = g2 * (0.25 + 0.125 * mu2);
+        let b = g2 * (0.25 - 0.125 * mu2);
+        let det = kb * kb + a * b;
+        let b1cw = (kb * rc - a * rs) / det;
+        let b1sw = (kb * rs + b * rc) / det;
+
+        // In-plane forces and torque (harmonic averages; δ normalised by a0).
+        let delta = (p.delta0 + p.delta2 * ct * ct) / p.lift_slope;
+        let (b0, b1c, b1s) = (beta0, b1cw, b1sw);
+        let cx2 = lz * (0.5 * mu * th0 + 0.25 * mu * thtw + 0.25 * th1sw + 0.5 * ws)
+            - 0.25 * b0 * b0 * mu
+            + b0 * (-b1s + th1cw + wc) / 6.0
+            - 0.25 * b1c * b1c * mu
+            + b1c * (0.75 * lz + 0.25 * mu * th1sw - mu * ws / 16.0 + th0 / 3.0 + 0.25 * thtw)
+            - b1s * mu * wc / 16.0
+            - 0.5 * delta * mu
+            + mu * th1cw * wc / 16.0
+            + 3.0 * mu * th1sw * ws / 16.0
+            + th0 * ws / 6.0
+            + thtw * ws / 8.0;
+        let cy2 = lz * (0.25 * th1cw + 0.5 * wc)
+            + b0 * (-1.5 * lz * mu + b1c * mu2
+                - b1c / 6.0
+                - 0.5 * mu2 * th1sw
+                - 0.75 * mu * th0
+                - 0.5 * mu * thtw
+                - th1sw / 6.0
+                - ws / 6.0)
+            + b1c * (0.25 * b1s * mu - 0.25 * mu * th1cw - 7.0 * mu * wc / 16.0)
+            + b1s
+                * (-0.75 * lz
+                    - 0.5 * mu2 * th0
+                    - 0.25 * mu2 * thtw
+                    - 0.5 * mu * th1sw
+                    - 5.0 * mu * ws / 16.0
+                    - th0 / 3.0
+                    - 0.25 * thtw)
+            + mu * th1cw * ws / 16.0
+            + mu * th1sw * wc / 16.0
+            + th0 * wc / 6.0
+            + thtw * wc / 8.0;
+        let cq2 = -0.5 * lz * lz + lz * (-0.25 * mu * th1sw - th0 / 3.0 - 0.25 * thtw)
+            - 0.25 * b0 * b0 * mu2
+            + b0 * (-b1s * mu / 3.0 + mu * th1cw / 6.0 + mu * wc / 3.0)
+            - b1c * b1c * (3.0 * mu2 / 16.0 + 0.125)
+            + b1c * (0.5 * lz * mu + mu2 * th1sw / 16.0 - 0.125 * th1sw - 0.25 * ws)
+            - b1s * b1s * (mu2 / 16.0 + 0.125)
+            + b1s * (mu2 * th1cw / 16.0 + 0.125 * th1cw + 0.25 * wc)
+            + 0.25 * delta * (1.0 + mu2)
+            - mu * th0 * ws / 6.0
+            - mu * thtw * ws / 8.0
+            - 0.125 * (th1cw * wc + th1sw * ws + wc * wc + ws * ws);
+
+        let norm_force =
+            inp.density * omega_r * omega_r * std::f64::consts::PI * p.radius * p.radius;
+        let thrust = ct * norm_force;
+        let x_w = 0.5 * a0s * cx2 * norm_force;
+        let y_w = 0.5 * a0s * cy2 * norm_force;
+        let torque = 0.5 * a0s * cq2 * norm_force * p.radius;
+
+        // Back to hub axes (inverse of the wind rotation).
+        let beta1s = cw * b1sw - sw * b1cw;
+        let beta1c = sw * b1sw + cw * b1cw;
+        let force_hub = Vector3::new(cw * x_w - sw * y_w, sw * x_w + cw * y_w, -thrust);
+        // Hub moments: stiffness (eq. 2-38/2-39), torque tilt (eq. 2-46/2-47, sign corrected)
+        // and the torque reaction on the fuselage (+z for an anticlockwise rotor).
+        let k_hub = 0.5 * p.blades * p.hub_stiffness;
+        let moment_hub = Vector3::new(
+            -k_hub * beta1s - 0.5 * torque * beta1c,
+            -k_hub * beta1c + 0.5 * torque * beta1s,
+            torque,
+        );
+        let force = self.to_body(force_hub);
+        let moment = self.to_body(moment_hub) + p.hub_body.cross(&force);
+        MainRotorOutput {
+            loads: Loads { force, moment },
+            thrust,
+            ct,
+            torque,
+            power: torque * p.omega,
+            lambda0,
+            mu,
+            mu_z,
+            beta0,
+            beta1c,
+            beta1s,
+            wake_skew,
+            ground_effect_factor,
+            inflow_iterations: iters,
+        }
+    }
+}
+
+/// Cheeseman–Bennett ground effect on the uniform inflow.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GroundEffect {
+    /// (R / 4z)², or 0 out of ground effect.
+    k: f64,
+    mu: f64,
+}
+
+impl GroundEffect {
+    /// Ground effect for hub height ratio z/R and advance ratio µ.
+    pub(crate) fn new(enabled: bool, z_ratio: f64, mu: f64) -> Self {
+        let k = if enabled && z_ratio.is_finite() {
+            let z = z_ratio.max(MIN_GROUND_HEIGHT_RATIO);
+            1.0 / (16.0 * z * z)
+        } else {
+            0.0
+        };
+        Self { k, mu }
+    }
+    /// None: no ground effect at all.
+    pub(crate) fn none() -> Self {
+        Self { k: 0.0, mu: 0.0 }
+    }
+    /// λ_IGE / λ_OGE at inflow λ (eq. 2-58).
+    pub(crate) fn factor(&self, lambda: f64) -> f64 {
+        if self.k == 0.0 {
+            return 1.0;
+        }
+        let l2 = lambda * lambda;
+        // k / (1 + (µ/λ)²) written without dividing by λ.
+        1.0 - self.k * l2 / (l2 + self.mu * self.mu).max(1e-30)
+    }
+}
+
+/// The momentum/blade-element inflow balance of one rotor.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct InflowProblem {
+    /// CT at λ0 = 0.
+    pub ct_at_zero: f64,
+    /// −dCT/dλ0.
+    pub ct_slope: f64,
+    /// Advance ratio.
+    pub mu: f64,
+    /// Normal velocity ratio (+ down through the disc... i.e. air from below).
+    pub mu_z: f64,
+    /// Ground effect.
+    pub ground: GroundEffect,
+    /// Newton damping f_j (eq. 2-53).
+    pub damping: f64,
+}
+
+impl InflowProblem {
+    /// g(λ) = λ − k_G CT(λ) / (2 √Λ), Λ = µ² + (λ − µz)² (eq. 2-49/2-50).
+    fn residual(&self, lambda: f64) -> f64 {
+        let ct = self.ct_at_zero - self.ct_slope * lambda;
+        let big = (self.mu * self.mu + (lambda - self.mu_z).powi(2)).max(1e-12);
+        lambda - self.ground.factor(lambda) * ct / (2.0 * big.sqrt())
+    }
+}
+
+/// Solves the inflow: damped Newton–Raphson (eq. 2-51…2-53) from `guess`; where it does not
+/// converge (vortex-ring descent, where Λ → 0 and the momentum balance is ill-conditioned) a
+/// bracketing bisection on the same residual gives the root nearest the guess. Returns the
+/// inflow and the Newton iterations used (0 for the fallback).
+///
+/// Damping 0.6 is applied while the step is large; once |Δλ| < 1e-4 the full Newton step is
+/// taken, so convergence is quadratic near the root (the damping only guards the far field).
+pub(crate) fn solve_inflow(pr: InflowProblem, guess: f64) -> (f64, u32) {
+    let mut lambda = if guess.is_finite() { guess } else { 0.05 };
+    for it in 1..=INFLOW_MAX_ITER {
+        let ct = pr.ct_at_zero - pr.ct_slope * lambda;
+        let d = lambda - pr.mu_z;
+        let big = (pr.mu * pr.mu + d * d).max(1e-12);
+        let sq = big.sqrt();
+        let kg = pr.ground.factor(lambda);
+        let g = lambda - kg * ct / (2.0 * sq);
+        // dg/dλ with k_G held: 1 + k_G (a0s/4)/(2√Λ) + k_G CT d / (2 Λ^{3/2}).
+        let dg = 1.0 + kg * pr.ct_slope / (2.0 * sq) + kg * ct * d / (2.0 * big * sq);
+        if dg.abs() < 1e-9 || !dg.is_finite() {
+            break;
+        }
+        let h = -g / dg;
+        let f = if h.abs() < 1e-4 { 1.0 } else { pr.damping };
+        lambda += f * h;
+        if !lambda.is_finite() {
+            break;
+        }
+        if h.abs() < INFLOW_TOL {
+            return (lambda, it as u32);
+        }
+    }
+    (
+        bracket_inflow(&pr, if guess.is_finite() { guess } else { 0.05 }),
+        0,
+    )
+}
+
+/// Bisection fallback: scans outwards from the guess for a sign change of the residual.
+fn bracket_inflow(pr: &InflowProblem, guess: f64) -> f64 {
+    let g = |l: f64| pr.residual(l);
+    let mut step = 1e-3;
+    let (mut lo, mut hi) = (guess, guess);
+    let g0 = g(guess);
+    if g0 == 0.0 {
+        return guess;
+    }
+    // Expand symmetrically until one side changes sign (|λ| ≤ 2 covers every physical case).
+    let mut bracket = None;
+    while step < 2.0 {
+        lo = guess - step;
+        hi = guess + step;
+        if g(hi).signum() != g0.signum() {
+            bracket = Some((guess, hi));
+            break;
+        }
+        if g(lo).signum() != g0.signum() {
+            bracket = Some((lo, guess));
+            break;
+        }
+        step *= 1.6;
+    }
+    let Some((mut a, mut b)) = bracket else {
+        // No root found (cannot happen for CT of bounded size); keep a finite value.
+        return guess.clamp(lo, hi);
+    };
+    let mut ga = g(a);
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        let gm = g(m);
+        if gm == 0.0 || (b - a).abs() < INFLOW_TOL {
+            return m;
+        }
+        if gm.signum() == ga.signum() {
+            a = m;
+            ga = gm;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hover_inflow_matches_momentum_theory() {
+        // Hover OGE with µ = µz = 0: λ0 = sqrt(CT/2) exactly.
+        let pr = InflowProblem {
+            ct_at_zero: 0.01,
+            ct_slope: 0.1,
+            mu: 0.0,
+            mu_z: 0.0,
+            ground: GroundEffect::none(),
+            damping: 0.6,
+        };
+        let (l, it) = solve_inflow(pr, 0.05);
+        let ct = 0.01 - 0.1 * l;
+        assert!(it > 0);
+        assert!((l - (ct / 2.0).sqrt()).abs() < 1e-12, "λ = {l}");
+    }
+
+    #[test]
+    fn vortex_ring_descent_gives_finite_inflow() {
+        // Descent at µz ≈ λh with µ = 0: Λ passes through zero.
+        for k in 0..200 {
+            let mu_z = 0.0005 * f64::from(k);
+            let pr = InflowProblem {
+                ct_at_zero: 0.0065,
+                ct_slope: 0.117,
+                mu: 0.0,
+                mu_z,
+                ground: GroundEffect::none(),
+                damping: 0.6,
+            };
+            let (l, _) = solve_inflow(pr, mu_z);
+            assert!(l.is_finite());
+            assert!(
+                pr.residual(l).abs() < 1e-6,
+                "µz = {mu_z}: λ = {l}, g = {}",
+                pr.residual(l)
+            );
+        }
+    }
+}

@@ -1,0 +1,31 @@
+//! The pure flight-dynamics core: no GPU, window, joystick, files or clocks; f64, SI, radians.
+//!
+//! [`Helicopter::step`] advances a [`State`] by one fixed RK4 step given [`PilotInputs`] and an
+//! [`Environment`] (terrain for ground effect, wind). [`trim`] finds steady flight.
+
+mod atmosphere;
+mod controls;
+mod empennage;
+mod fuselage;
+mod helicopter;
+mod loads;
+mod main_rotor;
+mod params;
+mod state;
+mod tail_rotor;
+mod trim;
+
+pub use atmosphere::{Air, G0, RHO0, isa};
+pub use controls::{BladePitch, FlightControls, InputError, PilotInputs, StickInches};
+pub use empennage::{Empennage, EmpennageInputs, EmpennageOutput};
+pub use fuselage::{Fuselage, FuselageOutput};
+pub use helicopter::{
+    AirData, ComponentLoads, Environment, Evaluation, FlatGround, Ground, Helicopter, StepError,
+    StepOutput,
+};
+pub use loads::Loads;
+pub use main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
+pub use params::{HelicopterParams, ParamsError, ParamsFile, Table1, UH60A_TOML};
+pub use state::{STATE_LEN, State, StateVector, attitude_from_euler};
+pub use tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
+pub use trim::{TrimError, TrimPoint, TrimRequest, default_guess, trim, trim_from};

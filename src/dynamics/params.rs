@@ -1,0 +1,789 @@
+//! Helicopter parameters: the TOML file format and the SI parameter set the models use.
+//!
+//! The file keeps the units and stations of its sources (inches, degrees); [`HelicopterParams`]
+//! holds SI units and radians, with every location already converted to body axes about the CG
+//! (x forward, y right, z down, m).
+
+use nalgebra::Vector3;
+use serde::Deserialize;
+
+/// Metres per inch.
+const M_PER_IN: f64 = 0.0254;
+
+/// A parameter set that failed to parse or validate.
+#[derive(Debug, thiserror::Error)]
+pub enum ParamsError {
+    /// The text is not valid TOML for this schema (unknown key, wrong type, missing key).
+    #[error("{source_name}: {message}")]
+    Parse {
+        /// File name or other label of the text.
+        source_name: String,
+        /// The parser's message, which names the key and the line.
+        message: String,
+    },
+    /// A value parsed but is not physically meaningful.
+    #[error("{source_name}: key `{key}`: {reason}")]
+    Invalid {
+        /// File name or other label of the text.
+        source_name: String,
+        /// Dotted key, e.g. `main_rotor.radius_m`.
+        key: String,
+        /// What is wrong and what is allowed.
+        reason: String,
+    },
+}
+
+macro_rules! file_section {
+    ($(#[$m:meta])* $name:ident { $($(#[$fm:meta])* $field:ident : $ty:ty),* $(,)? }) => {
+        $(#[$m])*
+        #[derive(Debug, Clone, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct $name { $($(#[$fm])* pub $field: $ty),* }
+    };
+}
+
+file_section!(
+    /// `[mass]`: mass and inertia about the CG in body axes.
+    MassFile { mass_kg: f64, ixx_kg_m2: f64, iyy_kg_m2: f64, izz_kg_m2: f64, ixz_kg_m2: f64 }
+);
+file_section!(
+    /// `[cg]`: centre of gravity station.
+    CgFile { station_in: f64, waterline_in: f64 }
+);
+file_section!(
+    /// `[main_rotor]`.
+    MainRotorFile {
+        station_in: f64, waterline_in: f64, radius_m: f64, omega_rad_s: f64, blades: u32,
+        chord_m: f64, lift_slope_per_rad: f64, twist_deg: f64, lock_number: f64,
+        flap_frequency_ratio_sq: f64, flap_inertia_kg_m2: f64, profile_drag_delta0: f64,
+        profile_drag_delta2: f64, shaft_tilt_deg: f64, inflow_rate_factor: f64,
+        inflow_skew_gradient: bool, inflow_damping: f64, ground_effect: bool,
+    }
+);
+file_section!(
+    /// `[tail_rotor]`.
+    TailRotorFile {
+        station_in: f64, waterline_in: f64, butt_line_in: f64, radius_m: f64, omega_rad_s: f64,
+        solidity: f64, lift_slope_per_rad: f64, twist_deg: f64, delta3_deg: f64, cant_deg: f64,
+        lock_number: f64, profile_drag_delta0: f64, downwash_factor: f64,
+        fin_blockage_factor: f64, blockage_fade_speed_kt: f64,
+    }
+);
+file_section!(
+    /// `[fuselage]`.
+    FuselageFile {
+        station_in: f64, waterline_in: f64, plan_area_m2: f64, side_area_m2: f64, length_m: f64,
+        downwash_factor: f64, cx_alpha_deg: Vec<f64>, cx: Vec<f64>, cz_alpha_deg: Vec<f64>,
+        cz: Vec<f64>, cm_alpha_deg: Vec<f64>, cm: Vec<f64>, cn_beta_deg: Vec<f64>, cn: Vec<f64>,
+    }
+);
+file_section!(
+    /// `[tailplane]`.
+    TailplaneFile {
+        station_in: f64, waterline_in: f64, area_m2: f64, lift_slope_per_rad: f64, cl_max: f64,
+        incidence_deg: f64, schedule: bool, incidence_min_deg: f64, incidence_max_deg: f64,
+        downwash_factor: f64, dynamic_pressure_ratio: f64,
+    }
+);
+file_section!(
+    /// `[fin]`.
+    FinFile {
+        station_in: f64, waterline_in: f64, area_m2: f64, lift_slope_per_rad: f64, cl_max: f64,
+        zero_lift_sideslip_deg: f64, dynamic_pressure_ratio: f64,
+    }
+);
+file_section!(
+    /// `[controls]`: TM-85890 gearings, travel, mixing and actuators.
+    ControlsFile {
+        collective_travel_in: f64, cyclic_half_travel_in: f64, pedal_half_travel_in: f64,
+        collective_root_pitch_deg: f64, collective_gearing_deg_per_in: f64,
+        longitudinal_gearing_deg_per_in: f64, longitudinal_collective_coupling: f64,
+        longitudinal_pedal_coupling: f64, lateral_gearing_deg_per_in: f64,
+        lateral_collective_coupling: f64, tail_rotor_pitch_centre_deg: f64,
+        tail_rotor_gearing_deg_per_in: f64, tail_rotor_collective_coupling: f64,
+        mixing_angle_rad: f64, actuator_time_constant_s: f64, pitch_bias_actuator: bool,
+    }
+);
+file_section!(
+    /// `[scas]`: proportional stability augmentation.
+    ScasFile { enabled: bool, k_theta: f64, k_q: f64, k_phi: f64, k_p: f64 }
+);
+
+/// The whole parameter file, as written.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[expect(
+    missing_docs,
+    reason = "one field per TOML section, documented on the section types"
+)]
+pub struct ParamsFile {
+    pub mass: MassFile,
+    pub cg: CgFile,
+    pub main_rotor: MainRotorFile,
+    pub tail_rotor: TailRotorFile,
+    pub fuselage: FuselageFile,
+    pub tailplane: TailplaneFile,
+    pub fin: FinFile,
+    pub controls: ControlsFile,
+    pub scas: ScasFile,
+}
+
+/// A 1-D table for linear interpolation, breakpoints in radians.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table1 {
+    /// Strictly increasing breakpoints (rad).
+    pub x: Vec<f64>,
+    /// Values at the breakpoints.
+    pub y: Vec<f64>,
+}
+
+impl Table1 {
+    /// Linear interpolation, holding the end values outside the range.
+    pub fn eval(&self, x: f64) -> f64 {
+        if x.is_nan() {
+            return f64::NAN;
+        }
+        let n = self.x.len();
+        if x <= self.x[0] {
+            return self.y[0];
+        }
+        if x >= self.x[n - 1] {
+            return self.y[n - 1];
+        }
+        // partition_point: first index with breakpoint > x; 1 <= i <= n-1 here.
+        let i = self.x.partition_point(|&b| b <= x);
+        let (x0, x1) = (self.x[i - 1], self.x[i]);
+        let t = (x - x0) / (x1 - x0);
+        self.y[i - 1] + t * (self.y[i] - self.y[i - 1])
+    }
+}
+
+/// Mass properties.
+#[derive(Debug, Clone)]
+pub struct MassParams {
+    /// Mass m (kg).
+    pub mass: f64,
+    /// Ixx (kg m²).
+    pub ixx: f64,
+    /// Iyy (kg m²).
+    pub iyy: f64,
+    /// Izz (kg m²).
+    pub izz: f64,
+    /// Ixz (kg m²), Padfield sign: the inertia tensor holds −Ixz off the diagonal.
+    pub ixz: f64,
+}
+
+/// Main-rotor parameters (SI).
+#[derive(Debug, Clone)]
+pub struct MainRotorParams {
+    /// Hub position relative to the CG, body axes (m).
+    pub hub_body: Vector3<f64>,
+    /// Radius R (m).
+    pub radius: f64,
+    /// Rotor speed Ω (rad/s).
+    pub omega: f64,
+    /// Number of blades Nb.
+    pub blades: f64,
+    /// Solidity s = Nb c / (π R).
+    pub solidity: f64,
+    /// Lift-curve slope a0 (1/rad).
+    pub lift_slope: f64,
+    /// Linear twist θtw (rad), root to tip.
+    pub twist: f64,
+    /// Lock number γ.
+    pub lock_number: f64,
+    /// Flap frequency ratio squared λβ².
+    pub flap_frequency_ratio_sq: f64,
+    /// Hub stiffness per blade Kβ = (λβ² − 1) Iβ Ω² (N m/rad).
+    pub hub_stiffness: f64,
+    /// Profile drag δ0.
+    pub delta0: f64,
+    /// Lift-dependent profile drag δ2.
+    pub delta2: f64,
+    /// Forward shaft tilt γs (rad).
+    pub shaft_tilt: f64,
+    /// k in λ1c = k q̄, λ1s = k p̄.
+    pub inflow_rate_factor: f64,
+    /// Whether the wake-skew longitudinal inflow gradient λ1c = λ0 tan(χ/2) (Coleman) is added.
+    pub inflow_skew_gradient: bool,
+    /// Newton–Raphson damping on λ0.
+    pub inflow_damping: f64,
+    /// Whether ground effect is modelled.
+    pub ground_effect: bool,
+}
+
+/// Tail-rotor parameters (SI).
+#[derive(Debug, Clone)]
+pub struct TailRotorParams {
+    /// Hub position relative to the CG, body axes (m).
+    pub hub_body: Vector3<f64>,
+    /// Radius (m).
+    pub radius: f64,
+    /// Rotor speed (rad/s).
+    pub omega: f64,
+    /// Solidity.
+    pub solidity: f64,
+    /// Lift-curve slope (1/rad).
+    pub lift_slope: f64,
+    /// Linear twist (rad).
+    pub twist: f64,
+    /// tan δ3, pitch-flap coupling k3.
+    pub k3: f64,
+    /// Cant angle Γ (rad): thrust points right and Γ up.
+    pub cant: f64,
+    /// Lock number.
+    pub lock_number: f64,
+    /// Profile drag δ0T.
+    pub delta0: f64,
+    /// Main-rotor downwash factor kλT.
+    pub downwash_factor: f64,
+    /// Thrust factor for fin blockage in hover.
+    pub fin_blockage_factor: f64,
+    /// Airspeed at which the blockage has faded out (m/s).
+    pub blockage_fade_speed: f64,
+}
+
+/// Fuselage parameters (SI).
+#[derive(Debug, Clone)]
+pub struct FuselageParams {
+    /// Aerodynamic reference point relative to the CG, body axes (m).
+    pub ref_body: Vector3<f64>,
+    /// Plan area Sp (m²).
+    pub plan_area: f64,
+    /// Side area Ss (m²).
+    pub side_area: f64,
+    /// Reference length lf (m).
+    pub length: f64,
+    /// Main-rotor downwash factor kλf.
+    pub downwash_factor: f64,
+    /// Cx(αF).
+    pub cx: Table1,
+    /// Cz(αF).
+    pub cz: Table1,
+    /// Cm(αF).
+    pub cm: Table1,
+    /// Cn(βF).
+    pub cn: Table1,
+}
+
+/// Horizontal stabilator parameters (SI).
+#[derive(Debug, Clone)]
+pub struct TailplaneParams {
+    /// Aerodynamic centre relative to the CG, body axes (m).
+    pub ac_body: Vector3<f64>,
+    /// Area (m²).
+    pub area: f64,
+    /// Lift-curve slope (1/rad).
+    pub lift_slope: f64,
+    /// Maximum |CL|.
+    pub cl_max: f64,
+    /// Fixed incidence (rad, + trailing edge down), used when the schedule is off.
+    pub incidence: f64,
+    /// Whether the UH-60 stabilator schedule sets the incidence.
+    pub schedule: bool,
+    /// Incidence limits (rad).
+    pub incidence_min: f64,
+    /// Incidence limits (rad).
+    pub incidence_max: f64,
+    /// Main-rotor downwash factor kλtp inside the wake window.
+    pub downwash_factor: f64,
+    /// Dynamic-pressure ratio ηtp at the tailplane.
+    pub dynamic_pressure_ratio: f64,
+}
+
+/// Vertical fin parameters (SI).
+#[derive(Debug, Clone)]
+pub struct FinParams {
+    /// Aerodynamic centre relative to the CG, body axes (m).
+    pub ac_body: Vector3<f64>,
+    /// Area (m²).
+    pub area: f64,
+    /// Lift-curve slope (1/rad).
+    pub lift_slope: f64,
+    /// Maximum |CL|.
+    pub cl_max: f64,
+    /// Zero-lift sideslip βfn0 (rad).
+    pub zero_lift_sideslip: f64,
+    /// Dynamic-pressure ratio ηfn at the fin.
+    pub dynamic_pressure_ratio: f64,
+}
+
+/// Control gearings (SI: radians, inches of stick kept as the gearing's unit).
+#[derive(Debug, Clone)]
+pub struct ControlParams {
+    /// Collective travel (in).
+    pub collective_travel_in: f64,
+    /// Cyclic half travel (in).
+    pub cyclic_half_travel_in: f64,
+    /// Pedal half travel (in).
+    pub pedal_half_travel_in: f64,
+    /// Root collective pitch at the bottom (rad).
+    pub collective_root_pitch: f64,
+    /// Collective gearing (rad/in).
+    pub collective_gearing: f64,
+    /// Longitudinal gearing (rad/in).
+    pub lon_gearing: f64,
+    /// Longitudinal coupling to collective (in/in).
+    pub lon_collective_coupling: f64,
+    /// Longitudinal coupling to pedal (in/in).
+    pub lon_pedal_coupling: f64,
+    /// Lateral gearing (rad/in).
+    pub lat_gearing: f64,
+    /// Lateral coupling to collective (in/in).
+    pub lat_collective_coupling: f64,
+    /// Tail-rotor pitch at pedal centre with collective down (rad).
+    pub tr_pitch_centre: f64,
+    /// Tail-rotor gearing (rad/in).
+    pub tr_gearing: f64,
+    /// Tail-rotor coupling to collective (in/in).
+    pub tr_collective_coupling: f64,
+    /// Cyclic mixing angle Ψf (rad).
+    pub mixing_angle: f64,
+    /// Actuator time constant τ (s).
+    pub actuator_tau: f64,
+    /// Whether the TM-85890 pitch-bias actuator (Fig. 11) is active.
+    pub pitch_bias_actuator: bool,
+    /// SCAS on/off.
+    pub scas_enabled: bool,
+    /// SCAS gain kθ (rad/rad).
+    pub k_theta: f64,
+    /// SCAS gain kq (rad/(rad/s)).
+    pub k_q: f64,
+    /// SCAS gain kφ (rad/rad).
+    pub k_phi: f64,
+    /// SCAS gain kp (rad/(rad/s)).
+    pub k_p: f64,
+}
+
+/// Every parameter the model uses, in SI units and body axes.
+#[derive(Debug, Clone)]
+pub struct HelicopterParams {
+    /// Mass and inertia.
+    pub mass: MassParams,
+    /// Main rotor.
+    pub main_rotor: MainRotorParams,
+    /// Tail rotor.
+    pub tail_rotor: TailRotorParams,
+    /// Fuselage.
+    pub fuselage: FuselageParams,
+    /// Horizontal stabilator.
+    pub tailplane: TailplaneParams,
+    /// Vertical fin.
+    pub fin: FinParams,
+    /// Controls.
+    pub controls: ControlParams,
+}
+
+/// The bundled UH-60A parameter file (TM-85890 configuration).
+pub const UH60A_TOML: &str = include_str!("../../assets/helicopters/uh60a.toml");
+
+impl HelicopterParams {
+    /// The bundled UH-60A (TM-85890, 16,400 lb).
+    pub fn uh60a() -> Self {
+        // The bundled file is validated by the test suite (tests/sim/assets.rs); a failure here
+        // is a build defect, not user input.
+        Self::from_toml_str(UH60A_TOML, "assets/helicopters/uh60a.toml")
+            .unwrap_or_else(|e| panic!("bundled parameter file is invalid: {e}"))
+    }
+
+    /// Parses and validates a parameter file; `source_name` labels errors (usually the path).
+    pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self, ParamsError> {
+        let file: ParamsFile = toml::from_str(text).map_err(|e| ParamsError::Parse {
+            source_name: source_name.to_string(),
+            message: e.to_string(),
+        })?;
+        Self::from_file(&file, source_name)
+    }
+
+    /// Converts a parsed file to SI and validates it.
+    pub fn from_file(f: &ParamsFile, source_name: &str) -> Result<Self, ParamsError> {
+        let v = Validator { source_name };
+        let deg = f64::to_radians;
+        let cg = (&f.cg.station_in, &f.cg.waterline_in);
+        v.finite("cg.station_in", f.cg.station_in)?;
+        v.finite("cg.waterline_in", f.cg.waterline_in)?;
+        let body = |sta: f64, bl: f64, wl: f64| {
+            Vector3::new(
+                (cg.0 - sta) * M_PER_IN,
+                bl * M_PER_IN,
+                (cg.1 - wl) * M_PER_IN,
+            )
+        };
+
+        let m = &f.mass;
+        v.positive("mass.mass_kg", m.mass_kg)?;
+        v.positive("mass.ixx_kg_m2", m.ixx_kg_m2)?;
+        v.positive("mass.iyy_kg_m2", m.iyy_kg_m2)?;
+        v.positive("mass.izz_kg_m2", m.izz_kg_m2)?;
+        v.finite("mass.ixz_kg_m2", m.ixz_kg_m2)?;
+        if m.ixz_kg_m2 * m.ixz_kg_m2 >= m.ixx_kg_m2 * m.izz_kg_m2 {
+            return Err(v.invalid(
+                "mass.ixz_kg_m2",
+                "Ixz^2 must be below Ixx*Izz (positive-definite inertia)",
+            ));
+        }
+
+        let r = &f.main_rotor;
+        v.finite("main_rotor.station_in", r.station_in)?;
+        v.finite("main_rotor.waterline_in", r.waterline_in)?;
+        v.positive("main_rotor.radius_m", r.radius_m)?;
+        v.positive("main_rotor.omega_rad_s", r.omega_rad_s)?;
+        if r.blades < 2 {
+            return Err(v.invalid("main_rotor.blades", "need at least 2 blades"));
+        }
+        v.positive("main_rotor.chord_m", r.chord_m)?;
+        v.positive("main_rotor.lift_slope_per_rad", r.lift_slope_per_rad)?;
+        v.range("main_rotor.twist_deg", r.twist_deg, -40.0, 40.0)?;
+        v.positive("main_rotor.lock_number", r.lock_number)?;
+        v.range(
+            "main_rotor.flap_frequency_ratio_sq",
+            r.flap_frequency_ratio_sq,
+            1.0,
+            2.0,
+        )?;
+        v.positive("main_rotor.flap_inertia_kg_m2", r.flap_inertia_kg_m2)?;
+        v.range(
+            "main_rotor.profile_drag_delta0",
+            r.profile_drag_delta0,
+            0.0,
+            0.1,
+        )?;
+        v.range(
+            "main_rotor.profile_drag_delta2",
+            r.profile_drag_delta2,
+            0.0,
+            1000.0,
+        )?;
+        v.range("main_rotor.shaft_tilt_deg", r.shaft_tilt_deg, -15.0, 15.0)?;
+        v.range(
+            "main_rotor.inflow_rate_factor",
+            r.inflow_rate_factor,
+            0.0,
+            1.0,
+        )?;
+        v.range("main_rotor.inflow_damping", r.inflow_damping, 0.05, 1.0)?;
+        let omega = r.omega_rad_s;
+        let main_rotor = MainRotorParams {
+            hub_body: body(r.station_in, 0.0, r.waterline_in),
+            radius: r.radius_m,
+            omega,
+            blades: f64::from(r.blades),
+            solidity: f64::from(r.blades) * r.chord_m / (std::f64::consts::PI * r.radius_m),
+            lift_slope: r.lift_slope_per_rad,
+            twist: deg(r.twist_deg),
+            lock_number: r.lock_number,
+            flap_frequency_ratio_sq: r.flap_frequency_ratio_sq,
+            hub_stiffness: (r.flap_frequency_ratio_sq - 1.0) * r.flap_inertia_kg_m2 * omega * omega,
+            delta0: r.profile_drag_delta0,
+            delta2: r.profile_drag_delta2,
+            shaft_tilt: deg(r.shaft_tilt_deg),
+            inflow_rate_factor: r.inflow_rate_factor,
+            inflow_skew_gradient: r.inflow_skew_gradient,
+            inflow_damping: r.inflow_damping,
+            ground_effect: r.ground_effect,
+        };
+
+        let t = &f.tail_rotor;
+        for (k, x) in [
+            ("tail_rotor.station_in", t.station_in),
+            ("tail_rotor.waterline_in", t.waterline_in),
+            ("tail_rotor.butt_line_in", t.butt_line_in),
+        ] {
+            v.finite(k, x)?;
+        }
+        v.positive("tail_rotor.radius_m", t.radius_m)?;
+        v.positive("tail_rotor.omega_rad_s", t.omega_rad_s)?;
+        v.range("tail_rotor.solidity", t.solidity, 0.01, 0.5)?;
+        v.positive("tail_rotor.lift_slope_per_rad", t.lift_slope_per_rad)?;
+        v.range("tail_rotor.twist_deg", t.twist_deg, -40.0, 40.0)?;
+        v.range("tail_rotor.delta3_deg", t.delta3_deg, 0.0, 60.0)?;
+        v.range("tail_rotor.cant_deg", t.cant_deg, -45.0, 45.0)?;
+        v.positive("tail_rotor.lock_number", t.lock_number)?;
+        v.range(
+            "tail_rotor.profile_drag_delta0",
+            t.profile_drag_delta0,
+            0.0,
+            0.1,
+        )?;
+        v.range("tail_rotor.downwash_factor", t.downwash_factor, 0.0, 3.0)?;
+        v.range(
+            "tail_rotor.fin_blockage_factor",
+            t.fin_blockage_factor,
+            0.5,
+            1.0,
+        )?;
+        v.positive(
+            "tail_rotor.blockage_fade_speed_kt",
+            t.blockage_fade_speed_kt,
+        )?;
+        let tail_rotor = TailRotorParams {
+            hub_body: body(t.station_in, t.butt_line_in, t.waterline_in),
+            radius: t.radius_m,
+            omega: t.omega_rad_s,
+            solidity: t.solidity,
+            lift_slope: t.lift_slope_per_rad,
+            twist: deg(t.twist_deg),
+            k3: deg(t.delta3_deg).tan(),
+            cant: deg(t.cant_deg),
+            lock_number: t.lock_number,
+            delta0: t.profile_drag_delta0,
+            downwash_factor: t.downwash_factor,
+            fin_blockage_factor: t.fin_blockage_factor,
+            blockage_fade_speed: t.blockage_fade_speed_kt * crate::units::MPS_PER_KT,
+        };
+
+        let fu = &f.fuselage;
+        v.finite("fuselage.station_in", fu.station_in)?;
+        v.finite("fuselage.waterline_in", fu.waterline_in)?;
+        v.positive("fuselage.plan_area_m2", fu.plan_area_m2)?;
+        v.positive("fuselage.side_area_m2", fu.side_area_m2)?;
+        v.positive("fuselage.length_m", fu.length_m)?;
+        v.range("fuselage.downwash_factor", fu.downwash_factor, 0.0, 3.0)?;
+        let fuselage = FuselageParams {
+            ref_body: body(fu.station_in, 0.0, fu.waterline_in),
+            plan_area: fu.plan_area_m2,
+            side_area: fu.side_area_m2,
+            length: fu.length_m,
+            downwash_factor: fu.downwash_factor,
+            cx: v.table("fuselage.cx", &fu.cx_alpha_deg, &fu.cx)?,
+            cz: v.table("fuselage.cz", &fu.cz_alpha_deg, &fu.cz)?,
+            cm: v.table("fuselage.cm", &fu.cm_alpha_deg, &fu.cm)?,
+            cn: v.table("fuselage.cn", &fu.cn_beta_deg, &fu.cn)?,
+        };
+
+        let tp = &f.tailplane;
+        v.finite("tailplane.station_in", tp.station_in)?;
+        v.finite("tailplane.waterline_in", tp.waterline_in)?;
+        v.positive("tailplane.area_m2", tp.area_m2)?;
+        v.positive("tailplane.lift_slope_per_rad", tp.lift_slope_per_rad)?;
+        v.range("tailplane.cl_max", tp.cl_max, 0.1, 3.0)?;
+        v.range("tailplane.incidence_deg", tp.incidence_deg, -45.0, 45.0)?;
+        v.range(
+            "tailplane.incidence_min_deg",
+            tp.incidence_min_deg,
+            -45.0,
+            45.0,
+        )?;
+        v.range(
+            "tailplane.incidence_max_deg",
+            tp.incidence_max_deg,
+            tp.incidence_min_deg,
+            45.0,
+        )?;
+        v.range("tailplane.downwash_factor", tp.downwash_factor, 0.0, 3.0)?;
+        v.range(
+            "tailplane.dynamic_pressure_ratio",
+            tp.dynamic_pressure_ratio,
+            0.0,
+            2.0,
+        )?;
+        let tailplane = TailplaneParams {
+            ac_body: body(tp.station_in, 0.0, tp.waterline_in),
+            area: tp.area_m2,
+            lift_slope: tp.lift_slope_per_rad,
+            cl_max: tp.cl_max,
+            incidence: deg(tp.incidence_deg),
+            schedule: tp.schedule,
+            incidence_min: deg(tp.incidence_min_deg),
+            incidence_max: deg(tp.incidence_max_deg),
+            downwash_factor: tp.downwash_factor,
+            dynamic_pressure_ratio: tp.dynamic_pressure_ratio,
+        };
+
+        let fi = &f.fin;
+        v.finite("fin.station_in", fi.station_in)?;
+        v.finite("fin.waterline_in", fi.waterline_in)?;
+        v.positive("fin.area_m2", fi.area_m2)?;
+        v.positive("fin.lift_slope_per_rad", fi.lift_slope_per_rad)?;
+        v.range("fin.cl_max", fi.cl_max, 0.1, 3.0)?;
+        v.range(
+            "fin.zero_lift_sideslip_deg",
+            fi.zero_lift_sideslip_deg,
+            -20.0,
+            20.0,
+        )?;
+        v.range(
+            "fin.dynamic_pressure_ratio",
+            fi.dynamic_pressure_ratio,
+            0.0,
+            2.0,
+        )?;
+        let fin = FinParams {
+            ac_body: body(fi.station_in, 0.0, fi.waterline_in),
+            area: fi.area_m2,
+            lift_slope: fi.lift_slope_per_rad,
+            cl_max: fi.cl_max,
+            zero_lift_sideslip: deg(fi.zero_lift_sideslip_deg),
+            dynamic_pressure_ratio: fi.dynamic_pressure_ratio,
+        };
+
+        let c = &f.controls;
+        v.positive("controls.collective_travel_in", c.collective_travel_in)?;
+        v.positive("controls.cyclic_half_travel_in", c.cyclic_half_travel_in)?;
+        v.positive("controls.pedal_half_travel_in", c.pedal_half_travel_in)?;
+        for (k, x) in [
+            (
+                "controls.collective_root_pitch_deg",
+                c.collective_root_pitch_deg,
+            ),
+            (
+                "controls.collective_gearing_deg_per_in",
+                c.collective_gearing_deg_per_in,
+            ),
+            (
+                "controls.longitudinal_gearing_deg_per_in",
+                c.longitudinal_gearing_deg_per_in,
+            ),
+            (
+                "controls.longitudinal_collective_coupling",
+                c.longitudinal_collective_coupling,
+            ),
+            (
+                "controls.longitudinal_pedal_coupling",
+                c.longitudinal_pedal_coupling,
+            ),
+            (
+                "controls.lateral_gearing_deg_per_in",
+                c.lateral_gearing_deg_per_in,
+            ),
+            (
+                "controls.lateral_collective_coupling",
+                c.lateral_collective_coupling,
+            ),
+            (
+                "controls.tail_rotor_pitch_centre_deg",
+                c.tail_rotor_pitch_centre_deg,
+            ),
+            (
+                "controls.tail_rotor_gearing_deg_per_in",
+                c.tail_rotor_gearing_deg_per_in,
+            ),
+            (
+                "controls.tail_rotor_collective_coupling",
+                c.tail_rotor_collective_coupling,
+            ),
+            ("controls.mixing_angle_rad", c.mixing_angle_rad),
+            ("scas.k_theta", f.scas.k_theta),
+            ("scas.k_q", f.scas.k_q),
+            ("scas.k_phi", f.scas.k_phi),
+            ("scas.k_p", f.scas.k_p),
+        ] {
+            v.finite(k, x)?;
+        }
+        v.range(
+            "controls.actuator_time_constant_s",
+            c.actuator_time_constant_s,
+            1e-3,
+            1.0,
+        )?;
+        let controls = ControlParams {
+            collective_travel_in: c.collective_travel_in,
+            cyclic_half_travel_in: c.cyclic_half_travel_in,
+            pedal_half_travel_in: c.pedal_half_travel_in,
+            collective_root_pitch: deg(c.collective_root_pitch_deg),
+            collective_gearing: deg(c.collective_gearing_deg_per_in),
+            lon_gearing: deg(c.longitudinal_gearing_deg_per_in),
+            lon_collective_coupling: c.longitudinal_collective_coupling,
+            lon_pedal_coupling: c.longitudinal_pedal_coupling,
+            lat_gearing: deg(c.lateral_gearing_deg_per_in),
+            lat_collective_coupling: c.lateral_collective_coupling,
+            tr_pitch_centre: deg(c.tail_rotor_pitch_centre_deg),
+            tr_gearing: deg(c.tail_rotor_gearing_deg_per_in),
+            tr_collective_coupling: c.tail_rotor_collective_coupling,
+            mixing_angle: c.mixing_angle_rad,
+            actuator_tau: c.actuator_time_constant_s,
+            pitch_bias_actuator: c.pitch_bias_actuator,
+            scas_enabled: f.scas.enabled,
+            k_theta: f.scas.k_theta,
+            k_q: f.scas.k_q,
+            k_phi: f.scas.k_phi,
+            k_p: f.scas.k_p,
+        };
+
+        Ok(Self {
+            mass: MassParams {
+                mass: m.mass_kg,
+                ixx: m.ixx_kg_m2,
+                iyy: m.iyy_kg_m2,
+                izz: m.izz_kg_m2,
+                ixz: m.ixz_kg_m2,
+            },
+            main_rotor,
+            tail_rotor,
+            fuselage,
+            tailplane,
+            fin,
+            controls,
+        })
+    }
+
+    /// Scales the mass to `mass_kg` and the inertias in proportion (as J-SimpleHel does for W).
+    pub fn with_mass(mut self, mass_kg: f64) -> Self {
+        let k = mass_kg / self.mass.mass;
+        self.mass.mass = mass_kg;
+        self.mass.ixx *= k;
+        self.mass.iyy *= k;
+        self.mass.izz *= k;
+        self.mass.ixz *= k;
+        self
+    }
+}
+
+struct Validator<'a> {
+    source_name: &'a str,
+}
+
+impl Validator<'_> {
+    fn invalid(&self, key: &str, reason: &str) -> ParamsError {
+        ParamsError::Invalid {
+            source_name: self.source_name.to_string(),
+            key: key.to_string(),
+            reason: reason.to_string(),
+        }
+    }
+    fn finite(&self, key: &str, x: f64) -> Result<(), ParamsError> {
+        if x.is_finite() {
+            Ok(())
+        } else {
+            Err(self.invalid(key, &format!("must be a finite number, got {x}")))
+        }
+    }
+    fn positive(&self, key: &str, x: f64) -> Result<(), ParamsError> {
+        self.finite(key, x)?;
+        if x > 0.0 {
+            Ok(())
+        } else {
+            Err(self.invalid(key, &format!("must be > 0, got {x}")))
+        }
+    }
+    fn range(&self, key: &str, x: f64, lo: f64, hi: f64) -> Result<(), ParamsError> {
+        self.finite(key, x)?;
+        if (lo..=hi).contains(&x) {
+            Ok(())
+        } else {
+            Err(self.invalid(key, &format!("must be within [{lo}, {hi}], got {x}")))
+        }
+    }
+    fn table(&self, key: &str, x_deg: &[f64], y: &[f64]) -> Result<Table1, ParamsError> {
+        if x_deg.len() != y.len() || x_deg.len() < 2 {
+            return Err(self.invalid(
+                key,
+                &format!(
+                    "breakpoints ({}) and values ({}) must have the same length >= 2",
+                    x_deg.len(),
+                    y.len()
+                ),
+            ));
+        }
+        if x_deg.iter().chain(y).any(|v| !v.is_finite()) {
+            return Err(self.invalid(key, "table holds a non-finite number (nan or inf)"));
+        }
+        if x_deg.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(self.invalid(key, "breakpoints must be strictly increasing"));
+        }
+        Ok(Table1 {
+            x: x_deg.iter().map(|d| d.to_radians()).collect(),
+            y: y.to_vec(),
+        })
+    }
+}

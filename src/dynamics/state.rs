@@ -1,0 +1,114 @@
+//! Vehicle state: rigid body, actuator positions and the inflow warm start.
+//!
+//! World frame: NED (x north, y east, z down, m) with the origin at the airfield origin on the
+//! ground (ground at z = 0 on flat terrain). Body axes: x forward along the fuselage reference
+//! line, y to starboard, z down, origin at the CG. Attitude: unit quaternion `world_from_body`;
+//! Euler angles (ZYX: yaw ψ, pitch θ, roll φ) are derived for display only.
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+use super::controls::BladePitch;
+
+/// Number of integrated states.
+pub const STATE_LEN: usize = 18;
+
+/// The flat integration vector: position (3), velocity (3), quaternion w,x,y,z (4), rates (3),
+/// blade pitch θ0, θ1s, θ1c, θ0T (4), pitch-bias actuator (%) (1).
+pub type StateVector = [f64; STATE_LEN];
+
+/// Full vehicle state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    /// Simulation time (s).
+    pub time: f64,
+    /// CG position, world NED (m).
+    pub position_ned: Vector3<f64>,
+    /// CG velocity relative to the ground, body axes: u, v, w (m/s).
+    pub velocity_body: Vector3<f64>,
+    /// Attitude.
+    pub world_from_body: UnitQuaternion<f64>,
+    /// Angular velocity, body axes: p, q, r (rad/s).
+    pub angular_velocity_body: Vector3<f64>,
+    /// Actuator (blade-angle) states.
+    pub blade_pitch: BladePitch,
+    /// Pitch-bias actuator position (% of its travel, ±15).
+    pub pitch_bias_pct: f64,
+    /// Last converged main-rotor inflow λ0: the Newton warm start, not an integrated state.
+    pub lambda0_main: f64,
+    /// Last converged tail-rotor inflow λ0T (warm start).
+    pub lambda0_tail: f64,
+}
+
+impl State {
+    /// Packs the integrated states.
+    pub fn to_vector(&self) -> StateVector {
+        let q = self.world_from_body.quaternion();
+        let b = self.blade_pitch.to_array();
+        [
+            self.position_ned.x,
+            self.position_ned.y,
+            self.position_ned.z,
+            self.velocity_body.x,
+            self.velocity_body.y,
+            self.velocity_body.z,
+            q.w,
+            q.i,
+            q.j,
+            q.k,
+            self.angular_velocity_body.x,
+            self.angular_velocity_body.y,
+            self.angular_velocity_body.z,
+            b[0],
+            b[1],
+            b[2],
+            b[3],
+            self.pitch_bias_pct,
+        ]
+    }
+
+    /// Unpacks the integrated states (the quaternion is renormalised), keeping `self`'s time
+    /// and inflow warm starts.
+    pub fn with_vector(&self, x: &StateVector) -> State {
+        State {
+            time: self.time,
+            position_ned: Vector3::new(x[0], x[1], x[2]),
+            velocity_body: Vector3::new(x[3], x[4], x[5]),
+            world_from_body: UnitQuaternion::from_quaternion(Quaternion::new(
+                x[6], x[7], x[8], x[9],
+            )),
+            angular_velocity_body: Vector3::new(x[10], x[11], x[12]),
+            blade_pitch: BladePitch::from_array([x[13], x[14], x[15], x[16]]),
+            pitch_bias_pct: x[17],
+            lambda0_main: self.lambda0_main,
+            lambda0_tail: self.lambda0_tail,
+        }
+    }
+
+    /// Euler angles (φ roll, θ pitch, ψ yaw), rad, ZYX.
+    pub fn euler(&self) -> (f64, f64, f64) {
+        self.world_from_body.euler_angles()
+    }
+
+    /// Velocity in the world frame (m/s, NED).
+    pub fn velocity_ned(&self) -> Vector3<f64> {
+        self.world_from_body * self.velocity_body
+    }
+
+    /// Height of the CG above flat ground at z = 0 (m).
+    pub fn altitude(&self) -> f64 {
+        -self.position_ned.z
+    }
+
+    /// Whether every number in the state is finite.
+    pub fn is_finite(&self) -> bool {
+        self.to_vector().iter().all(|v| v.is_finite())
+            && self.lambda0_main.is_finite()
+            && self.lambda0_tail.is_finite()
+            && self.time.is_finite()
+    }
+}
+
+/// Builds the attitude quaternion from Euler angles (rad).
+pub fn attitude_from_euler(roll: f64, pitch: f64, yaw: f64) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_euler_angles(roll, pitch, yaw)
+}

@@ -1,0 +1,97 @@
+//! Every bundled asset parses, and bad parameter files give errors that name the file, the
+//! key and the reason.
+
+use rotorsim::autopilot::{AutopilotGains, UH60A_GAINS_TOML};
+use rotorsim::config::{ConfigError, load_helicopter, parse_toml};
+use rotorsim::dynamics::{HelicopterParams, ParamsError, UH60A_TOML};
+
+#[test]
+fn bundled_files_load() {
+    HelicopterParams::from_toml_str(UH60A_TOML, "uh60a.toml").expect("helicopter");
+    parse_toml::<AutopilotGains>(UH60A_GAINS_TOML, "autopilot").expect("gains");
+    for entry in
+        std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/helicopters")).expect("dir")
+    {
+        let path = entry.expect("entry").path();
+        load_helicopter(Some(&path)).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    }
+}
+
+#[test]
+fn geometry_is_converted_to_body_axes() {
+    // uh60a.md §1.2 with the S1 CG: hub 0.488 m forward and 1.722 m above the CG; tail rotor
+    // 9.439 m aft and 1.968 m above.
+    let p = HelicopterParams::uh60a();
+    let hub = p.main_rotor.hub_body;
+    assert!(
+        (hub.x - 0.488).abs() < 1e-3 && (hub.z + 1.722).abs() < 1e-3,
+        "{hub:?}"
+    );
+    let tr = p.tail_rotor.hub_body;
+    assert!(
+        (tr.x + 9.439).abs() < 1e-3 && (tr.z + 1.968).abs() < 1e-3,
+        "{tr:?}"
+    );
+    // Hub stiffness Kβ = (λβ² − 1) Iβ Ω² ≈ 107 kN m/rad per blade.
+    assert!(
+        (p.main_rotor.hub_stiffness - 107_100.0).abs() < 1_000.0,
+        "{}",
+        p.main_rotor.hub_stiffness
+    );
+}
+
+fn with_line_replaced(key_prefix: &str, new_line: &str) -> String {
+    UH60A_TOML
+        .lines()
+        .map(|l| {
+            if l.starts_with(key_prefix) {
+                new_line.to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn unknown_key_names_file_and_key() {
+    let text = UH60A_TOML.replace("[mass]\n", "[mass]\nmass_lb = 16400\n");
+    let e = HelicopterParams::from_toml_str(&text, "my.toml").expect_err("unknown key");
+    let msg = e.to_string();
+    assert!(msg.contains("my.toml") && msg.contains("mass_lb"), "{msg}");
+}
+
+#[test]
+fn malformed_toml_names_the_line() {
+    let text = UH60A_TOML.replace("radius_m = 8.178", "radius_m = = 8.178");
+    let msg = HelicopterParams::from_toml_str(&text, "bad.toml")
+        .expect_err("syntax")
+        .to_string();
+    assert!(msg.contains("bad.toml") && msg.contains("line"), "{msg}");
+}
+
+#[test]
+fn nan_and_out_of_range_values_name_the_key() {
+    let text = with_line_replaced("radius_m = 8.178", "radius_m = nan");
+    match HelicopterParams::from_toml_str(&text, "nan.toml") {
+        Err(ParamsError::Invalid { key, reason, .. }) => {
+            assert_eq!(key, "main_rotor.radius_m");
+            assert!(reason.contains("finite"), "{reason}");
+        }
+        other => panic!("expected Invalid, got {other:?}"),
+    }
+    let text = with_line_replaced("mass_kg = 7438.9", "mass_kg = -5.0");
+    let msg = HelicopterParams::from_toml_str(&text, "neg.toml")
+        .expect_err("negative")
+        .to_string();
+    assert!(msg.contains("mass.mass_kg") && msg.contains("> 0"), "{msg}");
+}
+
+#[test]
+fn missing_file_is_a_clear_error() {
+    let e =
+        load_helicopter(Some(std::path::Path::new("/nonexistent/heli.toml"))).expect_err("missing");
+    assert!(matches!(e, ConfigError::Read { .. }));
+    assert!(e.to_string().contains("/nonexistent/heli.toml"));
+}

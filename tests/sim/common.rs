@@ -1,0 +1,60 @@
+//! Shared helpers for the sim tests.
+
+use rotorsim::autopilot::{Autopilot, AutopilotGains, Targets};
+use rotorsim::dynamics::{
+    Environment, Helicopter, PilotInputs, State, TrimPoint, TrimRequest, trim,
+};
+use rotorsim::units::MPS_PER_KT;
+
+/// Default integration step (s).
+pub const DT: f64 = 1.0 / 256.0;
+
+/// The bundled UH-60A.
+pub fn heli() -> Helicopter {
+    Helicopter::uh60a()
+}
+
+/// Level trim at `kt` knots, out of ground effect.
+pub fn trim_at(heli: &Helicopter, kt: f64) -> TrimPoint {
+    trim(
+        heli,
+        &TrimRequest::level(kt * MPS_PER_KT),
+        &Environment::default(),
+    )
+    .expect("trim converges")
+}
+
+/// Hover-hold targets over the current point.
+pub fn hover_targets(s: &State) -> Targets {
+    Targets {
+        forward_speed: Some(0.0),
+        lateral_speed: Some(0.0),
+        heading: Some(s.euler().2),
+        height: Some(s.altitude()),
+        ..Default::default()
+    }
+}
+
+/// A fresh autopilot about a trim.
+pub fn autopilot(t: &TrimPoint) -> Autopilot {
+    Autopilot::new(AutopilotGains::uh60a(), t.inputs)
+}
+
+/// Steps `n` times with a control law; returns every state (including the first).
+pub fn fly(
+    heli: &Helicopter,
+    start: State,
+    n: usize,
+    env: &Environment<'_>,
+    mut control: impl FnMut(&State) -> PilotInputs,
+) -> Vec<State> {
+    let mut out = Vec::with_capacity(n + 1);
+    let mut s = start;
+    out.push(s);
+    for _ in 0..n {
+        let u = control(&s);
+        s = heli.step(&s, &u, env, DT).expect("step").state;
+        out.push(s);
+    }
+    out
+}

@@ -1,0 +1,104 @@
+//! The linear model against the nonlinear one: for a small doublet the linear response must
+//! track the nonlinear response (both integrated by RK4 at the same step) to within 5 % of its
+//! peak over 3 s — the size of the neglected second-order terms at 0.5 % of travel. Also the
+//! mode structure the thesis and uh60a.md §3.2 describe: actuators at −1/τ, a roll subsidence
+//! and an unstable hover oscillation.
+
+use nalgebra::SVector;
+use rotorsim::analysis::{N_INPUTS, N_STATES, linearize};
+use rotorsim::dynamics::Environment;
+
+use crate::common::{DT, fly, heli, trim_at};
+
+#[test]
+fn linear_model_tracks_the_nonlinear_response_to_a_small_doublet() {
+    let h = heli();
+    let env = Environment::default();
+    let t = trim_at(&h, 60.0);
+    let lin = linearize(&h, &t, &env);
+    let du = |time: f64| {
+        if time < 0.5 {
+            0.5
+        } else if time < 1.0 {
+            -0.5
+        } else {
+            0.0
+        }
+    };
+    let n = 3 * 256;
+    let states = fly(&h, t.state, n, &env, |s| {
+        let mut u = t.inputs;
+        u.lat_cyclic_pct += du(s.time);
+        u
+    });
+    let mut x = SVector::<f64, N_STATES>::zeros();
+    let mut max_dev: f64 = 0.0;
+    let mut max_err: f64 = 0.0;
+    for (k, s) in states.iter().enumerate().take(n) {
+        let time = k as f64 * DT;
+        // p, q, r deviations (rad/s) compared.
+        let nl = [
+            s.angular_velocity_body.x - t.state.angular_velocity_body.x,
+            s.angular_velocity_body.y - t.state.angular_velocity_body.y,
+        ];
+        for (i, v) in nl.iter().enumerate() {
+            max_dev = max_dev.max(v.abs());
+            max_err = max_err.max((v - x[3 + i]).abs());
+        }
+        let u = |tt: f64| {
+            let mut v = SVector::<f64, N_INPUTS>::zeros();
+            v[2] = du(tt);
+            v
+        };
+        let f = |x: &SVector<f64, N_STATES>, tt: f64| lin.a * x + lin.b * u(tt);
+        let k1 = f(&x, time);
+        let k2 = f(&(x + k1 * (0.5 * DT)), time + 0.5 * DT);
+        let k3 = f(&(x + k2 * (0.5 * DT)), time + 0.5 * DT);
+        let k4 = f(&(x + k3 * DT), time + DT);
+        x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (DT / 6.0);
+    }
+    assert!(
+        max_dev > 1e-3,
+        "the doublet must move the aircraft ({max_dev} rad/s)"
+    );
+    assert!(
+        max_err < 0.05 * max_dev,
+        "linear vs nonlinear: error {max_err:.2e} vs peak {max_dev:.2e} rad/s"
+    );
+}
+
+#[test]
+fn hover_modes_have_the_expected_structure() {
+    let h = heli();
+    let env = Environment::default();
+    let t = trim_at(&h, 0.0);
+    let lin = linearize(&h, &t, &env);
+    let tau = h.params().controls.actuator_tau;
+    // The four 25 ms actuators stay within 1 % of −1/τ (the PBA loop couples one slightly).
+    let actuators = lin
+        .modes
+        .iter()
+        .filter(|m| (m.eigenvalue.re * tau + 1.0).abs() < 0.01 && m.name == "actuator")
+        .count();
+    assert_eq!(actuators, 4, "{:#?}", lin.modes);
+    let roll = lin
+        .modes
+        .iter()
+        .find(|m| m.name == "roll subsidence")
+        .expect("roll subsidence");
+    assert!(
+        (-6.0..-1.0).contains(&roll.eigenvalue.re),
+        "roll subsidence at {}",
+        roll.eigenvalue
+    );
+    let unstable = lin
+        .modes
+        .iter()
+        .filter(|m| m.eigenvalue.re > 0.0 && m.eigenvalue.im.abs() > 0.1)
+        .count();
+    assert!(
+        unstable >= 2,
+        "the hover needs an unstable oscillation (thesis ch. 3): {:#?}",
+        lin.modes
+    );
+}

@@ -1,0 +1,219 @@
+//! The main rotor's closed-form quasi-steady solution against an independent numerical
+//! solution of the same blade-element model: the rotating-frame flap equation integrated in
+//! azimuth to its periodic state, and the hub forces and torque integrated over radius and
+//! azimuth by quadrature.
+//!
+//! The force and torque averages are exact polynomials in the blade-element model, so the
+//! quadrature (exact for these polynomials) must agree to round-off (1e-9 relative). The
+//! flapping harmonics are a first-harmonic balance: in hover they are exact; in forward flight
+//! the neglected 2/rev harmonics feed back at O(µ²), so the tolerance there is 3 % of the
+//! flapping magnitude at µ = 0.15.
+
+use nalgebra::Vector3;
+use rotorsim::dynamics::{HelicopterParams, MainRotor, MainRotorInputs};
+
+struct Case {
+    mu: f64,
+    mu_z: f64,
+    theta0: f64,
+    theta1s: f64,
+    theta1c: f64,
+    p: f64,
+    q: f64,
+}
+
+fn rotor() -> (MainRotor, f64, f64, f64, f64, f64, f64) {
+    let mut p = HelicopterParams::uh60a().main_rotor;
+    p.shaft_tilt = 0.0;
+    p.hub_body = Vector3::zeros();
+    p.inflow_rate_factor = 0.0;
+    p.inflow_skew_gradient = false;
+    p.ground_effect = false;
+    let (g, lb2, tw, a0, s, r) = (
+        p.lock_number,
+        p.flap_frequency_ratio_sq,
+        p.twist,
+        p.lift_slope,
+        p.solidity,
+        p.radius,
+    );
+    (MainRotor::new(p), g, lb2, tw, a0, s, r)
+}
+
+/// 5-point Gauss–Legendre on [0, 1].
+const GL: [(f64, f64); 5] = [
+    (0.046_910_077_030_668, 0.118_463_442_528_095),
+    (0.230_765_344_947_158, 0.239_314_335_249_683),
+    (0.5, 0.284_444_444_444_444),
+    (0.769_234_655_052_842, 0.239_314_335_249_683),
+    (0.953_089_922_969_332, 0.118_463_442_528_095),
+];
+
+struct Blade<'a> {
+    c: &'a Case,
+    tw: f64,
+    lambda0: f64,
+}
+
+impl Blade<'_> {
+    fn up_ut(&self, r: f64, psi: f64, beta: f64, dbeta: f64) -> (f64, f64, f64) {
+        let c = self.c;
+        let (s, co) = psi.sin_cos();
+        let theta = c.theta0 + r * self.tw + c.theta1c * co + c.theta1s * s;
+        let ut = r + c.mu * s;
+        let up = (c.mu_z - self.lambda0) - r * dbeta - c.mu * beta * co + r * (c.p * s + c.q * co);
+        (theta, ut, up)
+    }
+}
+
+fn run(case: Case) {
+    let (rotor, gamma, lb2, tw, a0, sol, radius) = rotor();
+    let omega = rotor.params().omega;
+    let omega_r = omega * radius;
+    let out = rotor.evaluate(&MainRotorInputs {
+        velocity_body: Vector3::new(case.mu * omega_r, 0.0, case.mu_z * omega_r),
+        angular_velocity_body: Vector3::new(case.p * omega, case.q * omega, 0.0),
+        theta0: case.theta0,
+        theta1s: case.theta1s,
+        theta1c: case.theta1c,
+        density: 1.225,
+        hub_height_above_ground: f64::INFINITY,
+        lambda0_guess: 0.05,
+    });
+    let bl = Blade {
+        c: &case,
+        tw,
+        lambda0: out.lambda0,
+    };
+
+    // 1. Flap equation β'' + λβ² β = γ/2 ∫ r (ut² θ + ut up) dr + 2 (p cos ψ − q sin ψ), RK4 in ψ.
+    let rhs = |psi: f64, b: f64, db: f64| {
+        let aero: f64 = GL
+            .iter()
+            .map(|&(r, w)| {
+                let (th, ut, up) = bl.up_ut(r, psi, b, db);
+                w * r * (ut * ut * th + ut * up)
+            })
+            .sum();
+        -lb2 * b + 0.5 * gamma * aero + 2.0 * (case.p * psi.cos() - case.q * psi.sin())
+    };
+    let n = 720;
+    let h = std::f64::consts::TAU / n as f64;
+    let (mut b, mut db, mut psi) = (0.0_f64, 0.0_f64, 0.0_f64);
+    let (mut h0, mut hc, mut hs) = (0.0, 0.0, 0.0);
+    for rev in 0..40 {
+        for _ in 0..n {
+            if rev == 39 {
+                h0 += b / n as f64;
+                hc += 2.0 * b * psi.cos() / n as f64;
+                hs += 2.0 * b * psi.sin() / n as f64;
+            }
+            let k1 = (db, rhs(psi, b, db));
+            let k2 = (
+                db + 0.5 * h * k1.1,
+                rhs(psi + 0.5 * h, b + 0.5 * h * k1.0, db + 0.5 * h * k1.1),
+            );
+            let k3 = (
+                db + 0.5 * h * k2.1,
+                rhs(psi + 0.5 * h, b + 0.5 * h * k2.0, db + 0.5 * h * k2.1),
+            );
+            let k4 = (db + h * k3.1, rhs(psi + h, b + h * k3.0, db + h * k3.1));
+            b += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+            db += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            psi += h;
+        }
+    }
+    let mag = (out.beta0.abs() + out.beta1c.abs() + out.beta1s.abs()).max(1e-3);
+    let tol = if case.mu == 0.0 {
+        1e-6 * mag
+    } else {
+        0.03 * mag
+    };
+    for (name, qs, num) in [
+        ("β0", out.beta0, h0),
+        ("β1c", out.beta1c, hc),
+        ("β1s", out.beta1s, hs),
+    ] {
+        assert!(
+            (qs - num).abs() < tol,
+            "µ = {}: {name} quasi-steady {qs:.6} vs integrated {num:.6}",
+            case.mu
+        );
+    }
+
+    // 2. Forces and torque by quadrature with the model's own quasi-steady flapping.
+    let (b0, b1c, b1s) = (out.beta0, out.beta1c, out.beta1s);
+    let delta = (rotor.params().delta0 + rotor.params().delta2 * out.ct * out.ct) / a0;
+    let m = 64;
+    let (mut ft, mut fx, mut fy, mut fq) = (0.0, 0.0, 0.0, 0.0);
+    for k in 0..m {
+        let psi = std::f64::consts::TAU * k as f64 / m as f64;
+        let (s, c) = psi.sin_cos();
+        let beta = b0 + b1c * c + b1s * s;
+        let dbeta = -b1c * s + b1s * c;
+        for &(r, w) in &GL {
+            let (th, ut, up) = bl.up_ut(r, psi, beta, dbeta);
+            let lift = ut * ut * th + ut * up;
+            let fyb = delta * ut * ut - (ut * th * up + up * up);
+            let wk = w / m as f64;
+            ft += wk * lift;
+            fx += wk * (lift * beta * c - fyb * s);
+            fy += wk * (-lift * beta * s - fyb * c);
+            fq += wk * r * fyb;
+        }
+    }
+    let norm = 1.225 * omega_r * omega_r * std::f64::consts::PI * radius * radius;
+    let k = 0.5 * a0 * sol * norm;
+    let f = out.loads.force;
+    let close = |a: f64, b: f64, what: &str| {
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1e-3 * k),
+            "µ = {}: {what}: model {a} vs quadrature {b}",
+            case.mu
+        );
+    };
+    close(out.thrust, k * ft, "thrust");
+    close(f.x, k * fx, "X");
+    close(f.y, k * fy, "Y");
+    close(out.torque, k * fq * radius, "torque");
+}
+
+#[test]
+fn hover_with_rates_matches_the_numerical_solution() {
+    run(Case {
+        mu: 0.0,
+        mu_z: 0.0,
+        theta0: 0.38,
+        theta1s: -0.03,
+        theta1c: 0.02,
+        p: 0.004,
+        q: -0.003,
+    });
+}
+
+#[test]
+fn forward_flight_matches_the_numerical_solution() {
+    run(Case {
+        mu: 0.15,
+        mu_z: -0.01,
+        theta0: 0.35,
+        theta1s: -0.06,
+        theta1c: 0.03,
+        p: 0.002,
+        q: 0.003,
+    });
+}
+
+#[test]
+fn climbing_descent_and_high_speed_forces_match() {
+    // Only the force quadrature is exact here; the flap tolerance scales with µ.
+    run(Case {
+        mu: 0.05,
+        mu_z: 0.03,
+        theta0: 0.33,
+        theta1s: -0.02,
+        theta1c: 0.01,
+        p: 0.0,
+        q: 0.0,
+    });
+}

@@ -1,0 +1,131 @@
+//! Robustness: ≥ 10⁴ simulated seconds of seeded random stick inputs from several trims —
+//! steep descents through the vortex-ring region, full deflections, large attitudes — with no
+//! NaN, infinity, panic or step error; out-of-range inputs are clamped, non-finite ones
+//! rejected with an error.
+
+use nalgebra::Vector3;
+use rotorsim::dynamics::{Environment, PilotInputs, StepError, TrimRequest, trim};
+use rotorsim::units::MPS_PER_KT;
+
+use crate::common::{DT, heli};
+
+/// SplitMix64: a tiny deterministic generator so the test needs no extra crate.
+struct Rng(u64);
+impl Rng {
+    fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        (z ^ (z >> 31)) as f64 / u64::MAX as f64
+    }
+}
+
+#[test]
+fn ten_thousand_seconds_of_random_inputs_stay_finite() {
+    let h = heli();
+    let env = Environment::default();
+    // (airspeed kt, climb m/s): hover, cruise, fast, and a steep vertical descent near the
+    // vortex ring (hover induced velocity ≈ 12 m/s; −6 m/s is mid-VRS).
+    let starts = [
+        (0.0, 0.0),
+        (60.0, 0.0),
+        (140.0, 0.0),
+        (0.0, -6.0),
+        (20.0, -8.0),
+    ];
+    let seconds_each = 2048.0;
+    let mut total = 0.0;
+    let mut rng = Rng(0x5EED);
+    let mut min_altitude = f64::INFINITY;
+    let mut max_rate: f64 = 0.0;
+    for (kt, climb) in starts {
+        let mut req = TrimRequest::level(kt * MPS_PER_KT);
+        req.climb_rate = climb;
+        req.airspeed = req.airspeed.max(climb.abs());
+        req.altitude = 3000.0;
+        let t = trim(&h, &req, &env).unwrap_or_else(|e| panic!("{e}"));
+        let mut s = t.state;
+        let mut u = t.inputs;
+        let mut hold = 0.0;
+        let n = (seconds_each / DT) as usize;
+        for _ in 0..n {
+            if hold <= 0.0 {
+                // New random stick: 30 % of the time a full deflection on every axis, else a
+                // random position; held 0.2–3 s. Sometimes return to trim to stay flyable.
+                let r = rng.next_f64();
+                let pick = |rng: &mut Rng, trim: f64| {
+                    if r < 0.3 {
+                        if rng.next_f64() < 0.5 { 0.0 } else { 100.0 }
+                    } else if r < 0.6 {
+                        trim
+                    } else {
+                        100.0 * rng.next_f64()
+                    }
+                };
+                u = PilotInputs {
+                    collective_pct: pick(&mut rng, t.inputs.collective_pct),
+                    lon_cyclic_pct: pick(&mut rng, t.inputs.lon_cyclic_pct),
+                    lat_cyclic_pct: pick(&mut rng, t.inputs.lat_cyclic_pct),
+                    pedal_pct: pick(&mut rng, t.inputs.pedal_pct),
+                };
+                hold = 0.2 + 2.8 * rng.next_f64();
+            }
+            hold -= DT;
+            let out = h
+                .step(&s, &u, &env, DT)
+                .unwrap_or_else(|e| panic!("t = {:.3} s from {kt} kt: {e}", s.time));
+            s = out.state;
+            assert!(s.is_finite(), "non-finite state");
+            min_altitude = min_altitude.min(s.altitude());
+            max_rate = max_rate.max(s.angular_velocity_body.norm());
+            // No ground contact yet (later issue): re-seat a run that falls far, at trim.
+            if s.altitude() < -400.0 || s.velocity_body.norm() > 150.0 {
+                s = t.state;
+            }
+        }
+        total += seconds_each;
+    }
+    assert!(total >= 1e4, "only {total} s simulated");
+    assert!(
+        max_rate > 1.0,
+        "inputs were not aggressive enough (max rate {max_rate} rad/s)"
+    );
+    let _ = min_altitude;
+}
+
+#[test]
+fn non_finite_and_out_of_range_inputs() {
+    let h = heli();
+    let env = Environment::default();
+    let t = crate::common::trim_at(&h, 0.0);
+    let mut bad = t.inputs;
+    bad.pedal_pct = f64::NAN;
+    match h.step(&t.state, &bad, &env, DT) {
+        Err(StepError::Input(e)) => assert_eq!(e.axis, "pedal_pct"),
+        other => panic!("expected an input error, got {other:?}"),
+    }
+    assert!(matches!(
+        h.step(&t.state, &t.inputs, &env, f64::NAN),
+        Err(StepError::BadStep(_))
+    ));
+    assert!(matches!(
+        h.step(&t.state, &t.inputs, &env, -1.0),
+        Err(StepError::BadStep(_))
+    ));
+    // Out of range is clamped: 250 % behaves exactly as 100 %.
+    let mut over = t.inputs;
+    over.collective_pct = 250.0;
+    let mut full = t.inputs;
+    full.collective_pct = 100.0;
+    let a = h.step(&t.state, &over, &env, DT).expect("clamped").state;
+    let b = h.step(&t.state, &full, &env, DT).expect("full").state;
+    assert_eq!(a.to_vector(), b.to_vector());
+    // A non-finite state never comes out: a NaN velocity in is reported, not propagated.
+    let mut s = t.state;
+    s.velocity_body = Vector3::new(f64::NAN, 0.0, 0.0);
+    assert!(matches!(
+        h.step(&s, &t.inputs, &env, DT),
+        Err(StepError::NonFinite { .. })
+    ));
+}

@@ -1,0 +1,185 @@
+//! Trim validation against GENHEL, NASA TM-85890 Table 4 (16,400 lb, CG STA 360.4 / WL 247.2,
+//! sea level), as transcribed in `shared/reference/uh60a.md` §2.1.
+//!
+//! Tolerances are the bands within which an independent model built from the same data (the
+//! JSBSim FGRotor UH-60A of S1, a different rotor formulation) matches Table 4: collective ±3 %
+//! of travel, longitudinal ±5 %, pedal ±5.5 %, lateral ±12 %, pitch ±1.5°. A Helisim-class
+//! quasi-steady model cannot be expected to do better than that against a blade-element model;
+//! tighter bands would test the tuning, not the physics.
+
+use rotorsim::dynamics::{Environment, TrimRequest, default_guess, trim, trim_from};
+use rotorsim::units::MPS_PER_KT;
+
+use crate::common::{heli, trim_at};
+
+/// (kt, collective in from bottom, longitudinal in + fwd, lateral in + right, pedal in + right, θ deg).
+const TABLE4: [(f64, f64, f64, f64, f64, f64); 6] = [
+    (1.0, 5.719, -0.127, 0.232, -1.279, 5.05),
+    (20.0, 5.361, 0.367, -0.996, -1.066, 5.83),
+    (40.0, 4.580, 0.208, -0.756, -0.583, 4.34),
+    (60.0, 4.194, 0.424, -0.232, -0.580, 3.49),
+    (100.0, 4.425, 1.063, 0.181, -0.261, 2.47),
+    (140.0, 5.718, 1.800, 0.396, -0.006, -0.30),
+];
+
+#[test]
+fn trim_matches_tm85890_table4() {
+    let h = heli();
+    let c = h.params().controls.clone();
+    let env = Environment::default();
+    let mut guess = default_guess();
+    let mut report = String::new();
+    let mut failures = Vec::new();
+    for (kt, coll, lon, lat, ped, pitch) in TABLE4 {
+        let t = trim_from(
+            &h,
+            &TrimRequest::level(kt * MPS_PER_KT),
+            &env,
+            &guess.0,
+            guess.1,
+            guess.2,
+        )
+        .expect("trim");
+        let (r, p, _) = t.state.euler();
+        guess = (t.inputs, p, r);
+        let s = h.controls().stick_inches(&t.inputs);
+        // Errors in % of full travel (10 in collective and cyclic, 2 × 2.69 in pedal).
+        let e = [
+            (s.collective - coll) / c.collective_travel_in * 100.0,
+            (s.longitudinal - lon) / (2.0 * c.cyclic_half_travel_in) * 100.0,
+            (s.lateral - lat) / (2.0 * c.cyclic_half_travel_in) * 100.0,
+            (s.pedal - ped) / (2.0 * c.pedal_half_travel_in) * 100.0,
+            p.to_degrees() - pitch,
+        ];
+        let bands = [3.0, 5.0, 12.0, 5.5, 1.5];
+        let names = [
+            "collective %",
+            "longitudinal %",
+            "lateral %",
+            "pedal %",
+            "pitch deg",
+        ];
+        report += &format!("{kt:5.0} kt: {e:+.2?}\n");
+        for i in 0..5 {
+            if e[i].abs() > bands[i] {
+                failures.push(format!(
+                    "{kt} kt {}: error {:+.2} outside ±{}",
+                    names[i], e[i], bands[i]
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}\n{report}");
+}
+
+#[test]
+fn hover_blade_angles_are_near_the_thesis() {
+    // Thesis ch. 3: θ0 = 8.1° (read as the 0.75 R collective, uh60a.md §2.3) and θ0T ≈ 0.4 rad;
+    // GENHEL gives 8.75° at 0.75 R and a root TR pitch of 0.401 rad. Bands from the issue.
+    let h = heli();
+    let t = trim_at(&h, 0.0);
+    let b = t.state.blade_pitch;
+    let th075 = (b.theta0 + 0.75 * h.params().main_rotor.twist).to_degrees();
+    assert!((8.0..=9.5).contains(&th075), "θ0 at 0.75R = {th075:.2}°");
+    assert!(
+        (b.theta0t - 0.40).abs() <= 0.05,
+        "θ0T = {:.3} rad",
+        b.theta0t
+    );
+    // Disc tilted forward of the shaft and the hover attitude nose-up a few degrees (the Kβ
+    // warning of uh60a.md §1.8: without hub stiffness it would be ~14°).
+    let (_, pitch, _) = t.state.euler();
+    assert!(
+        (3.0..7.0).contains(&pitch.to_degrees()),
+        "hover pitch {:.2}°",
+        pitch.to_degrees()
+    );
+}
+
+#[test]
+fn power_curve_has_its_bucket_between_50_and_100_kt() {
+    let h = heli();
+    let env = Environment::default();
+    let mut guess = default_guess();
+    let mut best = (f64::INFINITY, 0.0);
+    let mut hover_power = 0.0;
+    for kt in (0..=150).step_by(10) {
+        let kt = f64::from(kt);
+        let t = trim_from(
+            &h,
+            &TrimRequest::level(kt * MPS_PER_KT),
+            &env,
+            &guess.0,
+            guess.1,
+            guess.2,
+        )
+        .expect("trim");
+        let (r, p, _) = t.state.euler();
+        guess = (t.inputs, p, r);
+        let power = t.evaluation.main_rotor.power + t.evaluation.tail_rotor.power;
+        if kt == 0.0 {
+            hover_power = power;
+        }
+        if power < best.0 {
+            best = (power, kt);
+        }
+    }
+    assert!(
+        (50.0..=100.0).contains(&best.1),
+        "minimum power at {} kt",
+        best.1
+    );
+    // Minimum power well below hover power (a real bucket, here ~55 %).
+    assert!(
+        best.0 < 0.8 * hover_power,
+        "bucket {:.0} kW vs hover {:.0} kW",
+        best.0 / 1e3,
+        hover_power / 1e3
+    );
+}
+
+#[test]
+fn trim_converges_in_climb_descent_sideslip_and_turn() {
+    let h = heli();
+    let env = Environment::default();
+    for (kt, climb, beta_deg, turn_deg_s) in [
+        (60.0, 5.0, 0.0, 0.0),
+        (60.0, -5.0, 0.0, 0.0),
+        (80.0, 0.0, 5.0, 0.0),
+        (80.0, 0.0, 0.0, 6.0),
+    ] {
+        let req = TrimRequest {
+            climb_rate: climb,
+            sideslip: f64::to_radians(beta_deg),
+            turn_rate: f64::to_radians(turn_deg_s),
+            ..TrimRequest::level(kt * MPS_PER_KT)
+        };
+        let t = trim(&h, &req, &env).unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            t.residual < 1e-7 && t.iterations < 30,
+            "{req:?}: {} its, residual {}",
+            t.iterations,
+            t.residual
+        );
+        // A coordinated right turn at 80 kt and 6°/s banks right by atan(V ψ̇ / g) ≈ 24°.
+        if turn_deg_s > 0.0 {
+            let roll = t.state.euler().0.to_degrees();
+            assert!((15.0..35.0).contains(&roll), "turn bank {roll:.1}°");
+        }
+    }
+}
+
+#[test]
+fn unreachable_trim_is_an_error_with_a_report() {
+    // 20 t is far beyond the power/collective available: the collective would leave its travel.
+    let h = rotorsim::dynamics::Helicopter::new(
+        rotorsim::dynamics::HelicopterParams::uh60a().with_mass(20_000.0),
+    );
+    let err =
+        trim(&h, &TrimRequest::level(0.0), &Environment::default()).expect_err("must not trim");
+    let msg = err.to_string();
+    assert!(
+        msg.contains("did not converge") && msg.contains("residual"),
+        "{msg}"
+    );
+}
