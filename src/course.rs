@@ -1,0 +1,477 @@
+//! ADS-33 mission-task-element courses: geometry markers and tolerances, loaded from TOML.
+//!
+//! PURE: no GPU, no clocks. Files live in `assets/courses/*.toml` and are also bundled
+//! into the binary with `include_str!`, so [`Course::builtin`] works from any directory.
+//!
+//! # Frames and units
+//! All geometry is in metres in the **world NED frame** (x north, y east, z down), origin
+//! at the airfield origin on the ground (ground is z = 0). Positions on the ground are
+//! given as `[north_m, east_m]`. Headings are degrees clockwise from north. Where the
+//! standard states a distance in feet, the file keeps the feet value alongside (a
+//! `_ft` field or a comment), because ADS-33 is written in feet.
+//!
+//! The same files will carry the MTE scoring definitions (phases, desired/adequate
+//! tolerances, time limits); the [`Tolerance`] and [`Phase`] lists are the start of that.
+
+use serde::Deserialize;
+use std::fmt;
+use std::path::Path;
+
+/// A course file, as parsed (unknown keys are rejected).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Course {
+    /// CLI name, e.g. `vertical-remask`.
+    pub name: String,
+    /// Human title, e.g. "Vertical remask".
+    pub title: String,
+    /// Where the numbers come from, e.g. `ADS-33E-PRF §3.11.10, recalled, not transcribed`.
+    /// Every report that uses the course must show it.
+    pub provenance: String,
+    /// The MTE objectives in words.
+    #[serde(default)]
+    pub objectives: String,
+    /// Suggested initial hover for this course.
+    pub start: StartPoint,
+    /// Where a ground observer stands (NED, m; z negative = eye above ground).
+    #[serde(default)]
+    pub observer_ned_m: Option<[f64; 3]>,
+    /// Phases of the manoeuvre, in order (for the later scorer; descriptive for now).
+    #[serde(default)]
+    pub phases: Vec<Phase>,
+    /// Desired/adequate performance tolerances.
+    #[serde(default)]
+    pub tolerances: Vec<Tolerance>,
+    /// Things to draw.
+    #[serde(default)]
+    pub markers: Vec<Marker>,
+}
+
+/// Suggested initial condition for the MTE.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StartPoint {
+    /// Position on the ground under the hover point, `[north_m, east_m]`.
+    pub ground_ned_m: [f64; 2],
+    /// Wheel height above ground (m).
+    pub wheel_height_m: f64,
+    /// The same height in feet as the standard states it.
+    #[serde(default)]
+    pub wheel_height_ft: Option<f64>,
+    /// Heading, degrees clockwise from north.
+    pub heading_deg: f64,
+}
+
+/// One phase of the manoeuvre.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Phase {
+    /// Short identifier, e.g. `descend`.
+    pub name: String,
+    /// What the pilot does.
+    pub description: String,
+}
+
+/// How a tolerance bounds its quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Bound {
+    /// |value − reference| ≤ limit.
+    PlusMinus,
+    /// value ≤ limit.
+    Max,
+    /// value ≥ limit.
+    Min,
+}
+
+/// A desired/adequate performance tolerance.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tolerance {
+    /// What is measured, e.g. `longitudinal_position`, `heading`, `completion_time`.
+    pub quantity: String,
+    /// How the limit applies.
+    pub bound: Bound,
+    /// Unit of `desired`/`adequate`: `m`, `deg`, `s`.
+    pub unit: String,
+    /// Desired-performance limit.
+    pub desired: f64,
+    /// Adequate-performance limit.
+    pub adequate: f64,
+    /// Desired limit in feet, where the standard gives feet.
+    #[serde(default)]
+    pub desired_ft: Option<f64>,
+    /// Adequate limit in feet, where the standard gives feet.
+    #[serde(default)]
+    pub adequate_ft: Option<f64>,
+    /// Free-text note (reference line, when it applies).
+    #[serde(default)]
+    pub note: String,
+}
+
+/// Named marker colours (sRGB); the renderer maps them to linear colours.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MarkerColor {
+    /// White.
+    White,
+    /// Safety red.
+    Red,
+    /// Day-glo orange.
+    Orange,
+    /// Yellow.
+    Yellow,
+    /// Bright green.
+    Green,
+    /// Blue.
+    Blue,
+    /// Black.
+    Black,
+    /// Dark foliage green (tree lines, masks).
+    Tree,
+}
+
+/// A typed object to draw. All positions NED metres (see the module docs).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Marker {
+    /// A vertical pole standing on the ground, optionally banded at given heights.
+    Pole {
+        /// Foot of the pole `[north_m, east_m]`.
+        ground_ned_m: [f64; 2],
+        /// Height (m).
+        height_m: f64,
+        /// Radius (m).
+        #[serde(default = "default_pole_radius")]
+        radius_m: f64,
+        /// Main colour.
+        color: MarkerColor,
+        /// Heights above ground (m) of contrasting 0.5 m bands (e.g. the target wheel heights).
+        #[serde(default)]
+        bands_m: Vec<f64>,
+    },
+    /// A flat rectangular board on two legs, facing `facing_deg`.
+    Board {
+        /// Point on the ground under the board centre `[north_m, east_m]`.
+        ground_ned_m: [f64; 2],
+        /// Height of the bottom edge above ground (m).
+        bottom_m: f64,
+        /// Board width (m).
+        width_m: f64,
+        /// Board height (m).
+        height_m: f64,
+        /// Direction the board face points to, degrees clockwise from north.
+        facing_deg: f64,
+        /// Board colour.
+        color: MarkerColor,
+        /// Colour of a centred target square (desired box), if any.
+        #[serde(default)]
+        target_color: Option<MarkerColor>,
+        /// Side of the target square (m).
+        #[serde(default)]
+        target_size_m: Option<f64>,
+    },
+    /// A painted line on the ground.
+    Line {
+        /// Start `[north_m, east_m]`.
+        from_ned_m: [f64; 2],
+        /// End `[north_m, east_m]`.
+        to_ned_m: [f64; 2],
+        /// Width (m).
+        width_m: f64,
+        /// Colour.
+        color: MarkerColor,
+    },
+    /// A wall or mask (tree line) standing on the ground between two points.
+    Wall {
+        /// Start `[north_m, east_m]`.
+        from_ned_m: [f64; 2],
+        /// End `[north_m, east_m]`.
+        to_ned_m: [f64; 2],
+        /// Height (m).
+        height_m: f64,
+        /// Thickness (m).
+        thickness_m: f64,
+        /// Colour.
+        color: MarkerColor,
+    },
+    /// A gate: two poles and a crossbar, centred on a point, across `heading_deg`.
+    Gate {
+        /// Centre of the gate on the ground `[north_m, east_m]`.
+        ground_ned_m: [f64; 2],
+        /// Direction of travel through the gate, degrees clockwise from north.
+        heading_deg: f64,
+        /// Distance between the poles (m).
+        width_m: f64,
+        /// Pole height (m).
+        height_m: f64,
+        /// Colour.
+        color: MarkerColor,
+    },
+    /// A traffic cone.
+    Cone {
+        /// Position `[north_m, east_m]`.
+        ground_ned_m: [f64; 2],
+        /// Height (m).
+        #[serde(default = "default_cone_height")]
+        height_m: f64,
+        /// Colour.
+        color: MarkerColor,
+    },
+}
+
+fn default_pole_radius() -> f64 {
+    0.15
+}
+
+fn default_cone_height() -> f64 {
+    0.9
+}
+
+/// Why a course could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum CourseError {
+    /// The file could not be read.
+    #[error("cannot read course file {path}: {source} (check the path and its permissions)")]
+    Read {
+        /// The path.
+        path: String,
+        /// The IO error.
+        source: std::io::Error,
+    },
+    /// The TOML was malformed or did not match the schema.
+    #[error("invalid course file {source_name}: {message}")]
+    Parse {
+        /// File name or built-in name.
+        source_name: String,
+        /// The TOML error (names the key and line).
+        message: String,
+    },
+    /// The contents parsed but make no sense.
+    #[error("invalid course file {source_name}: {message}")]
+    Invalid {
+        /// File name or built-in name.
+        source_name: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// No built-in course has this name.
+    #[error("unknown course '{name}'; valid names: {}", valid.join(", "))]
+    Unknown {
+        /// The requested name.
+        name: String,
+        /// The valid names.
+        valid: Vec<&'static str>,
+    },
+}
+
+/// The bundled course files: (CLI name, file name, contents).
+const BUILTIN: [(&str, &str, &str); 3] = [
+    (
+        "vertical-remask",
+        "assets/courses/vertical_remask.toml",
+        include_str!("../assets/courses/vertical_remask.toml"),
+    ),
+    (
+        "accel-decel",
+        "assets/courses/accel_decel.toml",
+        include_str!("../assets/courses/accel_decel.toml"),
+    ),
+    (
+        "hover",
+        "assets/courses/hover.toml",
+        include_str!("../assets/courses/hover.toml"),
+    ),
+];
+
+impl Course {
+    /// The names accepted by [`Course::builtin`].
+    pub fn builtin_names() -> Vec<&'static str> {
+        BUILTIN.iter().map(|(name, _, _)| *name).collect()
+    }
+
+    /// A bundled course by CLI name (`vertical-remask`, `accel-decel`, `hover`).
+    pub fn builtin(name: &str) -> Result<Course, CourseError> {
+        let (_, file, text) =
+            BUILTIN
+                .iter()
+                .find(|(n, _, _)| *n == name)
+                .ok_or_else(|| CourseError::Unknown {
+                    name: name.to_owned(),
+                    valid: Course::builtin_names(),
+                })?;
+        Course::from_toml_str(text, file)
+    }
+
+    /// Load a course file from disk.
+    pub fn load(path: &Path) -> Result<Course, CourseError> {
+        let text = std::fs::read_to_string(path).map_err(|source| CourseError::Read {
+            path: path.display().to_string(),
+            source,
+        })?;
+        Course::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// Parse a course from TOML text; `source_name` names the file in error messages.
+    pub fn from_toml_str(text: &str, source_name: &str) -> Result<Course, CourseError> {
+        let course: Course = toml::from_str(text).map_err(|e| CourseError::Parse {
+            source_name: source_name.to_owned(),
+            message: e.to_string(),
+        })?;
+        course.validate().map_err(|message| CourseError::Invalid {
+            source_name: source_name.to_owned(),
+            message,
+        })?;
+        Ok(course)
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        for t in &self.tolerances {
+            let ordered = match t.bound {
+                Bound::PlusMinus | Bound::Max => t.desired <= t.adequate,
+                Bound::Min => t.desired >= t.adequate,
+            };
+            if !ordered {
+                return Err(format!(
+                    "tolerance '{}': desired {} must be inside adequate {}",
+                    t.quantity, t.desired, t.adequate
+                ));
+            }
+        }
+        for (i, m) in self.markers.iter().enumerate() {
+            if let Some(bad) = m.first_non_positive_size() {
+                return Err(format!("markers[{i}]: {bad} must be > 0"));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Marker {
+    fn first_non_positive_size(&self) -> Option<&'static str> {
+        let sizes: &[(&'static str, f64)] = match self {
+            Marker::Pole {
+                height_m, radius_m, ..
+            } => &[("height_m", *height_m), ("radius_m", *radius_m)],
+            Marker::Board {
+                width_m, height_m, ..
+            } => &[("width_m", *width_m), ("height_m", *height_m)],
+            Marker::Line { width_m, .. } => &[("width_m", *width_m)],
+            Marker::Wall {
+                height_m,
+                thickness_m,
+                ..
+            } => &[("height_m", *height_m), ("thickness_m", *thickness_m)],
+            Marker::Gate {
+                width_m, height_m, ..
+            } => &[("width_m", *width_m), ("height_m", *height_m)],
+            Marker::Cone { height_m, .. } => &[("height_m", *height_m)],
+        };
+        sizes
+            .iter()
+            .find(|(_, v)| !(*v > 0.0 && v.is_finite()))
+            .map(|(k, _)| *k)
+    }
+}
+
+impl fmt::Display for Course {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} ({}; {})", self.title, self.name, self.provenance)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_builtin_loads_and_matches_its_file_on_disk() {
+        for (name, file, text) in BUILTIN {
+            let c = Course::builtin(name).unwrap();
+            assert_eq!(c.name, name, "{file}: name field must equal the CLI name");
+            assert!(c.provenance.contains("recalled, not transcribed"));
+            assert!(!c.markers.is_empty(), "{file} has no markers");
+            let disk = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(file));
+            assert_eq!(disk.unwrap(), text);
+        }
+    }
+
+    #[test]
+    fn every_file_in_assets_courses_loads() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/courses");
+        let mut n = 0;
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "toml") {
+                Course::load(&path).unwrap_or_else(|e| panic!("{e}"));
+                n += 1;
+            }
+        }
+        assert!(n >= 3);
+    }
+
+    #[test]
+    fn unknown_name_lists_valid_names() {
+        let msg = Course::builtin("slalom").unwrap_err().to_string();
+        assert!(msg.contains("slalom"), "{msg}");
+        for n in ["vertical-remask", "accel-decel", "hover"] {
+            assert!(msg.contains(n), "{msg}");
+        }
+    }
+
+    #[test]
+    fn bad_file_error_names_file_and_key() {
+        let text = BUILTIN[0].2.replace("provenance", "provenanse");
+        let msg = Course::from_toml_str(&text, "x/bad.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(msg.contains("x/bad.toml"), "{msg}");
+        assert!(msg.contains("provenanse"), "{msg}");
+
+        let text = BUILTIN[0]
+            .2
+            .replacen("height_m = 15.24", "height_m = -1", 1);
+        assert_ne!(text, BUILTIN[0].2, "test edit must change the file");
+        let msg = Course::from_toml_str(&text, "y.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(msg.contains("y.toml") && msg.contains("height_m"), "{msg}");
+    }
+
+    #[test]
+    fn missing_file_names_path() {
+        let msg = Course::load(Path::new("/nonexistent/c.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(msg.contains("/nonexistent/c.toml"), "{msg}");
+    }
+
+    #[test]
+    fn remask_keeps_ads33_numbers_in_both_units() {
+        let c = Course::builtin("vertical-remask").unwrap();
+        let lon = c
+            .tolerances
+            .iter()
+            .find(|t| t.quantity == "longitudinal_position")
+            .unwrap();
+        assert_eq!((lon.desired_ft, lon.adequate_ft), (Some(10.0), Some(20.0)));
+        assert!((lon.desired - 10.0 * 0.3048).abs() < 0.01);
+        assert!((lon.adequate - 20.0 * 0.3048).abs() < 0.01);
+        let wall = c
+            .markers
+            .iter()
+            .find_map(|m| match m {
+                Marker::Wall {
+                    from_ned_m,
+                    to_ned_m,
+                    height_m,
+                    ..
+                } => Some((*from_ned_m, *to_ned_m, *height_m)),
+                _ => None,
+            })
+            .unwrap();
+        let len = ((wall.1[0] - wall.0[0]).powi(2) + (wall.1[1] - wall.0[1]).powi(2)).sqrt();
+        assert!(len >= 121.9, "mask must be ≥ 400 ft long, is {len} m");
+        assert!((wall.2 - 15.24).abs() < 0.1, "mask ~50 ft high");
+    }
+}

@@ -1,0 +1,57 @@
+//! `RenderError`: everything that can go wrong in the renderer, with what to do about it.
+
+/// Renderer errors. Each message says what the user can do.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// No adapter of the requested kind exists.
+    #[error(
+        "no {wanted} graphics adapter found (adapters seen: {seen}). For the software \
+         (CPU) renderer install Mesa lavapipe: `apt-get install mesa-vulkan-drivers libvulkan1`; \
+         or choose another adapter with ROTORSIM_ADAPTER=auto|gpu|software"
+    )]
+    NoAdapter {
+        /// What was asked for.
+        wanted: String,
+        /// Adapters that exist, as "name (type, backend)", or "none".
+        seen: String,
+    },
+    /// The adapter refused to create a device.
+    #[error(
+        "the graphics adapter '{adapter}' could not create a device: {reason}; try ROTORSIM_ADAPTER=software"
+    )]
+    Device {
+        /// Adapter name.
+        adapter: String,
+        /// wgpu's reason.
+        reason: String,
+    },
+    /// An unknown adapter name (CLI or ROTORSIM_ADAPTER).
+    #[error("unknown adapter '{0}'; valid names: auto, gpu, software")]
+    UnknownAdapter(String),
+    /// An unknown camera name.
+    #[error("unknown camera '{0}'; valid names: chase, cockpit, ground")]
+    UnknownCamera(String),
+    /// Width or height is zero or beyond what the device supports.
+    #[error(
+        "image size {width}x{height} is not supported: width and height must be 1..={max} on this adapter"
+    )]
+    InvalidSize {
+        /// Requested width (px).
+        width: u32,
+        /// Requested height (px).
+        height: u32,
+        /// The device's `max_texture_dimension_2d`.
+        max: u32,
+    },
+    /// Reading the rendered image back from the GPU failed.
+    #[error("reading the frame back from the GPU failed: {0}")]
+    Readback(String),
+    /// The PNG could not be written.
+    #[error("cannot write PNG {path}: {reason} (check that the directory exists and is writable)")]
+    WritePng {
+        /// The output path.
+        path: String,
+        /// Why.
+        reason: String,
+    },
+}

@@ -1,0 +1,33 @@
+//! GPU renderer (feature `render`): one entry point, [`Renderer::render`], draws a [`SceneSnapshot`] into any texture view.
+//!
+//! Layout: [`scene`] is the plain-data input (no wgpu types); [`frames`] holds the one
+//! NED → GPU-world conversion; [`camera`] builds `clip_from_world`; [`gpu`] picks the
+//! adapter; the `*_mesh` modules build geometry on the CPU; [`renderer`] owns the
+//! pipelines and composes the passes; [`offscreen`] renders to images and PNG files.
+//!
+//! Pass order inside [`Renderer::encode`]: sky → ground (pattern, runway, helipad, shadow)
+//! → opaque meshes (environment, course, airframe, blades, force arrows) → translucent rotor
+//! discs, all in one MSAA 4× pass resolved into the target. An overlay pass (HUD, text) is
+//! added later by encoding after [`Renderer::encode`] into the same encoder with
+//! `LoadOp::Load` on the resolved target.
+
+pub mod airframe_mesh;
+pub mod camera;
+pub mod environment_mesh;
+mod error;
+pub mod force_mesh;
+pub mod frames;
+pub mod gpu;
+pub mod mesh;
+pub mod offscreen;
+pub mod renderer;
+pub mod rotor_mesh;
+pub mod scene;
+pub mod shaders;
+
+pub use camera::Camera;
+pub use error::RenderError;
+pub use gpu::{AdapterChoice, Gpu};
+pub use offscreen::{Offscreen, render_to_image, save_png};
+pub use renderer::Renderer;
+pub use scene::{CameraKind, Component, ForceArrow, HelicopterPose, RotorState, SceneSnapshot};

@@ -1,0 +1,233 @@
+//! Off-screen rendering: `Offscreen` keeps the target and readback buffer for repeated frames; PNG output.
+//!
+//! Readback rows are padded to [`wgpu::COPY_BYTES_PER_ROW_ALIGNMENT`] (256 bytes) by the
+//! copy; [`unpad_rows`] strips the padding.
+
+use crate::render::gpu::{Gpu, check_size};
+use crate::render::{RenderError, Renderer, SceneSnapshot};
+use image::RgbaImage;
+use std::path::Path;
+
+/// Colour format of off-screen images: sRGB-encoded 8-bit RGBA (shaders output linear).
+pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// MSAA samples used off-screen.
+pub const OFFSCREEN_SAMPLES: u32 = 4;
+
+/// Bytes per readback row for `width` RGBA8 pixels, rounded up to the copy alignment.
+pub fn padded_bytes_per_row(width: u32) -> u32 {
+    let unpadded = width * 4;
+    let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    unpadded.div_ceil(align) * align
+}
+
+/// Copy `height` rows of `width` RGBA8 pixels out of a buffer whose rows are `padded_bpr` bytes.
+pub fn unpad_rows(padded: &[u8], width: u32, height: u32, padded_bpr: u32) -> Vec<u8> {
+    let row = width as usize * 4;
+    let mut out = Vec::with_capacity(row * height as usize);
+    for r in 0..height as usize {
+        let start = r * padded_bpr as usize;
+        out.extend_from_slice(&padded[start..start + row]);
+    }
+    out
+}
+
+/// A reusable off-screen target (resolved colour texture) and readback buffer of one size.
+#[derive(Debug)]
+pub struct Offscreen {
+    width: u32,
+    height: u32,
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+}
+
+impl Offscreen {
+    /// A `width`×`height` target; errors if the size is 0 or beyond the device limit.
+    pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<Offscreen, RenderError> {
+        check_size(&gpu.device, width, height)?;
+        let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("offscreen colour"),
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: OFFSCREEN_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_bytes_per_row(width)) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        Ok(Offscreen {
+            width,
+            height,
+            texture,
+            view,
+            readback,
+        })
+    }
+
+    /// Image width (px).
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Image height (px).
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// A renderer whose pipelines match this target's format and sample count.
+    pub fn renderer(gpu: &Gpu) -> Renderer {
+        Renderer::new(&gpu.device, &gpu.queue, OFFSCREEN_FORMAT, OFFSCREEN_SAMPLES)
+    }
+
+    /// Draw `scene` and wait until the GPU has finished (no readback).
+    pub fn render(
+        &mut self,
+        gpu: &Gpu,
+        renderer: &mut Renderer,
+        scene: &SceneSnapshot,
+    ) -> Result<(), RenderError> {
+        renderer.render(
+            &gpu.device,
+            &gpu.queue,
+            scene,
+            &self.view,
+            self.width,
+            self.height,
+        )?;
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        Ok(())
+    }
+
+    /// Draw `scene` and read it back as an image.
+    pub fn render_image(
+        &mut self,
+        gpu: &Gpu,
+        renderer: &mut Renderer,
+        scene: &SceneSnapshot,
+    ) -> Result<RgbaImage, RenderError> {
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("offscreen frame"),
+            });
+        renderer.encode(
+            &gpu.device,
+            &gpu.queue,
+            &mut encoder,
+            scene,
+            &self.view,
+            self.width,
+            self.height,
+        )?;
+        self.encode_copy(&mut encoder);
+        gpu.queue.submit([encoder.finish()]);
+        self.read_back(gpu)
+    }
+
+    fn encode_copy(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_bytes_per_row(self.width)),
+                    rows_per_image: Some(self.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+
+    fn read_back(&self, gpu: &Gpu) -> Result<RgbaImage, RenderError> {
+        let slice = self.readback.slice(..);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            // The receiver waits below; a send error only means it gave up.
+            let _ = tx.send(r);
+        });
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        rx.recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let pixels = {
+            let view = slice
+                .get_mapped_range()
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            unpad_rows(
+                &view,
+                self.width,
+                self.height,
+                padded_bytes_per_row(self.width),
+            )
+        };
+        self.readback.unmap();
+        RgbaImage::from_raw(self.width, self.height, pixels)
+            .ok_or_else(|| RenderError::Readback("pixel buffer has the wrong length".to_owned()))
+    }
+}
+
+/// Render one scene to an image (creates the pipelines and target each call: for one-off
+/// images; for many frames keep a [`Renderer`] and an [`Offscreen`]).
+pub fn render_to_image(
+    gpu: &Gpu,
+    scene: &SceneSnapshot,
+    width: u32,
+    height: u32,
+) -> Result<RgbaImage, RenderError> {
+    let mut offscreen = Offscreen::new(gpu, width, height)?;
+    let mut renderer = Offscreen::renderer(gpu);
+    offscreen.render_image(gpu, &mut renderer, scene)
+}
+
+/// PNG bytes of an image (fast compression: replay writes thousands of frames).
+pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, RenderError> {
+    let mut bytes = Vec::new();
+    write_png(img, &mut bytes).map_err(|reason| RenderError::WritePng {
+        path: "<memory>".to_owned(),
+        reason,
+    })?;
+    Ok(bytes)
+}
+
+fn write_png(img: &RgbaImage, w: impl std::io::Write) -> Result<(), String> {
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+    let encoder = PngEncoder::new_with_quality(w, CompressionType::Fast, FilterType::Adaptive);
+    img.write_with_encoder(encoder).map_err(|e| e.to_string())
+}
+
+/// Write an image as PNG; errors name the path.
+pub fn save_png(img: &RgbaImage, path: &Path) -> Result<(), RenderError> {
+    let err = |reason: String| RenderError::WritePng {
+        path: path.display().to_string(),
+        reason,
+    };
+    let file = std::fs::File::create(path).map_err(|e| err(e.to_string()))?;
+    let mut w = std::io::BufWriter::new(file);
+    write_png(img, &mut w).map_err(err)?;
+    std::io::Write::flush(&mut w).map_err(|e| err(e.to_string()))
+}
