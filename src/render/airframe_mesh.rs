@@ -213,23 +213,12 @@ pub fn cockpit_frame() -> MeshBuilder {
     // Window posts: centre post, side posts, roof bow.
     let post = |m: &mut MeshBuilder, a: DVec3, b: DVec3| m.cylinder(a, b, 0.025, 6, posts);
     let (x0, z0) = (eye.x + 0.85, eye.z + 0.22);
-    post(
-        &mut m,
-        DVec3::new(x0, 0.0, z0),
-        DVec3::new(eye.x + 0.2, 0.0, eye.z - 0.45),
-    );
+    let top = |y: f64| DVec3::new(eye.x + 0.55, y, eye.z - 0.6);
+    post(&mut m, DVec3::new(x0, 0.0, z0), top(0.0));
     for y in [-1.05, 1.05] {
-        post(
-            &mut m,
-            DVec3::new(x0, y, z0),
-            DVec3::new(eye.x + 0.1, y * 1.02, eye.z - 0.45),
-        );
+        post(&mut m, DVec3::new(x0, y, z0), top(y * 1.02));
     }
-    post(
-        &mut m,
-        DVec3::new(eye.x + 0.15, -1.1, eye.z - 0.46),
-        DVec3::new(eye.x + 0.15, 1.1, eye.z - 0.46),
-    );
+    post(&mut m, top(-1.1), top(1.1));
     m
 }
 
