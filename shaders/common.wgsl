@@ -44,7 +44,9 @@ fn apply_fog(color: vec3<f32>, world_pos: vec3<f32>) -> vec3<f32> {
     let to_p = world_pos - g.eye_world.xyz;
     let d = length(to_p);
     let f = 1.0 - exp(-d * g.fog.x);
-    let haze = mix(g.sky_horizon.rgb, sky_color(to_p / max(d, 1e-3)), 0.3);
+    // Haze brightens towards the sun (cheap: no per-fragment sky evaluation).
+    let s = max(dot(to_p / max(d, 1e-3), g.sun_dir.xyz), 0.0);
+    let haze = g.sky_horizon.rgb + g.sun_color.rgb * (0.12 * s * s);
     return mix(color, haze, f);
 }
 

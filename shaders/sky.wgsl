@@ -1,4 +1,6 @@
-// sky.wgsl: full-screen triangle with the sky gradient and sun glow (drawn first, no depth write).
+// sky.wgsl: full-screen triangle with the sky gradient and sun glow. Drawn after the opaque
+// geometry at depth 0 (infinitely far, reverse-Z) with an Equal test, so it only shades
+// pixels nothing else covered.
 
 struct SkyOut {
     @builtin(position) clip: vec4<f32>,
@@ -10,7 +12,7 @@ fn vs_sky(@builtin(vertex_index) i: u32) -> SkyOut {
     let x = f32((i << 1u) & 2u) * 2.0 - 1.0;
     let y = f32(i & 2u) * 2.0 - 1.0;
     var out: SkyOut;
-    out.clip = vec4<f32>(x, y, 0.0, 1.0);
+    out.clip = vec4<f32>(x, y, 0.0, 1.0); // depth 0 = the far plane at infinity
     out.ndc = vec2<f32>(x, y);
     return out;
 }

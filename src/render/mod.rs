@@ -5,8 +5,9 @@
 //! adapter; the `*_mesh` modules build geometry on the CPU; [`renderer`] owns the
 //! pipelines and composes the passes; [`offscreen`] renders to images and PNG files.
 //!
-//! Pass order inside [`Renderer::encode`]: sky → ground (pattern, runway, helipad, shadow)
-//! → opaque meshes (environment, course, airframe, blades, force arrows) → translucent rotor
+//! Pass order inside [`Renderer::encode`]: ground (pattern, runway, helipad, shadow)
+//! → opaque meshes (environment, course, airframe, blades, force arrows) → sky (only where
+//! nothing was drawn) → translucent rotor
 //! discs, all in one MSAA 4× pass resolved into the target. An overlay pass (HUD, text) is
 //! added later by encoding after [`Renderer::encode`] into the same encoder with
 //! `LoadOp::Load` on the resolved target.

@@ -85,9 +85,20 @@ impl Offscreen {
         self.height
     }
 
+    /// The colour target (e.g. to record overlay passes after [`Renderer::encode`]).
+    pub fn view(&self) -> &wgpu::TextureView {
+        &self.view
+    }
+
     /// A renderer whose pipelines match this target's format and sample count.
     pub fn renderer(gpu: &Gpu) -> Renderer {
-        Renderer::new(&gpu.device, &gpu.queue, OFFSCREEN_FORMAT, OFFSCREEN_SAMPLES)
+        Offscreen::renderer_with_samples(gpu, OFFSCREEN_SAMPLES)
+    }
+
+    /// As [`Offscreen::renderer`] with another MSAA sample count (1 = off: about twice as
+    /// fast on the software adapter, for long replays where speed beats edge quality).
+    pub fn renderer_with_samples(gpu: &Gpu, sample_count: u32) -> Renderer {
+        Renderer::new(&gpu.device, &gpu.queue, OFFSCREEN_FORMAT, sample_count)
     }
 
     /// Draw `scene` and wait until the GPU has finished (no readback).

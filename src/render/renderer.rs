@@ -270,7 +270,7 @@ impl Renderer {
             "fs_sky",
             &[],
             false,
-            CompareFunction::Always,
+            CompareFunction::Equal,
             BlendState::REPLACE,
         );
         let ground = pipeline(
@@ -464,8 +464,6 @@ impl Renderer {
             pass.set_bind_group(1, &self.model_group, &[(s as u64 * MODEL_STRIDE) as u32]);
         };
         slot(&mut pass, Slot::World);
-        pass.set_pipeline(&self.sky);
-        pass.draw(0..3, 0..1);
         pass.set_pipeline(&self.ground);
         pass.draw(0..6, 0..1);
         pass.set_pipeline(&self.mesh_opaque);
@@ -479,6 +477,10 @@ impl Renderer {
         self.blades.draw(&mut pass);
         slot(&mut pass, Slot::Arrows);
         self.arrows.draw(&mut pass);
+        // Sky last among the opaque passes: the Equal depth test at 0 (cleared, never
+        // written) shades only uncovered pixels; the ground hides half the screen.
+        pass.set_pipeline(&self.sky);
+        pass.draw(0..3, 0..1);
         slot(&mut pass, Slot::Body);
         pass.set_pipeline(&self.mesh_translucent);
         self.discs.draw(&mut pass);

@@ -46,6 +46,19 @@ fn bench_render(c: &mut Criterion) {
             })
         });
     }
+    // The same end-to-end frame without MSAA, for comparison.
+    let mut no_msaa = Offscreen::renderer_with_samples(&gpu, 1);
+    let mut target = Offscreen::new(&gpu, 640, 480).expect("target");
+    let mut frame = 0u32;
+    group.bench_function("render_readback_png_640x480_msaa1", |b| {
+        b.iter(|| {
+            frame += 1;
+            let img = target
+                .render_image(&gpu, &mut no_msaa, &scene(frame))
+                .expect("render");
+            black_box(encode_png(&img).expect("png"));
+        })
+    });
     group.finish();
 }
 

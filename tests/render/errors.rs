@@ -68,3 +68,17 @@ fn the_test_adapter_is_software() {
         g.adapter_info()
     );
 }
+
+#[test]
+fn no_adapter_error_names_the_packages_to_install() {
+    let msg = RenderError::NoAdapter {
+        wanted: "software".into(),
+        seen: "none".into(),
+    }
+    .to_string();
+    assert!(
+        msg.contains("apt-get install mesa-vulkan-drivers libvulkan1"),
+        "{msg}"
+    );
+    assert!(msg.contains("ROTORSIM_ADAPTER"), "{msg}");
+}

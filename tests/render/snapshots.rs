@@ -168,9 +168,63 @@ fn review_images() {
         ("ground", scenes::hover_remask(CameraKind::Ground)),
         ("ground-accel", scenes::accel_decel_ground()),
         ("forces", scenes::forces_low_hover()),
+        ("pad", {
+            // Looking down at the helipad from above its south edge.
+            let mut s = scenes::forces_low_hover();
+            s.camera = CameraKind::Ground;
+            s.show_forces = false;
+            s.helicopter.position_ned = [25.0, 0.0, scenes::cg_z_for_wheel_height(0.0)];
+            if let Some(c) = s.course.as_mut() {
+                c.observer_ned_m = Some([-12.0, 0.0, -40.0]);
+            }
+            s
+        }),
     ];
     for (name, scene) in shots {
         let img = render(&scene, 1280, 720);
         rotorsim::render::save_png(&img, &dir.join(format!("review-{name}.png"))).unwrap();
+    }
+}
+
+/// Where a frame's time goes (encode+submit vs GPU wait), printed; run with `--ignored --nocapture`.
+#[test]
+#[ignore = "timing probe; run on demand"]
+fn timing_probe() {
+    let g = gpu();
+    let (w, h) = (640, 480);
+    let off = Offscreen::new(g, w, h).unwrap();
+    let scene = scenes::hover_remask(CameraKind::Chase);
+    let mut no_course = scene.clone();
+    no_course.course = None;
+    let mut sky_only = no_course.clone();
+    sky_only.helicopter.world_from_body = scenes::quat_heading_pitch(0.0, 1.2);
+    sky_only.camera = CameraKind::Cockpit;
+    let mut ground_only = no_course.clone();
+    ground_only.helicopter.world_from_body = scenes::quat_heading_pitch(0.0, -1.2);
+    ground_only.camera = CameraKind::Cockpit;
+    for samples in [4, 1] {
+        let mut r = rotorsim::render::Renderer::new(
+            &g.device,
+            &g.queue,
+            rotorsim::render::offscreen::OFFSCREEN_FORMAT,
+            samples,
+        );
+        for (name, s) in [
+            ("full", &scene),
+            ("no course", &no_course),
+            ("sky only", &sky_only),
+            ("ground only", &ground_only),
+        ] {
+            r.render(&g.device, &g.queue, s, off.view(), w, h).unwrap();
+            g.device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
+            let n = 15;
+            let t0 = std::time::Instant::now();
+            for _ in 0..n {
+                r.render(&g.device, &g.queue, s, off.view(), w, h).unwrap();
+                g.device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
+            }
+            let total = t0.elapsed().as_secs_f64() / f64::from(n);
+            println!("msaa {samples} {name}: {:.1} ms/frame", total * 1e3);
+        }
     }
 }
