@@ -6,15 +6,22 @@
 //!   ([`dynamics::trim`]). Pure and deterministic: no files, clocks, GPU or window.
 //! - [`analysis`]: linearisation about a trim, eigenvalues with mode names.
 //! - [`autopilot`]: the thesis's PID holds (velocity, heading, height) used by batch runs.
+//! - [`course`]: ADS-33 course data (geometry, tolerances, provenance) from `assets/courses`.
 //! - [`signals`]: open-loop test inputs (steps, doublets).
 //! - [`config`]: reading parameter files with errors that name the file and key.
 //! - [`units`]: unit conversions at the I/O boundaries.
+//! - `render` (feature `render`): the wgpu renderer; one entry point
+//!   (`render::Renderer::render`) draws a `render::SceneSnapshot` into any texture view, used
+//!   by the off-screen PNG path and the window.
 //!
 //! The `rotorsim` binary (`src/main.rs`, `src/cli/`) is a thin clap front end over these.
 
 pub mod analysis;
 pub mod autopilot;
 pub mod config;
+pub mod course;
 pub mod dynamics;
+#[cfg(feature = "render")]
+pub mod render;
 pub mod signals;
 pub mod units;
