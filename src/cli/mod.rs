@@ -1,6 +1,8 @@
 //! Command-line interface (clap derive); doc comments are the `--help` text.
 
 mod linearize;
+#[cfg(feature = "render")]
+mod render;
 mod simulate;
 mod trim;
 
@@ -26,6 +28,9 @@ pub enum Command {
     Linearize(linearize::LinearizeArgs),
     /// Fly a headless batch simulation from trim and write a CSV of the whole state.
     Simulate(simulate::SimulateArgs),
+    /// Render the helicopter in trim over a course to a PNG, off-screen (GPU or software adapter).
+    #[cfg(feature = "render")]
+    Render(render::RenderArgs),
 }
 
 /// Output format for tables.
@@ -71,5 +76,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Trim(a) => trim::run(&a),
         Command::Linearize(a) => linearize::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        #[cfg(feature = "render")]
+        Command::Render(a) => render::run(&a),
     }
 }

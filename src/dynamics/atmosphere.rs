@@ -20,9 +20,13 @@ pub struct Air {
     pub pressure: f64,
 }
 
-/// ISA at pressure altitude `altitude` (m), clamped to −500…11,000 m (the troposphere).
+/// Earth radius for the geopotential altitude (m), ISO 2533.
+const EARTH_RADIUS: f64 = 6_356_766.0;
+
+/// ISA at geometric altitude `altitude` (m), clamped to −500…11,000 m (the troposphere).
 pub fn isa(altitude: f64) -> Air {
-    let h = altitude.clamp(-500.0, 11_000.0);
+    let z = altitude.clamp(-500.0, 11_000.0);
+    let h = EARTH_RADIUS * z / (EARTH_RADIUS + z); // geopotential altitude
     let temperature = T0 - LAPSE * h;
     let pressure = P0 * (temperature / T0).powf(G0 / (LAPSE * R_AIR));
     Air {
@@ -37,7 +41,8 @@ mod tests {
     use super::*;
     #[test]
     fn isa_reference_points() {
-        // ISO 2533 table: ρ(0) = 1.2250, ρ(1000 m) = 1.1117, ρ(5000 m) = 0.7364 kg/m³.
+        // ISO 2533 table (geometric altitude): ρ(0) = 1.2250, ρ(1000 m) = 1.1117,
+        // ρ(5000 m) = 0.7364 kg/m³, given to 4 decimals.
         assert!((isa(0.0).density - 1.2250).abs() < 1e-4);
         assert!((isa(1000.0).density - 1.1117).abs() < 1e-4);
         assert!((isa(5000.0).density - 0.7364).abs() < 1e-4);

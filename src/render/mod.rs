@@ -18,6 +18,7 @@ pub mod environment_mesh;
 mod error;
 pub mod force_mesh;
 pub mod frames;
+mod from_dynamics;
 pub mod gpu;
 pub mod mesh;
 pub mod offscreen;
@@ -28,6 +29,7 @@ pub mod shaders;
 
 pub use camera::Camera;
 pub use error::RenderError;
+pub use from_dynamics::helicopter_pose;
 pub use gpu::{AdapterChoice, Gpu};
 pub use offscreen::{Offscreen, render_to_image, save_png};
 pub use renderer::Renderer;

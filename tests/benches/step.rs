@@ -1,2 +1,60 @@
-//! Placeholder replaced below.
-fn main() {}
+//! Dynamics benchmarks: one RK4 step, one trim, a 300 s batch simulation (criterion).
+//! Run with `cargo bench --bench step`; README quotes the medians.
+
+use criterion::Criterion;
+use rotorsim::autopilot::{Autopilot, AutopilotGains, Targets};
+use rotorsim::dynamics::{Environment, Helicopter, TrimRequest, trim};
+use rotorsim::units::MPS_PER_KT;
+use std::hint::black_box;
+use std::time::Duration;
+
+const DT: f64 = 1.0 / 256.0;
+
+fn benches(c: &mut Criterion) {
+    let heli = Helicopter::uh60a();
+    let env = Environment::default();
+    for kt in [0.0, 100.0] {
+        let t = trim(&heli, &TrimRequest::level(kt * MPS_PER_KT), &env).expect("trim");
+        c.bench_function(&format!("rk4_step_{kt}kt"), |b| {
+            b.iter(|| {
+                heli.step(black_box(&t.state), black_box(&t.inputs), &env, DT)
+                    .expect("step")
+            })
+        });
+    }
+    c.bench_function("trim_hover_from_default_guess", |b| {
+        b.iter(|| trim(&heli, black_box(&TrimRequest::level(0.0)), &env).expect("trim"))
+    });
+    let t = trim(&heli, &TrimRequest::level(0.0), &env).expect("trim");
+    let (_, _, yaw) = t.state.euler();
+    let targets = Targets {
+        forward_speed: Some(0.0),
+        lateral_speed: Some(0.0),
+        heading: Some(yaw),
+        height: Some(t.state.altitude()),
+        ..Default::default()
+    };
+    let mut g = c.benchmark_group("simulate");
+    g.sample_size(10).measurement_time(Duration::from_secs(8));
+    g.bench_function("hover_hold_300s", |b| {
+        b.iter(|| {
+            let mut ap = Autopilot::new(AutopilotGains::uh60a(), t.inputs);
+            let mut s = t.state;
+            for _ in 0..(300.0 / DT) as usize {
+                let u = ap.update(&s, &targets, &t.inputs, DT);
+                s = heli.step(&s, &u, &env, DT).expect("step").state;
+            }
+            s
+        })
+    });
+    g.finish();
+}
+
+fn main() {
+    let mut c = Criterion::default()
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3))
+        .configure_from_args();
+    benches(&mut c);
+    c.final_summary();
+}

@@ -1,0 +1,47 @@
+//! Conversion of a dynamics state and its evaluation into the renderer's [`HelicopterPose`]
+//! (the only place where the renderer meets the flight model's types).
+
+use crate::dynamics::{Evaluation, Helicopter, State};
+use crate::render::{Component, ForceArrow, HelicopterPose, RotorState};
+
+/// Pose, flapping and per-component force arrows for `state` (body axes, NED world).
+pub fn helicopter_pose(heli: &Helicopter, state: &State, eval: &Evaluation) -> HelicopterPose {
+    let p = heli.params();
+    let q = state.world_from_body.quaternion();
+    let arrow =
+        |component, point: nalgebra::Vector3<f64>, force: nalgebra::Vector3<f64>| ForceArrow {
+            component,
+            point_body_m: [point.x, point.y, point.z],
+            force_body_n: [force.x, force.y, force.z],
+        };
+    let l = &eval.loads;
+    HelicopterPose {
+        position_ned: [
+            state.position_ned.x,
+            state.position_ned.y,
+            state.position_ned.z,
+        ],
+        world_from_body: [q.w, q.i, q.j, q.k],
+        rotor: RotorState {
+            beta0_rad: eval.main_rotor.beta0,
+            beta1c_rad: eval.main_rotor.beta1c,
+            beta1s_rad: eval.main_rotor.beta1s,
+            azimuth_rad: (p.main_rotor.omega * state.time).rem_euclid(std::f64::consts::TAU),
+        },
+        forces: vec![
+            arrow(
+                Component::MainRotor,
+                p.main_rotor.hub_body,
+                l.main_rotor.force,
+            ),
+            arrow(
+                Component::TailRotor,
+                p.tail_rotor.hub_body,
+                l.tail_rotor.force,
+            ),
+            arrow(Component::Fuselage, p.fuselage.ref_body, l.fuselage.force),
+            arrow(Component::Tailplane, p.tailplane.ac_body, l.tailplane.force),
+            arrow(Component::Fin, p.fin.ac_body, l.fin.force),
+        ],
+    }
+}
