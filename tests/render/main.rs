@@ -2,6 +2,7 @@
 //! camera math, readback row padding, shader validation and bad input.
 
 mod camera;
+mod cli;
 mod common;
 mod errors;
 mod golden;

@@ -3,6 +3,7 @@
 //! its tolerances are what they are.
 
 mod assets;
+mod cli;
 mod common;
 mod determinism;
 mod laws;

@@ -1,0 +1,149 @@
+//! The `rotorsim` command line: formats, and bad input giving a clear error (never a panic).
+
+use std::process::Command;
+
+fn rotorsim(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+        .args(args)
+        .output()
+        .expect("run rotorsim");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+#[test]
+fn trim_json_has_every_column_and_converges() {
+    let (ok, stdout, stderr) = rotorsim(&["trim", "--speeds", "0,60", "--format", "json"]);
+    assert!(ok, "{stderr}");
+    let rows: serde_json::Value = serde_json::from_str(&stdout).expect("json");
+    let rows = rows.as_array().expect("array");
+    assert_eq!(rows.len(), 2);
+    for key in [
+        "airspeed_kt",
+        "collective_pct",
+        "lon_cyclic_pct",
+        "lat_cyclic_pct",
+        "pedal_pct",
+        "theta0_75_deg",
+        "theta1s_deg",
+        "theta1c_deg",
+        "theta_tr_deg",
+        "pitch_deg",
+        "roll_deg",
+        "main_rotor_power_kw",
+        "tail_rotor_power_kw",
+        "iterations",
+        "converged",
+    ] {
+        assert!(rows[0].get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(rows[1]["converged"], serde_json::Value::Bool(true));
+}
+
+#[test]
+fn trim_csv_has_a_header_and_one_line_per_speed() {
+    let (ok, stdout, _) = rotorsim(&[
+        "trim",
+        "--speeds",
+        "0,40,80",
+        "--format",
+        "csv",
+        "--climb-fpm",
+        "500",
+    ]);
+    assert!(ok);
+    let lines: Vec<_> = stdout.lines().collect();
+    assert_eq!(lines.len(), 4);
+    assert!(lines[0].starts_with("airspeed_kt,collective_pct"));
+}
+
+#[test]
+fn bad_arguments_are_clear_errors() {
+    let (ok, _, err) = rotorsim(&["trim", "--speeds", "200"]);
+    assert!(!ok && err.contains("0..150"), "{err}");
+    let (ok, _, err) = rotorsim(&["trim", "--config", "/nonexistent/uh60.toml"]);
+    assert!(!ok && err.contains("/nonexistent/uh60.toml"), "{err}");
+    let (ok, _, err) = rotorsim(&[
+        "simulate",
+        "--duration",
+        "1",
+        "--out",
+        "/nonexistent/dir/run.csv",
+    ]);
+    assert!(!ok && err.contains("/nonexistent/dir/run.csv"), "{err}");
+    let (ok, _, err) = rotorsim(&["simulate", "--duration=0", "--out", "x.csv"]);
+    assert!(!ok && err.contains("--duration"), "{err}");
+    for (_, _, err) in [rotorsim(&["trim", "--speeds", "0", "--weight-kg", "nan"])] {
+        assert!(err.contains("weight"), "{err}");
+    }
+}
+
+#[test]
+fn a_bad_config_file_names_its_key() {
+    let dir = std::env::temp_dir().join(format!("rotorsim-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("bad.toml");
+    std::fs::write(
+        &path,
+        rotorsim::dynamics::UH60A_TOML.replace("chord_m = 0.527", "chord_m = \"wide\""),
+    )
+    .expect("write");
+    let (ok, _, err) = rotorsim(&[
+        "trim",
+        "--speeds",
+        "0",
+        "--config",
+        path.to_str().expect("utf8"),
+    ]);
+    assert!(
+        !ok && err.contains("bad.toml") && err.contains("chord_m"),
+        "{err}"
+    );
+}
+
+#[test]
+fn simulate_writes_one_row_per_step_and_reports_speed() {
+    let path = std::env::temp_dir().join(format!("rotorsim-sim-{}.csv", std::process::id()));
+    let (ok, stdout, err) = rotorsim(&[
+        "simulate",
+        "--speed",
+        "60",
+        "--duration",
+        "2",
+        "--autopilot",
+        "hold",
+        "--input",
+        "doublet",
+        "--axis",
+        "lon",
+        "--out",
+        path.to_str().expect("utf8"),
+    ]);
+    assert!(ok, "{err}");
+    assert!(
+        stdout.contains("steps/s") && stdout.contains("real-time factor"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(&path).expect("csv");
+    let lines: Vec<_> = text.lines().collect();
+    assert_eq!(lines.len(), 1 + 512, "header + 2 s × 256 steps");
+    let cols = lines[0].split(',').count();
+    assert!(lines.iter().all(|l| l.split(',').count() == cols));
+    assert!(lines[0].contains("main_rotor_power_kw") && lines[0].contains("fin_fy_n"));
+}
+
+#[test]
+fn linearize_json_lists_named_eigenvalues() {
+    let (ok, stdout, err) = rotorsim(&["linearize", "--speed", "80", "--format", "json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("json");
+    let eig = v["eigenvalues"].as_array().expect("eigenvalues");
+    assert_eq!(eig.len(), 14);
+    assert!(
+        eig.iter()
+            .all(|e| e["name"].as_str().is_some_and(|n| !n.is_empty()))
+    );
+}
