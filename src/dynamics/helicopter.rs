@@ -235,7 +235,11 @@ impl Helicopter {
     ) -> Evaluation {
         let p = &self.params;
         let body_from_world = state.world_from_body.inverse();
-        let (roll, pitch, _) = state.euler();
+        // Pitch (and roll, only when the SCAS needs it) straight from the quaternion: the full
+        // Euler decomposition costs two atan2 per evaluation.
+        let q = state.world_from_body.quaternion();
+        let pitch = (2.0 * (q.w * q.j - q.k * q.i)).clamp(-1.0, 1.0).asin();
+        let roll = if p.controls.scas_enabled { state.euler().0 } else { 0.0 };
         let v = state.velocity_body;
         let w = state.angular_velocity_body;
         let v_air = v - body_from_world * env.wind_ned;
@@ -295,7 +299,6 @@ impl Helicopter {
         let v_dot = total.force / m + g_body - w.cross(&v);
         let w_dot = self.inertia_inv * (total.moment - w.cross(&(self.inertia * w)));
         let pos_dot = state.world_from_body * v;
-        let q = state.world_from_body.quaternion();
         // q̇ = ½ q ⊗ (0, ω).
         let q_dot = [
             0.5 * (-q.i * w.x - q.j * w.y - q.k * w.z),

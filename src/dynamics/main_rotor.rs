@@ -171,10 +171,13 @@ impl MainRotor {
             inp.lambda0_guess,
         );
         let lz = mu_z - lambda0;
-        let wake_skew = mu.atan2(lambda0 - mu_z);
-        // Wake-skew longitudinal inflow gradient (Coleman: λ1c = λ0 tan(χ/2), χ ≤ 90°).
+        let through = lambda0 - mu_z; // inflow through the disc, + down
+        let wake_skew = mu.atan2(through);
+        // Wake-skew longitudinal inflow gradient (Coleman: λ1c = λ0 tan(χ/2), χ ≤ 90°), with
+        // tan(χ/2) = µ / (√(µ² + λ²) + λ) for λ ≥ 0 and 1 (χ = 90°) beyond.
         let l1cw = if p.inflow_skew_gradient {
-            l1cw + lambda0 * (0.5 * wake_skew.min(std::f64::consts::FRAC_PI_2)).tan()
+            let tan_half = if through > 0.0 { mu / ((mu * mu + through * through).sqrt() + through) } else { 1.0 };
+            l1cw + lambda0 * tan_half.min(1.0)
         } else {
             l1cw
         };
