@@ -239,7 +239,11 @@ impl Helicopter {
         // Euler decomposition costs two atan2 per evaluation.
         let q = state.world_from_body.quaternion();
         let pitch = (2.0 * (q.w * q.j - q.k * q.i)).clamp(-1.0, 1.0).asin();
-        let roll = if p.controls.scas_enabled { state.euler().0 } else { 0.0 };
+        let roll = if p.controls.scas_enabled {
+            state.euler().0
+        } else {
+            0.0
+        };
         let v = state.velocity_body;
         let w = state.angular_velocity_body;
         let v_air = v - body_from_world * env.wind_ned;

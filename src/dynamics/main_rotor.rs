@@ -176,7 +176,11 @@ impl MainRotor {
         // Wake-skew longitudinal inflow gradient (Coleman: λ1c = λ0 tan(χ/2), χ ≤ 90°), with
         // tan(χ/2) = µ / (√(µ² + λ²) + λ) for λ ≥ 0 and 1 (χ = 90°) beyond.
         let l1cw = if p.inflow_skew_gradient {
-            let tan_half = if through > 0.0 { mu / ((mu * mu + through * through).sqrt() + through) } else { 1.0 };
+            let tan_half = if through > 0.0 {
+                mu / ((mu * mu + through * through).sqrt() + through)
+            } else {
+                1.0
+            };
             l1cw + lambda0 * tan_half.min(1.0)
         } else {
             l1cw
