@@ -158,34 +158,51 @@ impl Autopilot {
                 *i += e * dt;
             }
         };
-        if let Some(u_ref) = targets.forward_speed {
-            let e = u_ref - u_h;
-            let mut q_ref = (g.u_to_q.kp * e - g.u_to_q.kd * d[0])
+        // The two cyclic cascades (thesis Fig. 3-3/3-4): PD on speed → rate reference, cut at
+        // the attitude envelope; PI on rate → stick.
+        let cascade = |outer: &Pid,
+                       inner: &Pid,
+                       speed_err: f64,
+                       speed_rate: f64,
+                       attitude: f64,
+                       rate: f64,
+                       i: &mut f64,
+                       trim: f64| {
+            let mut rate_ref = (outer.kp * speed_err - outer.kd * speed_rate)
                 .clamp(-g.max_rate_ref_rad_s, g.max_rate_ref_rad_s);
-            // Attitude envelope: no rate reference that drives the pitch further out.
-            if (pitch > g.max_attitude_rad && q_ref > 0.0)
-                || (pitch < -g.max_attitude_rad && q_ref < 0.0)
+            if (attitude > g.max_attitude_rad && rate_ref > 0.0)
+                || (attitude < -g.max_attitude_rad && rate_ref < 0.0)
             {
-                q_ref = 0.0;
+                rate_ref = 0.0;
             }
-            let eq = q_ref - w.y;
-            let o = self.trim.lon_cyclic_pct + g.q_to_lon.kp * eq + g.q_to_lon.ki * self.i_q;
-            integrate(&mut self.i_q, eq, o, g.q_to_lon.ki);
-            out.lon_cyclic_pct = o;
+            let e = rate_ref - rate;
+            let o = trim + inner.kp * e + inner.ki * *i;
+            integrate(i, e, o, inner.ki);
+            o
+        };
+        if let Some(u_ref) = targets.forward_speed {
+            out.lon_cyclic_pct = cascade(
+                &g.u_to_q,
+                &g.q_to_lon,
+                u_ref - u_h,
+                d[0],
+                pitch,
+                w.y,
+                &mut self.i_q,
+                self.trim.lon_cyclic_pct,
+            );
         }
         if let Some(v_ref) = targets.lateral_speed {
-            let e = v_ref - v_h;
-            let mut p_ref = (g.v_to_p.kp * e - g.v_to_p.kd * d[1])
-                .clamp(-g.max_rate_ref_rad_s, g.max_rate_ref_rad_s);
-            if (roll > g.max_attitude_rad && p_ref > 0.0)
-                || (roll < -g.max_attitude_rad && p_ref < 0.0)
-            {
-                p_ref = 0.0;
-            }
-            let ep = p_ref - w.x;
-            let o = self.trim.lat_cyclic_pct + g.p_to_lat.kp * ep + g.p_to_lat.ki * self.i_p;
-            integrate(&mut self.i_p, ep, o, g.p_to_lat.ki);
-            out.lat_cyclic_pct = o;
+            out.lat_cyclic_pct = cascade(
+                &g.v_to_p,
+                &g.p_to_lat,
+                v_ref - v_h,
+                d[1],
+                roll,
+                w.x,
+                &mut self.i_p,
+                self.trim.lat_cyclic_pct,
+            );
         }
         let r_ref = match (targets.heading, targets.yaw_rate) {
             (Some(h), _) => Some(

@@ -1,6 +1,6 @@
 //! `rotorsim trim`.
 
-use rotorsim::dynamics::{Environment, TrimPoint, TrimRequest, default_guess, trim_from};
+use rotorsim::dynamics::{Environment, TrimPoint, TrimRequest, trim_sequence};
 use rotorsim::units::{MPS_PER_FPM, MPS_PER_KT, W_PER_KW};
 
 use super::{Format, ModelArgs};
@@ -94,8 +94,7 @@ pub fn run(a: &TrimArgs) -> anyhow::Result<()> {
     );
     let env = Environment::default();
     let twist = heli.params().main_rotor.twist;
-    let mut guess = default_guess();
-    let mut rows = Vec::new();
+    let mut requests = Vec::new();
     for &kt in &a.speeds {
         anyhow::ensure!(
             kt.is_finite() && (0.0..=150.0).contains(&kt),
@@ -104,11 +103,15 @@ pub fn run(a: &TrimArgs) -> anyhow::Result<()> {
         let mut req = TrimRequest::level(kt * MPS_PER_KT);
         req.climb_rate = a.climb_fpm * MPS_PER_FPM;
         req.airspeed = req.airspeed.max(req.climb_rate.abs());
-        let t = trim_from(&heli, &req, &env, &guess.0, guess.1, guess.2)?;
-        let (roll, pitch, _) = t.state.euler();
-        guess = (t.inputs, pitch, roll);
-        rows.push(row(kt, twist, &t));
+        requests.push(req);
     }
+    let trims = trim_sequence(&heli, &requests, &env)?;
+    let rows: Vec<Row> = a
+        .speeds
+        .iter()
+        .zip(&trims)
+        .map(|(&kt, t)| row(kt, twist, t))
+        .collect();
     match a.format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&rows)?),
         Format::Csv => {

@@ -28,4 +28,4 @@ pub use main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 pub use params::{HelicopterParams, ParamsError, ParamsFile, Table1, UH60A_TOML};
 pub use state::{STATE_LEN, State, StateVector, attitude_from_euler};
 pub use tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
-pub use trim::{TrimError, TrimPoint, TrimRequest, default_guess, trim, trim_from};
+pub use trim::{TrimError, TrimPoint, TrimRequest, default_guess, trim, trim_from, trim_sequence};

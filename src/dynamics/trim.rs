@@ -260,3 +260,21 @@ pub fn trim_from(
     }
     Err(fail(&x, MAX_ITER, f64::NAN, "iteration limit"))
 }
+
+/// Trims a sequence of conditions, each from the previous solution (continuation in airspeed
+/// converges in 3–4 iterations where a cold start takes more). Stops at the first failure.
+pub fn trim_sequence(
+    heli: &Helicopter,
+    requests: &[TrimRequest],
+    env: &Environment<'_>,
+) -> Result<Vec<TrimPoint>, TrimError> {
+    let (mut u, mut pitch, mut roll) = default_guess();
+    let mut out = Vec::with_capacity(requests.len());
+    for req in requests {
+        let t = trim_from(heli, req, env, &u, pitch, roll)?;
+        let (r, p, _) = t.state.euler();
+        (u, pitch, roll) = (t.inputs, p, r);
+        out.push(t);
+    }
+    Ok(out)
+}

@@ -7,7 +7,7 @@
 //! quasi-steady model cannot be expected to do better than that against a blade-element model;
 //! tighter bands would test the tuning, not the physics.
 
-use rotorsim::dynamics::{Environment, TrimRequest, default_guess, trim, trim_from};
+use rotorsim::dynamics::{Environment, TrimRequest, trim, trim_sequence};
 use rotorsim::units::MPS_PER_KT;
 
 use crate::common::{heli, trim_at};
@@ -26,22 +26,15 @@ const TABLE4: [(f64, f64, f64, f64, f64, f64); 6] = [
 fn trim_matches_tm85890_table4() {
     let h = heli();
     let c = h.params().controls.clone();
-    let env = Environment::default();
-    let mut guess = default_guess();
+    let requests: Vec<_> = TABLE4
+        .iter()
+        .map(|row| TrimRequest::level(row.0 * MPS_PER_KT))
+        .collect();
+    let trims = trim_sequence(&h, &requests, &Environment::default()).expect("trim");
     let mut report = String::new();
     let mut failures = Vec::new();
-    for (kt, coll, lon, lat, ped, pitch) in TABLE4 {
-        let t = trim_from(
-            &h,
-            &TrimRequest::level(kt * MPS_PER_KT),
-            &env,
-            &guess.0,
-            guess.1,
-            guess.2,
-        )
-        .expect("trim");
-        let (r, p, _) = t.state.euler();
-        guess = (t.inputs, p, r);
+    for ((kt, coll, lon, lat, ped, pitch), t) in TABLE4.into_iter().zip(&trims) {
+        let p = t.state.euler().1;
         let s = h.controls().stick_inches(&t.inputs);
         // Errors in % of full travel (10 in collective and cyclic, 2 × 2.69 in pedal).
         let e = [
@@ -99,23 +92,15 @@ fn hover_blade_angles_are_near_the_thesis() {
 #[test]
 fn power_curve_has_its_bucket_between_50_and_100_kt() {
     let h = heli();
-    let env = Environment::default();
-    let mut guess = default_guess();
+    let speeds: Vec<f64> = (0..=150).step_by(10).map(f64::from).collect();
+    let requests: Vec<_> = speeds
+        .iter()
+        .map(|kt| TrimRequest::level(kt * MPS_PER_KT))
+        .collect();
+    let trims = trim_sequence(&h, &requests, &Environment::default()).expect("trim");
     let mut best = (f64::INFINITY, 0.0);
     let mut hover_power = 0.0;
-    for kt in (0..=150).step_by(10) {
-        let kt = f64::from(kt);
-        let t = trim_from(
-            &h,
-            &TrimRequest::level(kt * MPS_PER_KT),
-            &env,
-            &guess.0,
-            guess.1,
-            guess.2,
-        )
-        .expect("trim");
-        let (r, p, _) = t.state.euler();
-        guess = (t.inputs, p, r);
+    for (&kt, t) in speeds.iter().zip(&trims) {
         let power = t.evaluation.main_rotor.power + t.evaluation.tail_rotor.power;
         if kt == 0.0 {
             hover_power = power;
