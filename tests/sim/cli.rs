@@ -76,9 +76,8 @@ fn bad_arguments_are_clear_errors() {
     assert!(!ok && err.contains("/nonexistent/dir/run.csv"), "{err}");
     let (ok, _, err) = rotorsim(&["simulate", "--duration=0", "--out", "x.csv"]);
     assert!(!ok && err.contains("--duration"), "{err}");
-    for (_, _, err) in [rotorsim(&["trim", "--speeds", "0", "--weight-kg", "nan"])] {
-        assert!(err.contains("weight"), "{err}");
-    }
+    let (ok, _, err) = rotorsim(&["trim", "--speeds", "0", "--weight-kg", "nan"]);
+    assert!(!ok && err.contains("weight"), "{err}");
 }
 
 #[test]
