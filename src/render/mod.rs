@@ -3,7 +3,8 @@
 //! Layout: [`scene`] is the plain-data input (no wgpu types); [`frames`] holds the one
 //! NED → GPU-world conversion; [`camera`] builds `clip_from_world`; [`gpu`] picks the
 //! adapter; the `*_mesh` modules build geometry on the CPU; [`renderer`] owns the
-//! pipelines and composes the passes; [`offscreen`] renders to images and PNG files.
+//! pipelines and composes the passes; [`offscreen`] renders to images and PNG files;
+//! [`sequence`] renders many frames to PNG files with readback and encoding pipelined.
 //!
 //! Pass order inside [`Renderer::encode`]: ground (pattern, runway, helipad, shadow)
 //! → opaque meshes (environment, course, airframe, blades, force arrows) → sky (only where
@@ -24,11 +25,13 @@ pub mod offscreen;
 pub mod renderer;
 pub mod rotor_mesh;
 pub mod scene;
+pub mod sequence;
 pub mod shaders;
 
 pub use camera::Camera;
 pub use error::RenderError;
 pub use gpu::{AdapterChoice, Gpu};
-pub use offscreen::{Offscreen, render_to_image, save_png};
+pub use offscreen::{Msaa, Offscreen, render_to_image, save_png};
 pub use renderer::Renderer;
 pub use scene::{CameraKind, Component, ForceArrow, HelicopterPose, RotorState, SceneSnapshot};
+pub use sequence::{FrameWriter, SequenceStats, render_sequence};

@@ -10,8 +10,33 @@ use std::path::Path;
 
 /// Colour format of off-screen images: sRGB-encoded 8-bit RGBA (shaders output linear).
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-/// MSAA samples used off-screen.
+/// MSAA samples used off-screen by [`Offscreen::renderer`] (see [`Msaa`]).
 pub const OFFSCREEN_SAMPLES: u32 = 4;
+
+/// Multisample anti-aliasing of off-screen frames: the sample-count option.
+///
+/// On the software adapter (lavapipe, 2 cores) `X4` costs about 1.7× the render time of
+/// `Off` (every covered sample is depth-tested, blended and stored, and the 4-sample
+/// colour target is resolved each frame); `Off` is the choice for long replays that must
+/// run at 30 frames/s or more, `X4` for stills and golden images.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Msaa {
+    /// One sample per pixel: aliased edges, fastest.
+    Off,
+    /// Four samples per pixel, resolved into the target (the default).
+    #[default]
+    X4,
+}
+
+impl Msaa {
+    /// The MSAA sample count: 1 or 4.
+    pub fn sample_count(self) -> u32 {
+        match self {
+            Msaa::Off => 1,
+            Msaa::X4 => 4,
+        }
+    }
+}
 
 /// Bytes per readback row for `width` RGBA8 pixels, rounded up to the copy alignment.
 pub fn padded_bytes_per_row(width: u32) -> u32 {
@@ -23,6 +48,10 @@ pub fn padded_bytes_per_row(width: u32) -> u32 {
 /// Copy `height` rows of `width` RGBA8 pixels out of a buffer whose rows are `padded_bpr` bytes.
 pub fn unpad_rows(padded: &[u8], width: u32, height: u32, padded_bpr: u32) -> Vec<u8> {
     let row = width as usize * 4;
+    if padded_bpr as usize == row {
+        // No padding (width a multiple of 64 px, e.g. 640 or 1280): one copy.
+        return padded[..row * height as usize].to_vec();
+    }
     let mut out = Vec::with_capacity(row * height as usize);
     for r in 0..height as usize {
         let start = r * padded_bpr as usize;
@@ -45,27 +74,9 @@ impl Offscreen {
     /// A `width`×`height` target; errors if the size is 0 or beyond the device limit.
     pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<Offscreen, RenderError> {
         check_size(&gpu.device, width, height)?;
-        let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("offscreen colour"),
-            size: wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: OFFSCREEN_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
+        let texture = color_target(gpu, width, height);
         let view = texture.create_view(&Default::default());
-        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: u64::from(padded_bytes_per_row(width)) * u64::from(height),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
+        let readback = readback_buffer(gpu, width, height);
         Ok(Offscreen {
             width,
             height,
@@ -92,13 +103,18 @@ impl Offscreen {
 
     /// A renderer whose pipelines match this target's format and sample count.
     pub fn renderer(gpu: &Gpu) -> Renderer {
-        Offscreen::renderer_with_samples(gpu, OFFSCREEN_SAMPLES)
+        Offscreen::renderer_with_msaa(gpu, Msaa::default())
     }
 
-    /// As [`Offscreen::renderer`] with another MSAA sample count (1 = off: about twice as
-    /// fast on the software adapter, for long replays where speed beats edge quality).
-    pub fn renderer_with_samples(gpu: &Gpu, sample_count: u32) -> Renderer {
-        Renderer::new(&gpu.device, &gpu.queue, OFFSCREEN_FORMAT, sample_count)
+    /// As [`Offscreen::renderer`] with a chosen anti-aliasing ([`Msaa::Off`] is about 1.7×
+    /// faster on the software adapter, for long replays where speed beats edge quality).
+    pub fn renderer_with_msaa(gpu: &Gpu, msaa: Msaa) -> Renderer {
+        Renderer::new(
+            &gpu.device,
+            &gpu.queue,
+            OFFSCREEN_FORMAT,
+            msaa.sample_count(),
+        )
     }
 
     /// Draw `scene` and wait until the GPU has finished (no readback).
@@ -143,63 +159,116 @@ impl Offscreen {
             self.width,
             self.height,
         )?;
-        self.encode_copy(&mut encoder);
-        gpu.queue.submit([encoder.finish()]);
-        self.read_back(gpu)
-    }
-
-    fn encode_copy(&self, encoder: &mut wgpu::CommandEncoder) {
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &self.texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &self.readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_bytes_per_row(self.width)),
-                    rows_per_image: Some(self.height),
-                },
-            },
-            wgpu::Extent3d {
-                width: self.width,
-                height: self.height,
-                depth_or_array_layers: 1,
-            },
+        encode_readback_copy(
+            &mut encoder,
+            &self.texture,
+            &self.readback,
+            self.width,
+            self.height,
         );
-    }
-
-    fn read_back(&self, gpu: &Gpu) -> Result<RgbaImage, RenderError> {
-        let slice = self.readback.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            // The receiver waits below; a send error only means it gave up.
-            let _ = tx.send(r);
-        });
+        gpu.queue.submit([encoder.finish()]);
+        let rx = request_map(&self.readback);
         gpu.device
             .poll(wgpu::PollType::wait_indefinitely())
             .map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let pixels = {
-            let view = slice
-                .get_mapped_range()
-                .map_err(|e| RenderError::Readback(e.to_string()))?;
-            unpad_rows(
-                &view,
-                self.width,
-                self.height,
-                padded_bytes_per_row(self.width),
-            )
-        };
-        self.readback.unmap();
-        RgbaImage::from_raw(self.width, self.height, pixels)
-            .ok_or_else(|| RenderError::Readback("pixel buffer has the wrong length".to_owned()))
+        read_mapped(&self.readback, &rx, self.width, self.height)
     }
+}
+
+/// The single-sample colour texture frames are resolved into and copied from.
+pub(crate) fn color_target(gpu: &Gpu, width: u32, height: u32) -> wgpu::Texture {
+    gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("offscreen colour"),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: OFFSCREEN_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    })
+}
+
+/// A mappable buffer holding one padded `width`×`height` frame.
+pub(crate) fn readback_buffer(gpu: &Gpu, width: u32, height: u32) -> wgpu::Buffer {
+    gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size: u64::from(padded_bytes_per_row(width)) * u64::from(height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    })
+}
+
+/// Record the copy of `texture` into `buffer` (rows padded to the copy alignment).
+pub(crate) fn encode_readback_copy(
+    encoder: &mut wgpu::CommandEncoder,
+    texture: &wgpu::Texture,
+    buffer: &wgpu::Buffer,
+    width: u32,
+    height: u32,
+) {
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded_bytes_per_row(width)),
+                rows_per_image: Some(height),
+            },
+        },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+    );
+}
+
+/// The outcome of a `map_async` request, delivered when the device is polled.
+pub(crate) type MapResult = std::sync::mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>;
+
+/// Ask for `buffer` to be mapped for reading once the GPU work writing it is done (call
+/// after submitting that work).
+pub(crate) fn request_map(buffer: &wgpu::Buffer) -> MapResult {
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+        // The receiver waits in `read_mapped`; a send error only means it gave up.
+        let _ = tx.send(r);
+    });
+    rx
+}
+
+/// The image in a buffer whose mapping `rx` reports (the device must have been polled
+/// past the submission that wrote it); unmaps the buffer.
+pub(crate) fn read_mapped(
+    buffer: &wgpu::Buffer,
+    rx: &MapResult,
+    width: u32,
+    height: u32,
+) -> Result<RgbaImage, RenderError> {
+    rx.recv()
+        .map_err(|e| RenderError::Readback(e.to_string()))?
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    let pixels = {
+        let view = buffer
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        unpad_rows(&view, width, height, padded_bytes_per_row(width))
+    };
+    buffer.unmap();
+    RgbaImage::from_raw(width, height, pixels)
+        .ok_or_else(|| RenderError::Readback("pixel buffer has the wrong length".to_owned()))
 }
 
 /// Render one scene to an image (creates the pipelines and target each call: for one-off

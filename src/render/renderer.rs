@@ -338,6 +338,11 @@ impl Renderer {
         }
     }
 
+    /// The MSAA sample count the pipelines were built for (1 = no MSAA).
+    pub fn sample_count(&self) -> u32 {
+        self.sample_count
+    }
+
     /// The colour format the pipelines were built for.
     pub fn color_format(&self) -> wgpu::TextureFormat {
         self.color_format

@@ -47,7 +47,7 @@ fn bench_render(c: &mut Criterion) {
         });
     }
     // The same end-to-end frame without MSAA, for comparison.
-    let mut no_msaa = Offscreen::renderer_with_samples(&gpu, 1);
+    let mut no_msaa = Offscreen::renderer_with_msaa(&gpu, rotorsim::render::Msaa::Off);
     let mut target = Offscreen::new(&gpu, 640, 480).expect("target");
     let mut frame = 0u32;
     group.bench_function("render_readback_png_640x480_msaa1", |b| {

@@ -1,5 +1,5 @@
 //! render: renderer tests on the software adapter (Mesa lavapipe in CI): golden images,
-//! camera math, readback row padding, shader validation and bad input.
+//! camera math, readback row padding, shader validation, bad input and the pipelined sequence API.
 
 mod camera;
 mod common;
@@ -7,5 +7,6 @@ mod errors;
 mod golden;
 mod readback;
 mod scenes;
+mod sequence;
 mod shaders;
 mod snapshots;
