@@ -8,10 +8,10 @@
 //!
 //! Pass order inside [`Renderer::encode`]: ground (pattern, runway, helipad, shadow)
 //! → opaque meshes (environment, course, airframe, blades, force arrows) → sky (only where
-//! nothing was drawn) → translucent rotor
-//! discs, all in one MSAA 4× pass resolved into the target. An overlay pass (HUD, text) is
-//! added later by encoding after [`Renderer::encode`] into the same encoder with
-//! `LoadOp::Load` on the resolved target.
+//! nothing was drawn) → translucent rotor discs, all in one pass (MSAA 4× resolved into
+//! the target by default; see [`Msaa`]). An overlay pass (HUD, text) is added later by
+//! encoding after [`Renderer::encode`] into the same encoder with `LoadOp::Load` on the
+//! resolved target.
 
 pub mod airframe_mesh;
 pub mod camera;

@@ -15,10 +15,13 @@ pub const OFFSCREEN_SAMPLES: u32 = 4;
 
 /// Multisample anti-aliasing of off-screen frames: the sample-count option.
 ///
-/// On the software adapter (lavapipe, 2 cores) `X4` costs about 1.7× the render time of
-/// `Off` (every covered sample is depth-tested, blended and stored, and the 4-sample
-/// colour target is resolved each frame); `Off` is the choice for long replays that must
-/// run at 30 frames/s or more, `X4` for stills and golden images.
+/// On the software adapter (lavapipe) `X4` costs about 2.3× the CPU time of `Off` per
+/// frame (640×480: ~85 vs ~37 ms of CPU over both cores). The fragment shaders run once
+/// per pixel either way; the extra cost is lavapipe's per-sample rasterisation, depth test
+/// and colour write (the full-screen ground and sky dominate) plus the clear and resolve
+/// of the 4-sample targets. With 2 cores only `Off` reaches 30 frames/s end to end
+/// (render, readback, PNG, file) through [`crate::render::sequence`]; use `X4` for stills
+/// and golden images, or on a real GPU where it is nearly free.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Msaa {
     /// One sample per pixel: aliased edges, fastest.
@@ -106,8 +109,8 @@ impl Offscreen {
         Offscreen::renderer_with_msaa(gpu, Msaa::default())
     }
 
-    /// As [`Offscreen::renderer`] with a chosen anti-aliasing ([`Msaa::Off`] is about 1.7×
-    /// faster on the software adapter, for long replays where speed beats edge quality).
+    /// As [`Offscreen::renderer`] with a chosen anti-aliasing ([`Msaa::Off`] is about twice
+    /// as fast on the software adapter, for long replays where speed beats edge quality).
     pub fn renderer_with_msaa(gpu: &Gpu, msaa: Msaa) -> Renderer {
         Renderer::new(
             &gpu.device,
@@ -285,6 +288,11 @@ pub fn render_to_image(
 }
 
 /// PNG bytes of an image (fast compression: replay writes thousands of frames).
+///
+/// Lossless; deflate is `fdeflate`'s ultra-fast mode with the `Sub` row filter: at
+/// 640×480 about 2.2 ms per frame and ~136 KiB, as small as the adaptive filter (3.6 ms)
+/// and half the size of `Up` (2.9 ms, 275 KiB); no compression is slower to write
+/// (1.2 MB a frame).
 pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, RenderError> {
     let mut bytes = Vec::new();
     write_png(img, &mut bytes).map_err(|reason| RenderError::WritePng {
@@ -296,7 +304,7 @@ pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, RenderError> {
 
 fn write_png(img: &RgbaImage, w: impl std::io::Write) -> Result<(), String> {
     use image::codecs::png::{CompressionType, FilterType, PngEncoder};
-    let encoder = PngEncoder::new_with_quality(w, CompressionType::Fast, FilterType::Adaptive);
+    let encoder = PngEncoder::new_with_quality(w, CompressionType::Fast, FilterType::Sub);
     img.write_with_encoder(encoder).map_err(|e| e.to_string())
 }
 

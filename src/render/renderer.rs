@@ -449,7 +449,12 @@ impl Renderer {
                         b: f64::from(h[2]),
                         a: 1.0,
                     }),
-                    store: wgpu::StoreOp::Store,
+                    // With MSAA only the resolved target is kept.
+                    store: if resolve_target.is_some() {
+                        wgpu::StoreOp::Discard
+                    } else {
+                        wgpu::StoreOp::Store
+                    },
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {

@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 fn fresh_dir(name: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("sequence-{name}"));
     let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&dir).expect("create test dir");
     dir
 }
 
@@ -38,18 +38,20 @@ fn check_matches_single_frame_path(msaa: Msaa, name: &str, (w, h): (u32, u32)) {
     let n = (FrameWriter::IN_FLIGHT + FrameWriter::QUEUED + 3) as u32;
     let frames = frames(n, &dir);
     let mut renderer = Offscreen::renderer_with_msaa(g, msaa);
-    let stats = render_sequence(g, &mut renderer, w, h, frames.clone()).unwrap();
+    let stats = render_sequence(g, &mut renderer, w, h, frames.clone()).expect("sequence");
     assert_eq!(stats.frames, n as usize);
     assert!(stats.frames_per_second() > 0.0);
-    let written = std::fs::read_dir(&dir).unwrap().count();
+    let written = std::fs::read_dir(&dir).expect("read dir").count();
     assert_eq!(written, n as usize, "files in {}", dir.display());
 
-    let mut single = Offscreen::new(g, w, h).unwrap();
+    let mut single = Offscreen::new(g, w, h).expect("target");
     let mut fresh_renderer = Offscreen::renderer_with_msaa(g, msaa);
     for (scene, path) in &frames {
-        let img = single.render_image(g, &mut fresh_renderer, scene).unwrap();
-        let want = encode_png(&img).unwrap();
-        let got = std::fs::read(path).unwrap();
+        let img = single
+            .render_image(g, &mut fresh_renderer, scene)
+            .expect("single frame");
+        let want = encode_png(&img).expect("encode");
+        let got = std::fs::read(path).expect("read sequence frame");
         assert!(
             got == want,
             "{} differs from the single-frame render ({} vs {} bytes)",
