@@ -3,14 +3,15 @@
 //! Layout: [`scene`] is the plain-data input (no wgpu types); [`frames`] holds the one
 //! NED → GPU-world conversion; [`camera`] builds `clip_from_world`; [`gpu`] picks the
 //! adapter; the `*_mesh` modules build geometry on the CPU; [`renderer`] owns the
-//! pipelines and composes the passes; [`offscreen`] renders to images and PNG files.
+//! pipelines and composes the passes; [`offscreen`] renders to images and PNG files;
+//! [`sequence`] renders many frames to PNG files with readback and encoding pipelined.
 //!
 //! Pass order inside [`Renderer::encode`]: ground (pattern, runway, helipad, shadow)
 //! → opaque meshes (environment, course, airframe, blades, force arrows) → sky (only where
-//! nothing was drawn) → translucent rotor
-//! discs, all in one MSAA 4× pass resolved into the target. An overlay pass (HUD, text) is
-//! added later by encoding after [`Renderer::encode`] into the same encoder with
-//! `LoadOp::Load` on the resolved target.
+//! nothing was drawn) → translucent rotor discs, all in one pass (MSAA 4× resolved into
+//! the target by default; see [`Msaa`]). An overlay pass (HUD, text) is added later by
+//! encoding after [`Renderer::encode`] into the same encoder with `LoadOp::Load` on the
+//! resolved target.
 
 pub mod airframe_mesh;
 pub mod camera;
@@ -25,12 +26,14 @@ pub mod offscreen;
 pub mod renderer;
 pub mod rotor_mesh;
 pub mod scene;
+pub mod sequence;
 pub mod shaders;
 
 pub use camera::Camera;
 pub use error::RenderError;
 pub use from_dynamics::helicopter_pose;
 pub use gpu::{AdapterChoice, Gpu};
-pub use offscreen::{Offscreen, render_to_image, save_png};
+pub use offscreen::{Msaa, Offscreen, render_to_image, save_png};
 pub use renderer::Renderer;
 pub use scene::{CameraKind, Component, ForceArrow, HelicopterPose, RotorState, SceneSnapshot};
+pub use sequence::{FrameWriter, SequenceStats, render_sequence};

@@ -338,6 +338,11 @@ impl Renderer {
         }
     }
 
+    /// The MSAA sample count the pipelines were built for (1 = no MSAA).
+    pub fn sample_count(&self) -> u32 {
+        self.sample_count
+    }
+
     /// The colour format the pipelines were built for.
     pub fn color_format(&self) -> wgpu::TextureFormat {
         self.color_format
@@ -444,7 +449,12 @@ impl Renderer {
                         b: f64::from(h[2]),
                         a: 1.0,
                     }),
-                    store: wgpu::StoreOp::Store,
+                    // With MSAA only the resolved target is kept.
+                    store: if resolve_target.is_some() {
+                        wgpu::StoreOp::Discard
+                    } else {
+                        wgpu::StoreOp::Store
+                    },
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
