@@ -39,9 +39,15 @@ pub struct Course {
     /// Phases of the manoeuvre, in order (for the later scorer; descriptive for now).
     #[serde(default)]
     pub phases: Vec<Phase>,
-    /// Desired/adequate performance tolerances.
+    /// Desired/adequate performance tolerances: the scoring criteria.
     #[serde(default)]
     pub tolerances: Vec<Tolerance>,
+    /// How the scorer finds the start and end of the manoeuvre, if the course is scored.
+    #[serde(default)]
+    pub detection: Option<Detection>,
+    /// Waypoints the scripted pilot flies, in order, after the start hover.
+    #[serde(default)]
+    pub route: Vec<Waypoint>,
     /// Things to draw.
     #[serde(default)]
     pub markers: Vec<Marker>,
@@ -76,12 +82,112 @@ pub struct Phase {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Bound {
-    /// |value − reference| ≤ limit.
+    /// |value − reference| ≤ limit throughout the window.
     PlusMinus,
-    /// value ≤ limit.
+    /// value ≤ limit throughout the window.
     Max,
-    /// value ≥ limit.
+    /// value ≥ limit throughout the window.
     Min,
+    /// The largest value in the window must reach the limit (aggressiveness: max ≥ limit).
+    ReachesAbove,
+    /// The smallest value in the window must reach the limit (min ≤ limit).
+    ReachesBelow,
+}
+
+/// A signal the scorer derives from the recorded state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Signal {
+    /// CG north position (m).
+    NorthM,
+    /// CG east position (m).
+    EastM,
+    /// Height of the wheels above flat ground (m).
+    WheelHeightM,
+    /// Heading (deg, clockwise from north, wrapped to ±180 about the reference).
+    HeadingDeg,
+    /// Pitch attitude (deg, nose up +).
+    PitchDeg,
+    /// Roll attitude (deg, right wing down +).
+    RollDeg,
+    /// Horizontal ground speed (kt).
+    GroundSpeedKt,
+    /// Manoeuvre time from detected start to detected end (s); the window is ignored.
+    ManeuverTimeS,
+}
+
+/// Which part of the run a tolerance applies to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Window {
+    /// From the detected start to the detected end of the manoeuvre.
+    #[default]
+    Maneuver,
+    /// The stabilised hover after the detected end (`detection.final_hover_s` long).
+    FinalHover,
+    /// From the detected start to the end of the final hover.
+    ManeuverAndFinalHover,
+}
+
+/// How the scorer detects the manoeuvre (all distances m, speeds m/s, times s).
+///
+/// Start: the **last** time the aircraft leaves the start box (±`start_box_m` horizontally and
+/// vertically around its first recorded hover position) before the end is reached, so a pilot
+/// who hesitates, drifts out and back, or pauses inside the box does not start the clock.
+/// End: the first time the aircraft is inside the end box (horizontal distance to
+/// `end_ground_ned_m` ≤ `end_box_m`, |wheel height − `end_wheel_height_m`| ≤ `end_height_box_m`)
+/// with ground speed and vertical speed below `stabilized_speed_m_s`, and stays so for
+/// `stabilized_for_s`; the end time is the start of that stretch.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Detection {
+    /// Half-size of the start box (m).
+    pub start_box_m: f64,
+    /// End hover point on the ground `[north_m, east_m]`.
+    pub end_ground_ned_m: [f64; 2],
+    /// End hover wheel height (m).
+    pub end_wheel_height_m: f64,
+    /// Horizontal radius of the end box (m).
+    pub end_box_m: f64,
+    /// Vertical half-size of the end box (m).
+    pub end_height_box_m: f64,
+    /// Speed below which the hover counts as stabilised (m/s).
+    pub stabilized_speed_m_s: f64,
+    /// How long the stabilised hover must last (s).
+    pub stabilized_for_s: f64,
+    /// Length of the final-hover window after the end (s).
+    pub final_hover_s: f64,
+}
+
+/// A point of the scripted pilot's route.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Waypoint {
+    /// Phase name while flying to this point (e.g. `remask`).
+    pub phase: String,
+    /// Target on the ground `[north_m, east_m]`.
+    pub ground_ned_m: [f64; 2],
+    /// Target wheel height (m).
+    pub wheel_height_m: f64,
+    /// Horizontal speed limit on the way (m/s).
+    #[serde(default = "default_route_speed")]
+    pub max_speed_m_s: f64,
+    /// Climb/descent rate limit on the way (m/s).
+    #[serde(default = "default_route_climb")]
+    pub max_climb_rate_m_s: f64,
+    /// Start the next leg when within this distance (m, horizontal and vertical).
+    #[serde(default = "default_route_capture")]
+    pub capture_m: f64,
+}
+
+fn default_route_speed() -> f64 {
+    5.0
+}
+fn default_route_climb() -> f64 {
+    2.0
+}
+fn default_route_capture() -> f64 {
+    1.0
 }
 
 /// A desired/adequate performance tolerance.
@@ -107,6 +213,15 @@ pub struct Tolerance {
     /// Free-text note (reference line, when it applies).
     #[serde(default)]
     pub note: String,
+    /// The signal the limit applies to; `None`: descriptive only (not scored).
+    #[serde(default)]
+    pub signal: Option<Signal>,
+    /// Reference value for `plus_minus` (same unit as the signal).
+    #[serde(default)]
+    pub reference: f64,
+    /// Where in the run the limit applies.
+    #[serde(default)]
+    pub window: Window,
 }
 
 /// Named marker colours (sRGB); the renderer maps them to linear colours.
@@ -328,9 +443,24 @@ impl Course {
     fn validate(&self) -> Result<(), String> {
         for t in &self.tolerances {
             let ordered = match t.bound {
-                Bound::PlusMinus | Bound::Max => t.desired <= t.adequate,
-                Bound::Min => t.desired >= t.adequate,
+                Bound::PlusMinus | Bound::Max | Bound::ReachesBelow => t.desired <= t.adequate,
+                Bound::Min | Bound::ReachesAbove => t.desired >= t.adequate,
             };
+            if t.signal.is_some() && self.detection.is_none() {
+                return Err(format!(
+                    "tolerance '{}' has a signal but the course has no [detection]",
+                    t.quantity
+                ));
+            }
+            if ![t.desired, t.adequate, t.reference]
+                .iter()
+                .all(|v| v.is_finite())
+            {
+                return Err(format!(
+                    "tolerance '{}': limits must be finite numbers",
+                    t.quantity
+                ));
+            }
             if !ordered {
                 return Err(format!(
                     "tolerance '{}': desired {} must be inside adequate {}",

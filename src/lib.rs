@@ -7,6 +7,10 @@
 //! - [`analysis`]: linearisation about a trim, eigenvalues with mode names.
 //! - [`autopilot`]: the thesis's PID holds (velocity, heading, height) used by batch runs.
 //! - [`course`]: ADS-33 course data (geometry, tolerances, provenance) from `assets/courses`.
+//! - [`guidance`]: the scripted MTE pilot (route from the course file → autopilot targets).
+//! - [`record`]: flight recordings (CSV with a metadata header) and their strict reader.
+//! - [`scoring`]: automatic ADS-33 MTE scoring (phase detection, desired/adequate), driven by
+//!   the course files only.
 //! - [`signals`]: open-loop test inputs (steps, doublets).
 //! - [`config`]: reading parameter files with errors that name the file and key.
 //! - [`units`]: unit conversions at the I/O boundaries.
@@ -21,7 +25,10 @@ pub mod autopilot;
 pub mod config;
 pub mod course;
 pub mod dynamics;
+pub mod guidance;
+pub mod record;
 #[cfg(feature = "render")]
 pub mod render;
+pub mod scoring;
 pub mod signals;
 pub mod units;

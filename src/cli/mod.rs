@@ -1,6 +1,7 @@
 //! Command-line interface (clap derive); doc comments are the `--help` text.
 
 mod linearize;
+mod mte;
 #[cfg(feature = "render")]
 mod render;
 mod simulate;
@@ -28,6 +29,12 @@ pub enum Command {
     Linearize(linearize::LinearizeArgs),
     /// Fly a headless batch simulation from trim and write a CSV of the whole state.
     Simulate(simulate::SimulateArgs),
+    /// Fly an ADS-33 MTE with the scripted pilot (PID holds + route guidance) and record it.
+    Autopilot(mte::AutopilotArgs),
+    /// Score a recorded MTE run: per criterion limit, worst value, time and result.
+    Score(mte::ScoreArgs),
+    /// Attach a pilot rating (IAI or Cooper-Harper) to a recording.
+    Rate(mte::RateArgs),
     /// Render the helicopter in trim over a course to a PNG, off-screen (GPU or software adapter).
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
@@ -76,6 +83,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Trim(a) => trim::run(&a),
         Command::Linearize(a) => linearize::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::Autopilot(a) => mte::run_autopilot(&a),
+        Command::Score(a) => mte::run_score(&a),
+        Command::Rate(a) => mte::run_rate(&a),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
     }

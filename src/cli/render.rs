@@ -4,19 +4,15 @@ use std::path::PathBuf;
 use std::str::FromStr;
 
 use anyhow::Context;
-use nalgebra::{UnitQuaternion, Vector3};
 use rotorsim::course::Course;
-use rotorsim::dynamics::{Environment, TrimRequest, trim};
+use rotorsim::dynamics::Environment;
+use rotorsim::guidance::trim_at_point;
 use rotorsim::render::{
     AdapterChoice, CameraKind, Gpu, SceneSnapshot, helicopter_pose, render_to_image, save_png,
 };
 use rotorsim::units::MPS_PER_KT;
 
 use super::ModelArgs;
-
-/// Height of the CG above the wheel bottoms (m): static ground line WL 184.8 vs CG WL 247.2
-/// (uh60a.md §1.2, TM 1-1520-237-10 drawings).
-const CG_ABOVE_WHEELS_M: f64 = (247.2 - 184.8) * 0.0254;
 
 /// Arguments of `rotorsim render`.
 #[derive(Debug, clap::Args)]
@@ -74,14 +70,8 @@ pub fn run(a: &RenderArgs) -> anyhow::Result<()> {
         ),
         None => ([0.0, 0.0], 15.0, 0.0),
     };
-    let mut req = TrimRequest::level(a.speed * MPS_PER_KT);
-    req.altitude = wheel_h + CG_ABOVE_WHEELS_M;
-    let t = trim(&heli, &req, &env)?;
-    // The trim flies north; turn it onto the course heading and put it over the start point.
-    let mut state = t.state;
-    state.world_from_body =
-        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), heading) * state.world_from_body;
-    state.position_ned = Vector3::new(ground[0], ground[1], -req.altitude);
+    let t = trim_at_point(&heli, a.speed * MPS_PER_KT, ground, wheel_h, heading, &env)?;
+    let state = t.state;
     let mut scene = SceneSnapshot::new(helicopter_pose(&heli, &state, &t.evaluation));
     scene.course = course;
     scene.camera = camera;

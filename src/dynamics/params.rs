@@ -105,6 +105,13 @@ file_section!(
     }
 );
 file_section!(
+    /// `[gear]`: landing-gear geometry (stations of the wheel contact points).
+    GearFile {
+        main_wheel_station_in: f64, main_wheel_butt_line_in: f64, tail_wheel_station_in: f64,
+        ground_line_waterline_in: f64,
+    }
+);
+file_section!(
     /// `[scas]`: proportional stability augmentation.
     ScasFile { enabled: bool, k_theta: f64, k_q: f64, k_phi: f64, k_p: f64 }
 );
@@ -126,6 +133,7 @@ pub struct ParamsFile {
     pub fin: FinFile,
     pub controls: ControlsFile,
     pub scas: ScasFile,
+    pub gear: GearFile,
 }
 
 /// A 1-D table for linear interpolation, breakpoints in radians.
@@ -355,6 +363,17 @@ pub struct ControlParams {
     pub k_p: f64,
 }
 
+/// Landing-gear geometry (body axes about the CG, m).
+#[derive(Debug, Clone)]
+pub struct GearParams {
+    /// Left and right main-wheel contact points on the static ground line.
+    pub main_wheels_body: [Vector3<f64>; 2],
+    /// Tail-wheel contact point.
+    pub tail_wheel_body: Vector3<f64>,
+    /// Height of the CG above the wheel contact points (m), level attitude.
+    pub cg_above_wheels: f64,
+}
+
 /// Every parameter the model uses, in SI units and body axes.
 #[derive(Debug, Clone)]
 pub struct HelicopterParams {
@@ -372,6 +391,8 @@ pub struct HelicopterParams {
     pub fin: FinParams,
     /// Controls.
     pub controls: ControlParams,
+    /// Landing gear.
+    pub gear: GearParams,
 }
 
 /// The bundled UH-60A parameter file (TM-85890 configuration).
@@ -700,7 +721,39 @@ impl HelicopterParams {
             k_p: f.scas.k_p,
         };
 
+        let g = &f.gear;
+        for (k, x) in [
+            ("gear.main_wheel_station_in", g.main_wheel_station_in),
+            ("gear.main_wheel_butt_line_in", g.main_wheel_butt_line_in),
+            ("gear.tail_wheel_station_in", g.tail_wheel_station_in),
+            ("gear.ground_line_waterline_in", g.ground_line_waterline_in),
+        ] {
+            v.finite(k, x)?;
+        }
+        if g.ground_line_waterline_in >= f.cg.waterline_in {
+            return Err(v.invalid(
+                "gear.ground_line_waterline_in",
+                "the ground line must be below the CG waterline",
+            ));
+        }
+        let gear = GearParams {
+            main_wheels_body: [
+                body(
+                    g.main_wheel_station_in,
+                    -g.main_wheel_butt_line_in,
+                    g.ground_line_waterline_in,
+                ),
+                body(
+                    g.main_wheel_station_in,
+                    g.main_wheel_butt_line_in,
+                    g.ground_line_waterline_in,
+                ),
+            ],
+            tail_wheel_body: body(g.tail_wheel_station_in, 0.0, g.ground_line_waterline_in),
+            cg_above_wheels: (f.cg.waterline_in - g.ground_line_waterline_in) * M_PER_IN,
+        };
         Ok(Self {
+            gear,
             mass: MassParams {
                 mass: m.mass_kg,
                 ixx: m.ixx_kg_m2,

@@ -1,0 +1,521 @@
+//! Flight recordings: a CSV stream with a `#` metadata header, one row per physics step, and
+//! a strict reader that names the file, line and column of any problem.
+//!
+//! Loading in one line: pandas `pd.read_csv("run.csv", comment="#")`; MATLAB
+//! `readtable("run.csv", "CommentStyle", "#")`. Floats are written in Rust's shortest
+//! round-trip form, so the recorded state re-creates the simulation state bit for bit.
+//! The writer flushes every [`FLUSH_EVERY`] rows (1 s at the default step), so a crash or
+//! kill loses at most the last second; the reader accepts a file cut off mid-line and keeps
+//! every complete line.
+
+use std::io::Write;
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+use crate::dynamics::{BladePitch, Evaluation, Helicopter, Loads, PilotInputs, State};
+
+/// Recording format version written and accepted.
+pub const FORMAT_VERSION: u32 = 1;
+/// Rows between flushes.
+pub const FLUSH_EVERY: usize = 256;
+
+/// The columns, in order. The first 28 are the exact simulation state and inputs; the rest
+/// are derived values for people and tools.
+pub const COLUMNS: [&str; 70] = [
+    "time_s",
+    "collective_pct",
+    "lon_cyclic_pct",
+    "lat_cyclic_pct",
+    "pedal_pct",
+    "theta0_rad",
+    "theta1s_rad",
+    "theta1c_rad",
+    "theta0t_rad",
+    "pitch_bias_pct",
+    "north_m",
+    "east_m",
+    "down_m",
+    "u_m_s",
+    "v_m_s",
+    "w_m_s",
+    "qw",
+    "qx",
+    "qy",
+    "qz",
+    "p_rad_s",
+    "q_rad_s",
+    "r_rad_s",
+    "lambda0_main",
+    "lambda0_tail",
+    "wind_north_m_s",
+    "wind_east_m_s",
+    "wind_down_m_s",
+    "roll_deg",
+    "pitch_deg",
+    "heading_deg",
+    "airspeed_m_s",
+    "wheel_height_m",
+    "beta0_rad",
+    "beta1c_rad",
+    "beta1s_rad",
+    "main_rotor_power_kw",
+    "tail_rotor_power_kw",
+    "mr_fx_n",
+    "mr_fy_n",
+    "mr_fz_n",
+    "mr_mx_nm",
+    "mr_my_nm",
+    "mr_mz_nm",
+    "tr_fx_n",
+    "tr_fy_n",
+    "tr_fz_n",
+    "tr_mx_nm",
+    "tr_my_nm",
+    "tr_mz_nm",
+    "fus_fx_n",
+    "fus_fy_n",
+    "fus_fz_n",
+    "fus_mx_nm",
+    "fus_my_nm",
+    "fus_mz_nm",
+    "tp_fx_n",
+    "tp_fy_n",
+    "tp_fz_n",
+    "tp_mx_nm",
+    "tp_my_nm",
+    "tp_mz_nm",
+    "fin_fx_n",
+    "fin_fy_n",
+    "fin_fz_n",
+    "fin_mx_nm",
+    "fin_my_nm",
+    "fin_mz_nm",
+    "phase",
+    "event",
+];
+/// Number of numeric columns (all but `phase` and `event`).
+const NUMERIC: usize = COLUMNS.len() - 2;
+
+/// Metadata at the head of a recording.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Meta {
+    /// Format version.
+    pub format_version: u32,
+    /// Version of rotorsim that wrote it.
+    pub rotorsim_version: String,
+    /// FNV-1a 64 hash of the helicopter parameter text (`fnv1a64:…`).
+    pub model_config_hash: String,
+    /// Which parameter file.
+    pub model_config: String,
+    /// Integration step (s).
+    pub dt_s: f64,
+    /// Course name, or `none`.
+    pub course: String,
+    /// Start condition in words.
+    pub start: String,
+    /// Seed of any random inputs (0 if none).
+    pub seed: u64,
+    /// Program that wrote it (`autopilot`, `simulate`, `fly`).
+    pub source: String,
+    /// Other `key = value` lines (ratings appended later, ...), in file order.
+    pub extra: Vec<(String, String)>,
+}
+
+/// FNV-1a 64-bit hash, as `fnv1a64:<16 hex digits>` (stable across platforms and versions).
+pub fn config_hash(text: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("fnv1a64:{h:016x}")
+}
+
+/// One recorded step: the state at `state.time` and the inputs applied from it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Exact state.
+    pub state: State,
+    /// Pilot inputs applied over the next step.
+    pub inputs: PilotInputs,
+    /// Wind, world NED (m/s).
+    pub wind_ned: Vector3<f64>,
+    /// Heading (rad), as derived from the state.
+    pub heading_rad: f64,
+    /// Wheel height above flat ground (m).
+    pub wheel_height_m: f64,
+    /// Flapping (β0, β1c, β1s) in rad.
+    pub flapping: [f64; 3],
+    /// MTE phase name, or empty.
+    pub phase: String,
+    /// Event (hard landing, rotor strike), or empty.
+    pub event: String,
+}
+
+/// A recording read back.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recording {
+    /// Header metadata.
+    pub meta: Meta,
+    /// Rows in time order.
+    pub rows: Vec<Row>,
+    /// Whether the last line was incomplete (the writer was killed) and dropped.
+    pub truncated: bool,
+}
+
+/// A recording that cannot be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RecordError {
+    /// Something is wrong at a given line.
+    #[error("{file}:{line}: {reason}")]
+    Line {
+        /// File name.
+        file: String,
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong and what to do.
+        reason: String,
+    },
+    /// The file has no data.
+    #[error("{file}: {reason}")]
+    File {
+        /// File name.
+        file: String,
+        /// What is wrong.
+        reason: String,
+    },
+}
+
+fn num(x: f64) -> String {
+    format!("{x}")
+}
+
+/// Streams rows to a writer.
+pub struct Recorder<W: Write> {
+    out: W,
+    rows_since_flush: usize,
+    wheel_offset: f64,
+}
+
+impl<W: Write> std::fmt::Debug for Recorder<W> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Recorder").finish_non_exhaustive()
+    }
+}
+
+impl<W: Write> Recorder<W> {
+    /// Writes the header block and the column line.
+    pub fn new(mut out: W, meta: &Meta, heli: &Helicopter) -> std::io::Result<Self> {
+        writeln!(out, "# rotorsim recording")?;
+        writeln!(out, "# format_version = {FORMAT_VERSION}")?;
+        writeln!(out, "# rotorsim_version = {}", meta.rotorsim_version)?;
+        writeln!(out, "# model_config_hash = {}", meta.model_config_hash)?;
+        writeln!(out, "# model_config = {}", meta.model_config)?;
+        writeln!(out, "# dt_s = {}", meta.dt_s)?;
+        writeln!(out, "# course = {}", meta.course)?;
+        writeln!(out, "# start = {}", meta.start)?;
+        writeln!(out, "# seed = {}", meta.seed)?;
+        writeln!(out, "# source = {}", meta.source)?;
+        for (k, v) in &meta.extra {
+            writeln!(out, "# {k} = {v}")?;
+        }
+        writeln!(out, "{}", COLUMNS.join(","))?;
+        out.flush()?;
+        Ok(Self {
+            out,
+            rows_since_flush: 0,
+            wheel_offset: heli.params().gear.cg_above_wheels,
+        })
+    }
+
+    /// Writes one row: `state` at its time, the `inputs` applied from it, and `eval` (the
+    /// model evaluated at `state`, e.g. `StepOutput::at_start`).
+    pub fn write(
+        &mut self,
+        state: &State,
+        inputs: &PilotInputs,
+        eval: &Evaluation,
+        wind_ned: &Vector3<f64>,
+        phase: &str,
+        event: &str,
+    ) -> std::io::Result<()> {
+        let q = state.world_from_body.quaternion();
+        let b = state.blade_pitch;
+        let (roll, pitch, yaw) = state.euler();
+        let mut v = vec![
+            state.time,
+            inputs.collective_pct,
+            inputs.lon_cyclic_pct,
+            inputs.lat_cyclic_pct,
+            inputs.pedal_pct,
+            b.theta0,
+            b.theta1s,
+            b.theta1c,
+            b.theta0t,
+            state.pitch_bias_pct,
+            state.position_ned.x,
+            state.position_ned.y,
+            state.position_ned.z,
+            state.velocity_body.x,
+            state.velocity_body.y,
+            state.velocity_body.z,
+            q.w,
+            q.i,
+            q.j,
+            q.k,
+            state.angular_velocity_body.x,
+            state.angular_velocity_body.y,
+            state.angular_velocity_body.z,
+            state.lambda0_main,
+            state.lambda0_tail,
+            wind_ned.x,
+            wind_ned.y,
+            wind_ned.z,
+            roll.to_degrees(),
+            pitch.to_degrees(),
+            yaw.to_degrees(),
+            eval.air.airspeed,
+            state.altitude() - self.wheel_offset,
+            eval.main_rotor.beta0,
+            eval.main_rotor.beta1c,
+            eval.main_rotor.beta1s,
+            eval.main_rotor.power / 1e3,
+            eval.tail_rotor.power / 1e3,
+        ];
+        let l = &eval.loads;
+        for c in [
+            &l.main_rotor,
+            &l.tail_rotor,
+            &l.fuselage,
+            &l.tailplane,
+            &l.fin,
+        ] {
+            let c: &Loads = c;
+            v.extend(c.force.iter().chain(c.moment.iter()));
+        }
+        let clean = |s: &str| s.replace([',', '\n', '\r'], " ");
+        let mut line: Vec<String> = v.into_iter().map(num).collect();
+        line.push(clean(phase));
+        line.push(clean(event));
+        writeln!(self.out, "{}", line.join(","))?;
+        self.rows_since_flush += 1;
+        if self.rows_since_flush >= FLUSH_EVERY {
+            self.out.flush()?;
+            self.rows_since_flush = 0;
+        }
+        Ok(())
+    }
+
+    /// Flushes and returns the writer.
+    pub fn finish(mut self) -> std::io::Result<W> {
+        self.out.flush()?;
+        Ok(self.out)
+    }
+}
+
+/// Parses a recording; `file` names it in errors.
+pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
+    let err = |line: usize, reason: String| RecordError::Line {
+        file: file.to_string(),
+        line,
+        reason,
+    };
+    let mut meta = Meta::default();
+    let mut header: Option<(usize, Vec<&str>)> = None;
+    let mut rows = Vec::new();
+    let mut truncated = false;
+    let ends_with_newline = text.ends_with('\n');
+    let lines: Vec<&str> = text.lines().collect();
+    let mut version_seen = false;
+    for (i, raw) in lines.iter().enumerate() {
+        let line_no = i + 1;
+        let line = raw.trim_end_matches('\r');
+        if line.trim().is_empty() {
+            continue;
+        }
+        if let Some(rest) = line.strip_prefix('#') {
+            if let Some((k, v)) = rest.split_once('=') {
+                let (k, v) = (k.trim(), v.trim());
+                match k {
+                    "format_version" => {
+                        let n: u32 = v.parse().map_err(|_| {
+                            err(line_no, format!("format_version '{v}' is not a number"))
+                        })?;
+                        if n != FORMAT_VERSION {
+                            return Err(err(
+                                line_no,
+                                format!(
+                                    "format version {n} is not supported (this rotorsim reads version {FORMAT_VERSION}); re-record or use a matching rotorsim"
+                                ),
+                            ));
+                        }
+                        meta.format_version = n;
+                        version_seen = true;
+                    }
+                    "rotorsim_version" => meta.rotorsim_version = v.into(),
+                    "model_config_hash" => meta.model_config_hash = v.into(),
+                    "model_config" => meta.model_config = v.into(),
+                    "dt_s" => {
+                        meta.dt_s = v
+                            .parse()
+                            .ok()
+                            .filter(|x: &f64| x.is_finite() && *x > 0.0)
+                            .ok_or_else(|| {
+                                err(line_no, format!("dt_s '{v}' is not a positive number"))
+                            })?
+                    }
+                    "course" => meta.course = v.into(),
+                    "start" => meta.start = v.into(),
+                    "seed" => {
+                        meta.seed = v
+                            .parse()
+                            .map_err(|_| err(line_no, format!("seed '{v}' is not an integer")))?
+                    }
+                    "source" => meta.source = v.into(),
+                    _ => meta.extra.push((k.to_string(), v.to_string())),
+                }
+            }
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').collect();
+        let Some((_, cols)) = &header else {
+            if !version_seen {
+                return Err(err(line_no, "no '# format_version = N' line before the column header: not a rotorsim recording".into()));
+            }
+            for (j, c) in COLUMNS.iter().enumerate() {
+                if fields.get(j).map(|f| f.trim()) != Some(*c) {
+                    return Err(err(
+                        line_no,
+                        format!(
+                            "column {} should be '{c}', found '{}'",
+                            j + 1,
+                            fields.get(j).unwrap_or(&"")
+                        ),
+                    ));
+                }
+            }
+            header = Some((line_no, fields));
+            continue;
+        };
+        let is_last = i == lines.len() - 1;
+        if fields.len() != cols.len() {
+            if is_last && !ends_with_newline {
+                truncated = true;
+                break;
+            }
+            return Err(err(
+                line_no,
+                format!("{} fields, the header has {}", fields.len(), cols.len()),
+            ));
+        }
+        let mut v = [0.0f64; NUMERIC];
+        for (j, x) in v.iter_mut().enumerate() {
+            let f = fields[j].trim();
+            let parsed: f64 = match f.parse() {
+                Ok(p) => p,
+                Err(_) if is_last && !ends_with_newline => {
+                    truncated = true;
+                    break;
+                }
+                Err(_) => {
+                    return Err(err(
+                        line_no,
+                        format!("column '{}': '{f}' is not a number", COLUMNS[j]),
+                    ));
+                }
+            };
+            if !parsed.is_finite() {
+                return Err(err(
+                    line_no,
+                    format!(
+                        "column '{}' holds {f}: recordings must not contain NaN or infinity",
+                        COLUMNS[j]
+                    ),
+                ));
+            }
+            *x = parsed;
+        }
+        if truncated {
+            break;
+        }
+        if is_last && !ends_with_newline {
+            truncated = true;
+            break;
+        }
+        let state = State {
+            time: v[0],
+            position_ned: Vector3::new(v[10], v[11], v[12]),
+            velocity_body: Vector3::new(v[13], v[14], v[15]),
+            world_from_body: UnitQuaternion::new_unchecked(Quaternion::new(
+                v[16], v[17], v[18], v[19],
+            )),
+            angular_velocity_body: Vector3::new(v[20], v[21], v[22]),
+            blade_pitch: BladePitch::from_array([v[5], v[6], v[7], v[8]]),
+            pitch_bias_pct: v[9],
+            lambda0_main: v[23],
+            lambda0_tail: v[24],
+        };
+        if let Some(prev) = rows.last() {
+            let prev: &Row = prev;
+            if state.time <= prev.state.time {
+                return Err(err(
+                    line_no,
+                    format!(
+                        "time {} s does not increase (previous row {} s)",
+                        state.time, prev.state.time
+                    ),
+                ));
+            }
+        }
+        rows.push(Row {
+            state,
+            inputs: PilotInputs::from_array([v[1], v[2], v[3], v[4]]),
+            wind_ned: Vector3::new(v[25], v[26], v[27]),
+            heading_rad: v[30].to_radians(),
+            wheel_height_m: v[32],
+            flapping: [v[33], v[34], v[35]],
+            phase: fields[NUMERIC].to_string(),
+            event: fields[NUMERIC + 1].to_string(),
+        });
+    }
+    if header.is_none() {
+        return Err(RecordError::File {
+            file: file.into(),
+            reason: "no column header line: empty or not a rotorsim recording".into(),
+        });
+    }
+    if rows.is_empty() {
+        return Err(RecordError::File {
+            file: file.into(),
+            reason: "the recording holds no complete data row".into(),
+        });
+    }
+    Ok(Recording {
+        meta,
+        rows,
+        truncated,
+    })
+}
+
+impl Recording {
+    /// The trajectory for the scorer.
+    pub fn samples(&self) -> Vec<crate::scoring::Sample> {
+        self.rows
+            .iter()
+            .map(|r| {
+                let (roll, pitch, yaw) = r.state.euler();
+                let v = r.state.velocity_ned();
+                crate::scoring::Sample {
+                    time_s: r.state.time,
+                    north_m: r.state.position_ned.x,
+                    east_m: r.state.position_ned.y,
+                    wheel_height_m: r.wheel_height_m,
+                    heading_rad: yaw,
+                    pitch_rad: pitch,
+                    roll_rad: roll,
+                    velocity_ned: [v.x, v.y, v.z],
+                }
+            })
+            .collect()
+    }
+}

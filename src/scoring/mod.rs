@@ -1,0 +1,312 @@
+//! Automatic scoring of ADS-33 mission-task-element runs (pure): phase detection and
+//! desired/adequate results per criterion, driven only by the course file.
+//!
+//! The scorer knows no course-specific number: every limit, reference, window and detection
+//! threshold comes from [`Course::tolerances`] and [`Course::detection`].
+
+use serde::Serialize;
+
+use crate::course::{Bound, Course, Detection, Signal, Window};
+
+/// One sample of the flown trajectory (SI, world NED).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time (s).
+    pub time_s: f64,
+    /// North position of the CG (m).
+    pub north_m: f64,
+    /// East position of the CG (m).
+    pub east_m: f64,
+    /// Wheel height above flat ground (m).
+    pub wheel_height_m: f64,
+    /// Heading ψ (rad).
+    pub heading_rad: f64,
+    /// Pitch θ (rad).
+    pub pitch_rad: f64,
+    /// Roll φ (rad).
+    pub roll_rad: f64,
+    /// Velocity, world NED (m/s).
+    pub velocity_ned: [f64; 3],
+}
+
+/// Desired / adequate / not adequate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Rating {
+    /// Within the desired limit.
+    Desired,
+    /// Within the adequate limit only.
+    Adequate,
+    /// Outside the adequate limit.
+    NotAdequate,
+}
+
+impl std::fmt::Display for Rating {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Rating::Desired => "desired",
+            Rating::Adequate => "adequate",
+            Rating::NotAdequate => "not_adequate",
+        })
+    }
+}
+
+/// The result of one criterion.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CriterionResult {
+    /// Criterion name (the course's `quantity`).
+    pub name: String,
+    /// Unit of the limits and the worst value.
+    pub unit: String,
+    /// Desired limit.
+    pub limit_desired: f64,
+    /// Adequate limit.
+    pub limit_adequate: f64,
+    /// The worst value in the window (for `plus_minus` the largest deviation; for the
+    /// `reaches_*` bounds the value closest to the limit that was reached).
+    pub worst: f64,
+    /// Time of the worst value (s).
+    pub at_s: f64,
+    /// The rating.
+    pub result: Rating,
+}
+
+/// The whole score of a run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Score {
+    /// Course name.
+    pub course: String,
+    /// Where the course's numbers come from (must be shown with every report).
+    pub provenance: String,
+    /// Detected start of the manoeuvre (s).
+    pub start_s: f64,
+    /// Detected end (s), if the end hover was reached.
+    pub end_s: Option<f64>,
+    /// Per criterion.
+    pub criteria: Vec<CriterionResult>,
+    /// The worst rating over all criteria.
+    pub overall: Rating,
+    /// Remarks (incomplete run, short final hover, ...).
+    pub notes: Vec<String>,
+}
+
+/// Why a run could not be scored.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ScoreError {
+    /// The course defines no detection.
+    #[error("course '{0}' has no [detection] section: it cannot be scored yet")]
+    NotScoreable(String),
+    /// Too few samples.
+    #[error("the run has {0} samples; at least 2 are needed")]
+    TooShort(usize),
+    /// A sample is not finite.
+    #[error("sample {index} (t = {time_s} s) holds a non-finite value")]
+    NonFinite {
+        /// Index of the sample.
+        index: usize,
+        /// Its time.
+        time_s: f64,
+    },
+    /// The aircraft never left the start box.
+    #[error("the manoeuvre never started: the aircraft stayed within ±{0} m of its initial hover")]
+    NeverStarted(f64),
+}
+
+fn wrap_deg(a: f64) -> f64 {
+    (a + 180.0).rem_euclid(360.0) - 180.0
+}
+
+fn horizontal_speed(s: &Sample) -> f64 {
+    s.velocity_ned[0].hypot(s.velocity_ned[1])
+}
+
+/// Start and end of the manoeuvre (indices), see [`Detection`].
+pub fn detect(d: &Detection, samples: &[Sample]) -> Result<(usize, Option<usize>), ScoreError> {
+    let s0 = samples[0];
+    let outside_start = |s: &Sample| {
+        (s.north_m - s0.north_m).abs() > d.start_box_m
+            || (s.east_m - s0.east_m).abs() > d.start_box_m
+            || (s.wheel_height_m - s0.wheel_height_m).abs() > d.start_box_m
+    };
+    let in_end = |s: &Sample| {
+        (s.north_m - d.end_ground_ned_m[0]).hypot(s.east_m - d.end_ground_ned_m[1]) <= d.end_box_m
+            && (s.wheel_height_m - d.end_wheel_height_m).abs() <= d.end_height_box_m
+            && horizontal_speed(s) < d.stabilized_speed_m_s
+            && s.velocity_ned[2].abs() < d.stabilized_speed_m_s
+    };
+    // End: first stretch of stabilised samples inside the end box lasting stabilized_for_s.
+    let mut end = None;
+    let mut run_start: Option<usize> = None;
+    for (i, s) in samples.iter().enumerate() {
+        if in_end(s) && outside_start(s) {
+            let k = *run_start.get_or_insert(i);
+            if s.time_s - samples[k].time_s >= d.stabilized_for_s {
+                end = Some(k);
+                break;
+            }
+        } else {
+            run_start = None;
+        }
+    }
+    let search_to = end.unwrap_or(samples.len() - 1);
+    // Start: the last exit from the start box before the end.
+    let mut start = None;
+    for i in 1..=search_to {
+        if outside_start(&samples[i]) && !outside_start(&samples[i - 1]) {
+            start = Some(i);
+        }
+    }
+    let start = start.ok_or(ScoreError::NeverStarted(d.start_box_m))?;
+    Ok((start, end))
+}
+
+fn signal_value(sig: Signal, s: &Sample, reference: f64) -> f64 {
+    match sig {
+        Signal::NorthM => s.north_m,
+        Signal::EastM => s.east_m,
+        Signal::WheelHeightM => s.wheel_height_m,
+        Signal::HeadingDeg => reference + wrap_deg(s.heading_rad.to_degrees() - reference),
+        Signal::PitchDeg => s.pitch_rad.to_degrees(),
+        Signal::RollDeg => s.roll_rad.to_degrees(),
+        Signal::GroundSpeedKt => horizontal_speed(s) / crate::units::MPS_PER_KT,
+        Signal::ManeuverTimeS => s.time_s,
+    }
+}
+
+fn rate(bound: Bound, worst: f64, desired: f64, adequate: f64) -> Rating {
+    let within = |limit: f64| match bound {
+        Bound::PlusMinus | Bound::Max | Bound::ReachesBelow => worst <= limit,
+        Bound::Min | Bound::ReachesAbove => worst >= limit,
+    };
+    if within(desired) {
+        Rating::Desired
+    } else if within(adequate) {
+        Rating::Adequate
+    } else {
+        Rating::NotAdequate
+    }
+}
+
+/// Scores `samples` (in time order) against `course`.
+pub fn score(course: &Course, samples: &[Sample]) -> Result<Score, ScoreError> {
+    let d = course
+        .detection
+        .as_ref()
+        .ok_or_else(|| ScoreError::NotScoreable(course.name.clone()))?;
+    if samples.len() < 2 {
+        return Err(ScoreError::TooShort(samples.len()));
+    }
+    for (index, s) in samples.iter().enumerate() {
+        let v = [
+            s.time_s,
+            s.north_m,
+            s.east_m,
+            s.wheel_height_m,
+            s.heading_rad,
+            s.pitch_rad,
+            s.roll_rad,
+        ];
+        if !v.iter().chain(&s.velocity_ned).all(|x| x.is_finite()) {
+            return Err(ScoreError::NonFinite {
+                index,
+                time_s: s.time_s,
+            });
+        }
+    }
+    let (start, end) = detect(d, samples)?;
+    let last = samples.len() - 1;
+    let mut notes = Vec::new();
+    let final_end = match end {
+        Some(e) => {
+            let t_end = samples[e].time_s + d.final_hover_s;
+            let idx = samples
+                .iter()
+                .position(|s| s.time_s > t_end)
+                .map_or(last, |i| i - 1);
+            if samples[last].time_s < t_end {
+                notes.push(format!(
+                    "the record ends {:.1} s into the {:.1} s final hover",
+                    samples[last].time_s - samples[e].time_s,
+                    d.final_hover_s
+                ));
+            }
+            idx
+        }
+        None => {
+            notes.push(
+                "the end hover was never reached and stabilised: the manoeuvre is incomplete"
+                    .into(),
+            );
+            last
+        }
+    };
+    let end_idx = end.unwrap_or(last);
+    let mut criteria = Vec::new();
+    for t in &course.tolerances {
+        let Some(sig) = t.signal else { continue };
+        let (worst, at_s) = if sig == Signal::ManeuverTimeS {
+            match end {
+                Some(e) => (samples[e].time_s - samples[start].time_s, samples[e].time_s),
+                None => (f64::INFINITY, samples[last].time_s),
+            }
+        } else {
+            let (a, b) = match t.window {
+                Window::Maneuver => (start, end_idx),
+                Window::FinalHover if end.is_some() => (end_idx, final_end),
+                Window::FinalHover => (last, last),
+                Window::ManeuverAndFinalHover => (start, final_end),
+            };
+            let values = samples[a..=b].iter().map(|s| {
+                let v = signal_value(sig, s, t.reference);
+                (
+                    if t.bound == Bound::PlusMinus {
+                        (v - t.reference).abs()
+                    } else {
+                        v
+                    },
+                    s.time_s,
+                )
+            });
+            let pick_max = matches!(t.bound, Bound::PlusMinus | Bound::Max | Bound::ReachesAbove);
+            values
+                .reduce(|x, y| {
+                    if (pick_max && y.0 > x.0) || (!pick_max && y.0 < x.0) {
+                        y
+                    } else {
+                        x
+                    }
+                })
+                .unwrap_or((f64::NAN, samples[a].time_s))
+        };
+        let mut result = rate(t.bound, worst, t.desired, t.adequate);
+        if t.window == Window::FinalHover && end.is_none() {
+            result = Rating::NotAdequate;
+        }
+        criteria.push(CriterionResult {
+            name: t.quantity.clone(),
+            unit: t.unit.clone(),
+            limit_desired: t.desired,
+            limit_adequate: t.adequate,
+            worst,
+            at_s,
+            result,
+        });
+    }
+    let mut overall = criteria
+        .iter()
+        .map(|c| c.result)
+        .max()
+        .unwrap_or(Rating::Desired);
+    if end.is_none() {
+        overall = Rating::NotAdequate;
+    }
+    Ok(Score {
+        course: course.name.clone(),
+        provenance: course.provenance.clone(),
+        start_s: samples[start].time_s,
+        end_s: end.map(|e| samples[e].time_s),
+        criteria,
+        overall,
+        notes,
+    })
+}
