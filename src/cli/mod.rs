@@ -4,6 +4,8 @@ mod linearize;
 mod mte;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(feature = "render")]
+mod replay;
 mod simulate;
 mod trim;
 
@@ -35,6 +37,9 @@ pub enum Command {
     Score(mte::ScoreArgs),
     /// Attach a pilot rating (IAI or Cooper-Harper) to a recording.
     Rate(mte::RateArgs),
+    /// Re-simulate a recording, verify it bit for bit, and render it to numbered PNG frames.
+    #[cfg(feature = "render")]
+    Replay(replay::ReplayArgs),
     /// Render the helicopter in trim over a course to a PNG, off-screen (GPU or software adapter).
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
@@ -86,6 +91,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Autopilot(a) => mte::run_autopilot(&a),
         Command::Score(a) => mte::run_score(&a),
         Command::Rate(a) => mte::run_rate(&a),
+        #[cfg(feature = "render")]
+        Command::Replay(a) => replay::run(&a),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
     }

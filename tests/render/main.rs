@@ -7,6 +7,7 @@ mod common;
 mod errors;
 mod golden;
 mod readback;
+mod replay;
 mod scenes;
 mod sequence;
 mod shaders;

@@ -9,6 +9,8 @@ mod determinism;
 mod laws;
 mod linearize;
 mod main_rotor;
+mod record;
 mod robustness;
+mod scoring;
 mod stability;
 mod trim;

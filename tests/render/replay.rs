@@ -1,0 +1,159 @@
+//! The main job end to end: `autopilot` flies the bundled vertical remask, `score` rates it
+//! at least adequate on every criterion, `replay` re-simulates it bit for bit and renders
+//! duration × fps frames, identical on a second replay; a tampered recording is caught.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn rotorsim(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+        .args(args)
+        .env("ROTORSIM_ADAPTER", "software")
+        .output()
+        .expect("run rotorsim");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rotorsim-replay-{}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("tmp");
+    d.join(name)
+}
+
+fn frames(dir: &Path) -> Vec<Vec<u8>> {
+    let mut names: Vec<_> = std::fs::read_dir(dir)
+        .expect("dir")
+        .map(|e| e.expect("entry").path())
+        .collect();
+    names.sort();
+    names
+        .iter()
+        .map(|p| std::fs::read(p).expect("frame"))
+        .collect()
+}
+
+#[test]
+fn autopilot_score_replay_end_to_end() {
+    let run = tmp("remask.csv");
+    let run_s = run.to_str().expect("utf8");
+    let (ok, out, err) = rotorsim(&["autopilot", "--course", "vertical-remask", "--out", run_s]);
+    assert!(ok, "{out}{err}");
+
+    let (ok, json, err) = rotorsim(&["score", run_s, "--format", "json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).expect("json");
+    assert_ne!(v["overall"], "not_adequate", "{json}");
+    for c in v["criteria"].as_array().expect("criteria") {
+        for key in [
+            "name",
+            "limit_desired",
+            "limit_adequate",
+            "worst",
+            "at_s",
+            "result",
+        ] {
+            assert!(c.get(key).is_some(), "missing {key}");
+        }
+        assert_ne!(c["result"], "not_adequate", "{c}");
+    }
+    assert!(
+        v["provenance"]
+            .as_str()
+            .expect("provenance")
+            .contains("recalled")
+    );
+
+    let a = tmp("frames_a");
+    let b = tmp("frames_b");
+    let common = [
+        "--fps", "4", "--start", "5", "--end", "7", "--width", "64", "--height", "48",
+    ];
+    for dir in [&a, &b] {
+        let mut args = vec!["replay", run_s, "--out", dir.to_str().expect("utf8")];
+        args.extend(common);
+        let (ok, out, err) = rotorsim(&args);
+        assert!(ok, "{out}{err}");
+        assert!(err.contains("bit for bit"), "{err}");
+    }
+    let fa = frames(&a);
+    assert_eq!(fa.len(), 8, "2 s × 4 fps");
+    assert_eq!(fa, frames(&b), "replays must give byte-identical frames");
+
+    // Rate it; the rating shows in the score.
+    let (ok, _, err) = rotorsim(&[
+        "rate",
+        run_s,
+        "--scale",
+        "iai",
+        "--value",
+        "3",
+        "--comment",
+        "steady",
+    ]);
+    assert!(ok, "{err}");
+    let (_, table, _) = rotorsim(&["score", run_s]);
+    assert!(table.contains("scale=iai value=3"), "{table}");
+    let (ok, _, err) = rotorsim(&["rate", run_s, "--scale", "iai", "--value", "11"]);
+    assert!(!ok && err.contains("1 to 10"), "{err}");
+
+    // Tamper with one recorded state value: replay reports where it diverges.
+    let text = std::fs::read_to_string(&run).expect("read");
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let header = lines
+        .iter()
+        .position(|l| l.starts_with("time_s"))
+        .expect("header");
+    let target = header + 1000;
+    let mut cells: Vec<String> = lines[target].split(',').map(str::to_string).collect();
+    let u: f64 = cells[13].parse().expect("u");
+    cells[13] = format!("{}", u + 1e-6);
+    lines[target] = cells.join(",");
+    let bad = tmp("tampered.csv");
+    std::fs::write(&bad, lines.join("\n") + "\n").expect("write");
+    let c = tmp("frames_c");
+    let (ok, _, err) = rotorsim(&[
+        "replay",
+        bad.to_str().expect("utf8"),
+        "--out",
+        c.to_str().expect("utf8"),
+    ]);
+    assert!(
+        !ok && err.contains("diverges")
+            && err.contains("u_m_s")
+            && err.contains(&format!("row {}", 1000)),
+        "{err}"
+    );
+    // --from-states renders it anyway.
+    let mut args = vec![
+        "replay",
+        bad.to_str().expect("utf8"),
+        "--out",
+        c.to_str().expect("utf8"),
+        "--from-states",
+    ];
+    args.extend(common);
+    let (ok, _, err) = rotorsim(&args);
+    assert!(ok, "{err}");
+}
+
+#[test]
+fn replay_rejects_bad_input_clearly() {
+    let bad = tmp("garbage.csv");
+    std::fs::write(&bad, "hello,world\n1,2\n").expect("write");
+    let (ok, _, err) = rotorsim(&[
+        "replay",
+        bad.to_str().expect("utf8"),
+        "--out",
+        tmp("x").to_str().expect("utf8"),
+    ]);
+    assert!(
+        !ok && err.contains("garbage.csv") && err.contains("format_version"),
+        "{err}"
+    );
+    let (ok, _, err) = rotorsim(&["score", "/nonexistent/run.csv"]);
+    assert!(!ok && err.contains("/nonexistent/run.csv"), "{err}");
+}

@@ -1,0 +1,157 @@
+//! Flight recordings: exact round trip, and clear errors (file, line, reason) for corrupt,
+//! truncated, wrong-version and NaN-holding files; a file cut off mid-line keeps every
+//! complete line.
+
+use nalgebra::Vector3;
+use rotorsim::dynamics::{Environment, PilotInputs};
+use rotorsim::record::{COLUMNS, Meta, Recorder, config_hash, parse};
+
+use crate::common::{DT, heli, trim_at};
+
+fn recording(steps: usize) -> (String, Vec<rotorsim::dynamics::State>) {
+    let h = heli();
+    let env = Environment::default();
+    let t = trim_at(&h, 30.0);
+    let meta = Meta {
+        rotorsim_version: "test".into(),
+        model_config_hash: config_hash(rotorsim::dynamics::UH60A_TOML),
+        dt_s: DT,
+        course: "none".into(),
+        source: "test".into(),
+        ..Default::default()
+    };
+    let mut rec = Recorder::new(Vec::new(), &meta, &h).expect("header");
+    let mut s = t.state;
+    let mut states = Vec::new();
+    for k in 0..steps {
+        let mut u: PilotInputs = t.inputs;
+        u.lat_cyclic_pct += (k as f64 * 0.05).sin();
+        let out = h.step(&s, &u, &env, DT).expect("step");
+        rec.write(&s, &u, &out.at_start, &Vector3::zeros(), "cruise", "")
+            .expect("row");
+        states.push(s);
+        s = out.state;
+    }
+    (
+        String::from_utf8(rec.finish().expect("finish")).expect("utf8"),
+        states,
+    )
+}
+
+#[test]
+fn round_trip_is_exact() {
+    let (text, states) = recording(300);
+    let r = parse(&text, "run.csv").expect("parse");
+    assert!(!r.truncated);
+    assert_eq!(r.rows.len(), 300);
+    for (row, s) in r.rows.iter().zip(&states) {
+        assert_eq!(
+            row.state.to_vector().map(f64::to_bits),
+            s.to_vector().map(f64::to_bits)
+        );
+        assert_eq!(row.state.lambda0_main.to_bits(), s.lambda0_main.to_bits());
+    }
+    assert_eq!(r.meta.dt_s, DT);
+    assert_eq!(
+        r.meta.model_config_hash,
+        config_hash(rotorsim::dynamics::UH60A_TOML)
+    );
+    assert_eq!(r.rows[5].phase, "cruise");
+    // pandas/MATLAB friendly: one header line of the documented columns after '#' lines.
+    let header = text.lines().find(|l| !l.starts_with('#')).expect("header");
+    assert_eq!(header, COLUMNS.join(","));
+}
+
+#[test]
+fn a_file_cut_anywhere_keeps_every_complete_line() {
+    let (text, _) = recording(50);
+    let data_start = text.find("\ntime_s").expect("header") + 1;
+    let header_end = data_start + text[data_start..].find('\n').expect("nl") + 1;
+    for cut in (header_end + 1..text.len()).step_by(97) {
+        let part = &text[..cut];
+        let r = parse(part, "cut.csv");
+        let complete = part[header_end..].matches('\n').count();
+        match r {
+            Ok(r) => {
+                assert_eq!(r.rows.len(), complete, "cut at {cut}");
+                assert_eq!(r.truncated, !part.ends_with('\n'));
+            }
+            Err(e) => assert!(complete == 0, "cut at {cut}: {e}"),
+        }
+    }
+}
+
+#[test]
+fn corrupt_wrong_version_and_nan_are_named() {
+    let (text, _) = recording(10);
+    let lines: Vec<&str> = text.lines().collect();
+    let header_idx = lines
+        .iter()
+        .position(|l| l.starts_with("time_s"))
+        .expect("header");
+
+    // A corrupt number in the middle (line header+4, column 11 = north_m).
+    let mut bad: Vec<String> = lines.iter().map(|s| s.to_string()).collect();
+    let mut cells: Vec<String> = bad[header_idx + 3].split(',').map(str::to_string).collect();
+    cells[10] = "12.3.4".into();
+    bad[header_idx + 3] = cells.join(",");
+    let e = parse(&(bad.join("\n") + "\n"), "bad.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains(&format!("bad.csv:{}", header_idx + 4)) && e.contains("north_m"),
+        "{e}"
+    );
+
+    // NaN.
+    let mut cells: Vec<String> = lines[header_idx + 2]
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    cells[14] = "NaN".into();
+    let mut nan: Vec<String> = lines.iter().map(|s| s.to_string()).collect();
+    nan[header_idx + 2] = cells.join(",");
+    let e = parse(&(nan.join("\n") + "\n"), "nan.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("nan.csv:") && e.contains("v_m_s") && e.contains("NaN"),
+        "{e}"
+    );
+
+    // A short line in the middle is corruption, not truncation.
+    let mut short: Vec<String> = lines.iter().map(|s| s.to_string()).collect();
+    short[header_idx + 2] = "0.5,1,2".into();
+    let e = parse(&(short.join("\n") + "\n"), "short.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("fields"), "{e}");
+
+    // Wrong version.
+    let v2 = text.replace("# format_version = 1", "# format_version = 2");
+    let e = parse(&v2, "v2.csv").unwrap_err().to_string();
+    assert!(e.contains("v2.csv:2") && e.contains("version 2"), "{e}");
+
+    // Not a recording at all.
+    assert!(parse("", "empty.csv").is_err());
+    assert!(
+        parse("a,b,c\n1,2,3\n", "other.csv")
+            .unwrap_err()
+            .to_string()
+            .contains("format_version")
+    );
+}
+
+#[test]
+fn appended_ratings_are_kept_as_metadata() {
+    let (text, _) = recording(5);
+    let rated = format!("{text}# rating = scale=iai value=3 comment=smooth\n");
+    let r = parse(&rated, "rated.csv").expect("parse");
+    assert_eq!(r.rows.len(), 5);
+    assert!(
+        r.meta
+            .extra
+            .iter()
+            .any(|(k, v)| k == "rating" && v.contains("value=3"))
+    );
+}
