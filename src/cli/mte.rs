@@ -102,11 +102,12 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     let mut rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
     let mut pilot = RoutePilot::new(&course, a.start_hover_s, heli.params().gear.cg_above_wheels);
     let mut ap = Autopilot::new(AutopilotGains::uh60a(), t.inputs);
+    // Keep recording long enough for the scorer to find a stabilised end and a full final hover.
     let hold_after = course
         .detection
         .as_ref()
         .map_or(5.0, |d| d.stabilized_for_s + d.final_hover_s)
-        + 3.0;
+        + 15.0;
     let mut finished_at = None;
     let mut state = t.state;
     let wind = env.wind_ned;

@@ -243,7 +243,13 @@ pub fn score(course: &Course, samples: &[Sample]) -> Result<Score, ScoreError> {
     let end_idx = end.unwrap_or(last);
     let mut criteria = Vec::new();
     for t in &course.tolerances {
-        let Some(sig) = t.signal else { continue };
+        let Some(sig) = t.signal else {
+            notes.push(format!(
+                "criterion '{}' is not scored automatically (no signal in the course file): {}",
+                t.quantity, t.note
+            ));
+            continue;
+        };
         let (worst, at_s) = if sig == Signal::ManeuverTimeS {
             match end {
                 Some(e) => (samples[e].time_s - samples[start].time_s, samples[e].time_s),
