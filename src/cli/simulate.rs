@@ -7,7 +7,8 @@ use std::time::Instant;
 use anyhow::Context;
 use clap::ValueEnum;
 use rotorsim::autopilot::{Autopilot, AutopilotGains, Targets};
-use rotorsim::dynamics::{Environment, Evaluation, PilotInputs, State, TrimRequest, trim};
+use rotorsim::dynamics::{Environment, PilotInputs, TrimRequest, trim};
+use rotorsim::record::{Meta, Recorder, config_hash};
 use rotorsim::signals::{Axis, Shape, TestInput};
 use rotorsim::units::MPS_PER_KT;
 
@@ -88,77 +89,6 @@ pub struct SimulateArgs {
     pub model: ModelArgs,
 }
 
-const HEADER: &str = "time_s,collective_pct,lon_cyclic_pct,lat_cyclic_pct,pedal_pct,\
-theta0_deg,theta1s_deg,theta1c_deg,theta0t_deg,\
-north_m,east_m,down_m,u_m_s,v_m_s,w_m_s,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,yaw_deg,\
-qw,qx,qy,qz,pitch_bias_pct,beta0_deg,beta1c_deg,beta1s_deg,lambda0,airspeed_m_s,\
-main_rotor_thrust_n,main_rotor_power_kw,tail_rotor_thrust_n,tail_rotor_power_kw,\
-fx_n,fy_n,fz_n,mx_nm,my_nm,mz_nm,\
-mr_fx_n,mr_fy_n,mr_fz_n,tr_fx_n,tr_fy_n,tr_fz_n,fus_fx_n,fus_fy_n,fus_fz_n,\
-tp_fx_n,tp_fy_n,tp_fz_n,fin_fx_n,fin_fy_n,fin_fz_n";
-
-fn write_row(
-    w: &mut impl Write,
-    s: &State,
-    u: &PilotInputs,
-    e: &Evaluation,
-) -> std::io::Result<()> {
-    let (r, p, y) = s.euler();
-    let b = s.blade_pitch;
-    let q = s.world_from_body.quaternion();
-    let d = f64::to_degrees;
-    let l = &e.loads;
-    let mut vals = vec![
-        s.time,
-        u.collective_pct,
-        u.lon_cyclic_pct,
-        u.lat_cyclic_pct,
-        u.pedal_pct,
-        d(b.theta0),
-        d(b.theta1s),
-        d(b.theta1c),
-        d(b.theta0t),
-        s.position_ned.x,
-        s.position_ned.y,
-        s.position_ned.z,
-        s.velocity_body.x,
-        s.velocity_body.y,
-        s.velocity_body.z,
-        d(s.angular_velocity_body.x),
-        d(s.angular_velocity_body.y),
-        d(s.angular_velocity_body.z),
-        d(r),
-        d(p),
-        d(y),
-        q.w,
-        q.i,
-        q.j,
-        q.k,
-        s.pitch_bias_pct,
-        d(e.main_rotor.beta0),
-        d(e.main_rotor.beta1c),
-        d(e.main_rotor.beta1s),
-        e.main_rotor.lambda0,
-        e.air.airspeed,
-        e.main_rotor.thrust,
-        e.main_rotor.power / 1e3,
-        e.tail_rotor.thrust,
-        e.tail_rotor.power / 1e3,
-    ];
-    vals.extend(l.total.force.iter().chain(l.total.moment.iter()));
-    for c in [
-        &l.main_rotor,
-        &l.tail_rotor,
-        &l.fuselage,
-        &l.tailplane,
-        &l.fin,
-    ] {
-        vals.extend(c.force.iter());
-    }
-    let line: Vec<String> = vals.iter().map(|v| format!("{v}")).collect();
-    writeln!(w, "{}", line.join(","))
-}
-
 /// Runs the subcommand.
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     anyhow::ensure!(
@@ -182,14 +112,45 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let mut req = TrimRequest::level(a.speed * MPS_PER_KT);
     req.altitude = a.altitude_m;
     let t = trim(&heli, &req, &env)?;
+    let (config_name, config_text) = match &a.model.config {
+        Some(p) => (
+            p.display().to_string(),
+            std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?,
+        ),
+        None => (
+            "assets/helicopters/uh60a.toml (bundled)".to_string(),
+            rotorsim::dynamics::UH60A_TOML.to_string(),
+        ),
+    };
+    let meta = Meta {
+        format_version: rotorsim::record::FORMAT_VERSION,
+        rotorsim_version: env!("CARGO_PKG_VERSION").into(),
+        model_config_hash: config_hash(&config_text),
+        model_config: config_name,
+        dt_s: a.dt,
+        course: "none".into(),
+        start: format!(
+            "level trim at {} kt, {} m above the ground",
+            a.speed, a.altitude_m
+        ),
+        seed: 0,
+        source: format!(
+            "simulate (autopilot {:?}, input {:?} on {:?}, {} %)",
+            a.autopilot, a.input, a.axis, a.amplitude_pct
+        ),
+        extra: a
+            .model
+            .weight_kg
+            .map(|w| vec![("weight_kg".to_string(), w.to_string())])
+            .unwrap_or_default(),
+    };
     let file = std::fs::File::create(&a.out).with_context(|| {
         format!(
             "cannot create {} (check the directory exists and is writable)",
             a.out.display()
         )
     })?;
-    let mut out = std::io::BufWriter::new(file);
-    writeln!(out, "{HEADER}")?;
+    let mut rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
     let input = TestInput {
         shape: match a.input {
             InputShape::None => Shape::None,
@@ -238,7 +199,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         arr[input.axis.index()] += input.value(state.time);
         u = PilotInputs::from_array(arr);
         let step = heli.step(&state, &u, &env, a.dt)?;
-        write_row(&mut out, &state, &u, &step.at_start)?;
+        rec.write(&state, &u, &step.at_start, &env.wind_ned, "", "")?;
         state = step.state;
         steps += 1;
         if state.altitude() < 1.0 {
@@ -249,7 +210,8 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
             break;
         }
     }
-    out.flush()
+    rec.finish()?
+        .flush()
         .with_context(|| format!("writing {}", a.out.display()))?;
     let wall = started.elapsed().as_secs_f64();
     println!(

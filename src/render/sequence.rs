@@ -64,14 +64,30 @@ impl SequenceStats {
     }
 }
 
+/// A CPU pass applied to a read-back frame on the writer thread before it is encoded
+/// (e.g. a HUD burned into replay frames).
+pub type Overlay = Box<dyn FnOnce(&mut RgbaImage) + Send>;
+
 /// A frame on the GPU: which readback buffer holds it, where it goes, and its map request.
-#[derive(Debug)]
 struct InFlight {
     slot: usize,
     path: PathBuf,
     submission: wgpu::SubmissionIndex,
     mapped: MapResult,
+    overlay: Option<Overlay>,
 }
+
+impl std::fmt::Debug for InFlight {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("InFlight")
+            .field("slot", &self.slot)
+            .field("path", &self.path)
+            .finish_non_exhaustive()
+    }
+}
+
+/// What the writer thread receives.
+type ToWrite = (RgbaImage, PathBuf, Option<Overlay>);
 
 /// The writer thread's result: frames written, or the first error.
 type WriterResult = Result<usize, RenderError>;
@@ -90,7 +106,7 @@ pub struct FrameWriter {
     in_flight: VecDeque<InFlight>,
     next_slot: usize,
     pushed: usize,
-    to_writer: Option<SyncSender<(RgbaImage, PathBuf)>>,
+    to_writer: Option<SyncSender<ToWrite>>,
     writer: Option<JoinHandle<WriterResult>>,
     started: Instant,
     failed: bool,
@@ -162,8 +178,20 @@ impl FrameWriter {
         scene: &SceneSnapshot,
         path: impl Into<PathBuf>,
     ) -> Result<(), RenderError> {
+        self.push_with_overlay(gpu, renderer, scene, path, None)
+    }
+
+    /// As [`Self::push`], with a CPU `overlay` drawn on the frame before it is encoded.
+    pub fn push_with_overlay(
+        &mut self,
+        gpu: &Gpu,
+        renderer: &mut Renderer,
+        scene: &SceneSnapshot,
+        path: impl Into<PathBuf>,
+        overlay: Option<Overlay>,
+    ) -> Result<(), RenderError> {
         self.check_not_failed()?;
-        let result = self.push_inner(gpu, renderer, scene, path.into());
+        let result = self.push_inner(gpu, renderer, scene, path.into(), overlay);
         self.fail_on_error(result)
     }
 
@@ -199,6 +227,7 @@ impl FrameWriter {
         renderer: &mut Renderer,
         scene: &SceneSnapshot,
         path: PathBuf,
+        overlay: Option<Overlay>,
     ) -> Result<(), RenderError> {
         if self.in_flight.len() >= Self::IN_FLIGHT {
             self.read_oldest(gpu)?;
@@ -228,6 +257,7 @@ impl FrameWriter {
             path,
             submission,
             mapped,
+            overlay,
         });
         self.pushed += 1;
         Ok(())
@@ -253,7 +283,7 @@ impl FrameWriter {
         let sent = self
             .to_writer
             .as_ref()
-            .is_some_and(|tx| tx.send((image, frame.path)).is_ok());
+            .is_some_and(|tx| tx.send((image, frame.path, frame.overlay)).is_ok());
         if sent {
             return Ok(());
         }
@@ -316,9 +346,12 @@ impl Drop for FrameWriter {
 }
 
 /// The writer thread: encode and write frames until the channel closes or a write fails.
-fn write_frames(rx: Receiver<(RgbaImage, PathBuf)>) -> WriterResult {
+fn write_frames(rx: Receiver<ToWrite>) -> WriterResult {
     let mut written = 0;
-    for (image, path) in rx {
+    for (mut image, path, overlay) in rx {
+        if let Some(draw) = overlay {
+            draw(&mut image);
+        }
         save_png(&image, &path)?;
         written += 1;
     }

@@ -127,11 +127,15 @@ fn simulate_writes_one_row_per_step_and_reports_speed() {
         "{stdout}"
     );
     let text = std::fs::read_to_string(&path).expect("csv");
-    let lines: Vec<_> = text.lines().collect();
+    let lines: Vec<_> = text.lines().filter(|l| !l.starts_with('#')).collect();
     assert_eq!(lines.len(), 1 + 512, "header + 2 s × 256 steps");
     let cols = lines[0].split(',').count();
     assert!(lines.iter().all(|l| l.split(',').count() == cols));
     assert!(lines[0].contains("main_rotor_power_kw") && lines[0].contains("fin_fy_n"));
+    // It is a recording: it parses, and it names the integration step.
+    let r = rotorsim::record::parse(&text, "sim.csv").expect("recording");
+    assert_eq!(r.rows.len(), 512);
+    assert_eq!(r.meta.dt_s, 1.0 / 256.0);
 }
 
 #[test]
