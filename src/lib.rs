@@ -4,7 +4,10 @@
 //! - [`dynamics`]: the thesis's 6-DoF model — main rotor, tail rotor, fuselage, empennage,
 //!   controls — with RK4 stepping ([`dynamics::Helicopter::step`]) and trim
 //!   ([`dynamics::trim`]). Pure and deterministic: no files, clocks, GPU or window.
-//! - [`analysis`]: linearisation about a trim, eigenvalues with mode names.
+//! - [`analysis`]: linearisation about a trim, eigenvalues with mode names, and the ADS-33
+//!   handling-qualities pipeline (sweeps, composite-window FRF, bandwidth / phase delay,
+//!   attitude quickness, Level boundaries from `assets/ads33`, the linear cross-check).
+//! - [`plot`]: a pure-CPU raster plot kit (canvas, bitmap font, log axes) for report PNGs.
 //! - [`autopilot`]: the thesis's PID holds (velocity, heading, height) used by batch runs.
 //! - [`course`]: ADS-33 course data (geometry, tolerances, provenance) from `assets/courses`.
 //! - [`signals`]: open-loop test inputs (steps, doublets).
@@ -21,6 +24,7 @@ pub mod autopilot;
 pub mod config;
 pub mod course;
 pub mod dynamics;
+pub mod plot;
 #[cfg(feature = "render")]
 pub mod render;
 pub mod signals;
