@@ -101,7 +101,11 @@ pub enum BandwidthError {
 fn interp_log(w: &[f64], y: &[f64], x: f64) -> f64 {
     let k = w.partition_point(|v| *v < x).clamp(1, w.len() - 1);
     let (w0, w1) = (w[k - 1].ln(), w[k].ln());
-    let a = if w1 > w0 { (x.ln() - w0) / (w1 - w0) } else { 0.0 };
+    let a = if w1 > w0 {
+        (x.ln() - w0) / (w1 - w0)
+    } else {
+        0.0
+    };
     y[k - 1] + a * (y[k] - y[k - 1])
 }
 

@@ -164,12 +164,7 @@ fn validate(records: &[IoRecord], cfg: &FrfConfig) -> Result<f64, FrfError> {
                 r.output.len()
             )));
         }
-        if let Some(k) = r
-            .input
-            .iter()
-            .chain(&r.output)
-            .position(|v| !v.is_finite())
-        {
+        if let Some(k) = r.input.iter().chain(&r.output).position(|v| !v.is_finite()) {
             return Err(FrfError::Records(format!(
                 "record {i}: sample {k} is not finite"
             )));

@@ -191,7 +191,10 @@ fn sample(state: &State, u: &PilotInputs) -> ([f64; 4], [f64; 3], [f64; 3], f64)
 
 /// Flies one record of `duration` s from trim: the swept control is trim + `input(t)` + the
 /// drift hold, the others come from the autopilot. `progress` receives the simulated time.
-#[expect(clippy::too_many_arguments, reason = "one flight-test run needs all of them")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "one flight-test run needs all of them"
+)]
 fn fly_record(
     heli: &Helicopter,
     trim: &TrimPoint,
@@ -326,11 +329,7 @@ pub enum HqError {
 /// Turns recordings into input/output records for `axis` (input: the swept control minus its
 /// first value; output: the rate or climb rate), block-averaged to about 16 samples per period
 /// of `w_max`.
-pub fn io_records(
-    recs: &[Recording],
-    axis: HqAxis,
-    w_max: f64,
-) -> Result<Vec<IoRecord>, HqError> {
+pub fn io_records(recs: &[Recording], axis: HqAxis, w_max: f64) -> Result<Vec<IoRecord>, HqError> {
     let ci = axis.control().index();
     recs.iter()
         .enumerate()
@@ -447,8 +446,7 @@ pub fn run_quickness(
             match hold_at {
                 Some(target) => {
                     let e = attitude_of(s, axis) - target;
-                    -axis.control_sign()
-                        * (k * e + k / 4.0 * s.angular_velocity_body[ri])
+                    -axis.control_sign() * (k * e + k / 4.0 * s.angular_velocity_body[ri])
                 }
                 None => 0.0,
             }

@@ -19,7 +19,9 @@ pub struct QuicknessPoint {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum QuicknessError {
     /// Series of different lengths or too short.
-    #[error("quickness: need equal rate and attitude series of at least 3 samples, got {0} and {1}")]
+    #[error(
+        "quickness: need equal rate and attitude series of at least 3 samples, got {0} and {1}"
+    )]
     Length(usize, usize),
     /// A value is not finite.
     #[error("quickness: sample {0} is not finite")]

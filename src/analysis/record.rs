@@ -132,7 +132,11 @@ impl Recording {
         let mut idx = [0usize; 11];
         for (i, c) in COLUMNS.iter().enumerate() {
             idx[i] = find(c).ok_or_else(|| {
-                err(hline, c, format!("missing column (header has: {})", names.join(", ")))
+                err(
+                    hline,
+                    c,
+                    format!("missing column (header has: {})", names.join(", ")),
+                )
             })?;
         }
         let climb = find("climb_m_s");
@@ -177,7 +181,11 @@ impl Recording {
             if let Some(&last) = rec.time.last()
                 && v[0] <= last
             {
-                return Err(err(ln, "time_s", format!("time {} does not increase", v[0])));
+                return Err(err(
+                    ln,
+                    "time_s",
+                    format!("time {} does not increase", v[0]),
+                ));
             }
             rec.push(
                 v[0],

@@ -1,5 +1,6 @@
 //! Command-line interface (clap derive); doc comments are the `--help` text.
 
+mod analyze;
 mod linearize;
 #[cfg(feature = "render")]
 mod render;
@@ -28,6 +29,8 @@ pub enum Command {
     Linearize(linearize::LinearizeArgs),
     /// Fly a headless batch simulation from trim and write a CSV of the whole state.
     Simulate(simulate::SimulateArgs),
+    /// ADS-33 handling-qualities analysis: sweeps, bandwidth / phase delay, quickness, report.
+    Analyze(analyze::AnalyzeArgs),
     /// Render the helicopter in trim over a course to a PNG, off-screen (GPU or software adapter).
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
@@ -76,6 +79,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Trim(a) => trim::run(&a),
         Command::Linearize(a) => linearize::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::Analyze(a) => analyze::run(&a),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
     }

@@ -174,7 +174,14 @@ impl Axes {
             let x = self.px(v);
             c.line(x, t, x, b, 1.0, colors::GRID);
             if major {
-                font::draw_text(c, x as i64 - 8, b as i64 + 4, &fmt_tick(v), 1, colors::BLACK);
+                font::draw_text(
+                    c,
+                    x as i64 - 8,
+                    b as i64 + 4,
+                    &fmt_tick(v),
+                    1,
+                    colors::BLACK,
+                );
             }
         }
         if y_step > 0.0 {
@@ -183,7 +190,14 @@ impl Axes {
                 let y = self.py(v);
                 c.line(l, y, r, y, 1.0, colors::GRID);
                 let s = fmt_tick(v);
-                font::draw_text(c, l as i64 - 6 * s.len() as i64 - 4, y as i64 - 3, &s, 1, colors::BLACK);
+                font::draw_text(
+                    c,
+                    l as i64 - 6 * s.len() as i64 - 4,
+                    y as i64 - 3,
+                    &s,
+                    1,
+                    colors::BLACK,
+                );
                 v += y_step;
             }
         }
@@ -202,7 +216,14 @@ impl Axes {
         for w in pts.windows(2) {
             if w.iter().all(|p| p.0.is_finite() && p.1.is_finite()) {
                 let (a, b) = (clip(w[0]), clip(w[1]));
-                c.line(self.px(a.0), self.py(a.1), self.px(b.0), self.py(b.1), width, col);
+                c.line(
+                    self.px(a.0),
+                    self.py(a.1),
+                    self.px(b.0),
+                    self.py(b.1),
+                    width,
+                    col,
+                );
             }
         }
     }

@@ -41,7 +41,12 @@ enum Known {
     /// K a/(s + a).
     First { k: f64, a: f64, tau: f64 },
     /// K ωn²/(s² + 2ζωn s + ωn²).
-    Second { k: f64, wn: f64, zeta: f64, tau: f64 },
+    Second {
+        k: f64,
+        wn: f64,
+        zeta: f64,
+        tau: f64,
+    },
 }
 
 impl Known {
@@ -59,23 +64,26 @@ impl Known {
                 k * wn * wn / ((wn * wn - w * w).powi(2) + (2.0 * zeta * wn * w).powi(2)).sqrt(),
             ),
         };
-        (
-            ph - std::f64::consts::FRAC_PI_2 - w * self.tau(),
-            g / w,
-        )
+        (ph - std::f64::consts::FRAC_PI_2 - w * self.tau(), g / w)
     }
     /// Derivative of the state [x1, x2] given the delayed input.
     fn f(self, x: [f64; 2], u: f64) -> [f64; 2] {
         match self {
             Known::First { k, a, .. } => [a * (k * u - x[0]), 0.0],
-            Known::Second { k, wn, zeta, .. } => [
-                x[1],
-                wn * wn * (k * u - x[0]) - 2.0 * zeta * wn * x[1],
-            ],
+            Known::Second { k, wn, zeta, .. } => {
+                [x[1], wn * wn * (k * u - x[0]) - 2.0 * zeta * wn * x[1]]
+            }
         }
     }
     /// Simulates `records` sweep records (alternating sign) sampled at `dt`; noise σ on the rate.
-    fn simulate(self, sweep: &SweepConfig, records: usize, dt: f64, sigma: f64, seed: u64) -> Vec<IoRecord> {
+    fn simulate(
+        self,
+        sweep: &SweepConfig,
+        records: usize,
+        dt: f64,
+        sigma: f64,
+        seed: u64,
+    ) -> Vec<IoRecord> {
         let mut noise = Noise(seed);
         (0..records)
             .map(|r| {
@@ -114,7 +122,11 @@ impl Known {
         let w180 = bisect(&|w| self.attitude(w).0 + pi, 0.05, 50.0);
         let wp = bisect(&|w| self.attitude(w).0 + 0.75 * pi, 0.05, w180);
         let g180 = 20.0 * self.attitude(w180).1.log10();
-        let wg = bisect(&|w| 20.0 * self.attitude(w).1.log10() - g180 - 6.0, 0.05, w180);
+        let wg = bisect(
+            &|w| 20.0 * self.attitude(w).1.log10() - g180 - 6.0,
+            0.05,
+            w180,
+        );
         let tau = -(self.attitude(2.0 * w180).0 + pi) / (2.0 * w180);
         (w180, wp, wg, tau)
     }
@@ -129,8 +141,17 @@ fn rms(x: &[f64]) -> f64 {
 }
 
 /// Runs the pipeline on a known system with noise of `noise_frac` × the rate's rms.
-fn pipeline(sys: Known, noise_frac: f64) -> (rotorsim::analysis::frf::Frf, Result<rotorsim::analysis::bandwidth::Bandwidth, rotorsim::analysis::bandwidth::BandwidthError>) {
-    let sweep = SweepConfig { amplitude_pct: 1.0, ..SweepConfig::default() };
+fn pipeline(
+    sys: Known,
+    noise_frac: f64,
+) -> (
+    rotorsim::analysis::frf::Frf,
+    Result<rotorsim::analysis::bandwidth::Bandwidth, rotorsim::analysis::bandwidth::BandwidthError>,
+) {
+    let sweep = SweepConfig {
+        amplitude_pct: 1.0,
+        ..SweepConfig::default()
+    };
     let dt = 1.0 / 64.0;
     let clean = sys.simulate(&sweep, 1, dt, 0.0, 1);
     let sigma = noise_frac * rms(&clean[0].output);
@@ -148,32 +169,62 @@ fn check_known(sys: Known, name: &str) {
     let wg_est = m.bandwidth_gain_rad_s.expect("gain bandwidth");
     eprintln!(
         "{name}: w180 {:.4}/{w180:.4} wbw,phase {:.4}/{wp:.4} wbw,gain {:.4}/{wg:.4} tau {:.4}/{tau:.4} (LS {:?}) coh {:.3}",
-        m.w180_rad_s, m.bandwidth_phase_rad_s, wg_est, m.phase_delay_s, m.phase_delay_least_squares_s, m.min_coherence_in_band
+        m.w180_rad_s,
+        m.bandwidth_phase_rad_s,
+        wg_est,
+        m.phase_delay_s,
+        m.phase_delay_least_squares_s,
+        m.min_coherence_in_band
     );
     assert!(rel(m.w180_rad_s, w180) < 0.02, "{name} w180");
     assert!(rel(m.bandwidth_phase_rad_s, wp) < 0.02, "{name} wbw,phase");
     assert!(rel(wg_est, wg) < 0.02, "{name} wbw,gain");
     assert!(rel(m.bandwidth_rad_s, wp.min(wg)) < 0.02, "{name} wbw");
     assert!(rel(m.phase_delay_s, tau) < 0.03, "{name} tau_p");
-    assert!(m.coherence_ok, "{name}: 5 % noise must keep coherence above 0.6");
+    assert!(
+        m.coherence_ok,
+        "{name}: 5 % noise must keep coherence above 0.6"
+    );
 }
 
 #[test]
 fn first_order_rate_system_with_delay_recovers_bandwidth_and_phase_delay() {
-    check_known(Known::First { k: 2.0, a: 3.0, tau: 0.12 }, "first order");
+    check_known(
+        Known::First {
+            k: 2.0,
+            a: 3.0,
+            tau: 0.12,
+        },
+        "first order",
+    );
 }
 
 #[test]
 fn second_order_rate_system_with_delay_recovers_bandwidth_and_phase_delay() {
-    check_known(Known::Second { k: 2.0, wn: 6.0, zeta: 0.5, tau: 0.05 }, "second order");
+    check_known(
+        Known::Second {
+            k: 2.0,
+            wn: 6.0,
+            zeta: 0.5,
+            tau: 0.05,
+        },
+        "second order",
+    );
 }
 
 #[test]
 fn heavy_noise_is_flagged_as_low_coherence() {
-    let sys = Known::First { k: 2.0, a: 3.0, tau: 0.12 };
+    let sys = Known::First {
+        k: 2.0,
+        a: 3.0,
+        tau: 0.12,
+    };
     let (frf, bw) = pipeline(sys, 3.0);
     let worst = frf.coherence.iter().copied().fold(1.0, f64::min);
-    assert!(worst < 0.6, "noise 3x the signal must drop the coherence below 0.6 somewhere ({worst})");
+    assert!(
+        worst < 0.6,
+        "noise 3x the signal must drop the coherence below 0.6 somewhere ({worst})"
+    );
     match bw {
         Ok(m) => assert!(!m.coherence_ok, "low coherence must be flagged: {m:?}"),
         Err(e) => eprintln!("rejected as expected: {e}"),
@@ -194,14 +245,30 @@ fn quickness_of_a_first_order_rate_system_matches_its_closed_form() {
         for j in 0..=n {
             let t = j as f64 * dt;
             // Pulse response of the rate and its integral, closed form.
-            let step = |t: f64| if t <= 0.0 { 0.0 } else { k * a * (1.0 - (-t / tr).exp()) };
-            let step_int = |t: f64| if t <= 0.0 { 0.0 } else { k * a * (t - tr * (1.0 - (-t / tr).exp())) };
+            let step = |t: f64| {
+                if t <= 0.0 {
+                    0.0
+                } else {
+                    k * a * (1.0 - (-t / tr).exp())
+                }
+            };
+            let step_int = |t: f64| {
+                if t <= 0.0 {
+                    0.0
+                } else {
+                    k * a * (t - tr * (1.0 - (-t / tr).exp()))
+                }
+            };
             p.push(step(t) - step(t - width));
             phi.push(step_int(t) - step_int(t - width));
         }
         let q = quickness(&p, &phi).expect("point");
         let expect = (1.0 - (-width / tr).exp()) / width;
-        assert!(rel(q.quickness, expect) < 2e-3, "width {width}: {} vs {expect}", q.quickness);
+        assert!(
+            rel(q.quickness, expect) < 2e-3,
+            "width {width}: {} vs {expect}",
+            q.quickness
+        );
         assert!(rel(q.delta_pk, k * a * width) < 2e-3);
     }
 }
@@ -225,25 +292,45 @@ mod nonlinear {
         let lin = linearize(&h, &t, &env);
         let test = SweepTest {
             axis,
-            sweep: SweepConfig { amplitude_pct: amplitude, ..SweepConfig::default() },
+            sweep: SweepConfig {
+                amplitude_pct: amplitude,
+                ..SweepConfig::default()
+            },
             records: 3,
             dt: DT,
             drift_hold_pct_per_rad: drift_hold_gain(&lin, axis, 0.3),
         };
-        let recs = run_sweeps(&h, &t, &env, &AutopilotGains::uh60a(), &test, &mut |_| {}).expect("sweeps");
+        let recs =
+            run_sweeps(&h, &t, &env, &AutopilotGains::uh60a(), &test, &mut |_| {}).expect("sweeps");
         let cfg = FrfConfig::for_band(0.3, 12.0);
         let a = analyze_sweeps(&recs, axis, &cfg, &BandwidthConfig::default()).expect("analysis");
-        let lr = linear_response(&lin, axis.linear_row(), axis.control().index(), &a.frf.omega);
+        let lr = linear_response(
+            &lin,
+            axis.linear_row(),
+            axis.control().index(),
+            &a.frf.omega,
+        );
         let (mut db, mut deg) = (0.0f64, 0.0f64);
         let mut table = String::new();
-        for k in 0..a.frf.omega.len() {
+        for (k, lk) in lr.iter().enumerate() {
             let w = a.frf.omega[k];
-            if !(a.frf.coherence[k] >= 0.6) { continue; }
-            let l = lr[k] * axis.control_sign() / nalgebra::Complex::new(0.0, w);
+            // NaN coherence (no window) is not coherent either.
+            if a.frf.coherence[k].is_nan() || a.frf.coherence[k] < 0.6 {
+                continue;
+            }
+            let l = lk * axis.control_sign() / nalgebra::Complex::new(0.0, w);
             let r = a.frf.h[k] / l;
             let (e_db, e_deg) = (20.0 * r.norm().log10(), r.arg().to_degrees());
-            if k % 10 == 0 { table += &format!("w {w:.2} coh {:.3} dB {e_db:.2} deg {e_deg:.2}\n", a.frf.coherence[k]); }
-            if w >= 2.0 { db = db.max(e_db.abs()); deg = deg.max(e_deg.abs()); }
+            if k % 10 == 0 {
+                table += &format!(
+                    "w {w:.2} coh {:.3} dB {e_db:.2} deg {e_deg:.2}\n",
+                    a.frf.coherence[k]
+                );
+            }
+            if w >= 2.0 {
+                db = db.max(e_db.abs());
+                deg = deg.max(e_deg.abs());
+            }
         }
         table += &format!("{:?}\n", a.bandwidth);
         (db, deg, table)
