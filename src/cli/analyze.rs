@@ -245,13 +245,13 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         })
         .collect();
         let metrics = an.bandwidth.as_ref().and_then(|b| b.as_ref().ok()).copied();
-        let (gain, phase) = (an.frf.gain_db(), an.frf.phase_deg());
+        let (gain, phase) = (an.frf.gain_db(), anchor(an.frf.phase_deg()));
         let lin_frf = rotorsim::analysis::frf::Frf {
             omega: an.frf.omega.clone(),
             h: lr.clone(),
             coherence: vec![1.0; lr.len()],
         };
-        let (lgain, lphase) = (lin_frf.gain_db(), lin_frf.phase_deg());
+        let (lgain, lphase) = (lin_frf.gain_db(), anchor(lin_frf.phase_deg()));
         let png = bode_png(
             &an.frf.omega,
             &gain,
@@ -576,4 +576,20 @@ fn quickness_png(boundary: &[[f64; 2]], pts: &[(f64, f64)]) -> Canvas {
         c.marker(ax.px(p.0), ax.py(p.1), 4, colors::RED);
     }
     c
+}
+
+/// Puts an attitude phase on the branch the metrics use: the first point in (−270°, 90°].
+fn anchor(mut p: Vec<f64>) -> Vec<f64> {
+    let shift = p.first().map_or(0.0, |&p0| {
+        let mut s = 0.0;
+        while p0 + s > 90.0 {
+            s -= 360.0;
+        }
+        while p0 + s <= -270.0 {
+            s += 360.0;
+        }
+        s
+    });
+    p.iter_mut().for_each(|v| *v += shift);
+    p
 }
