@@ -1,5 +1,6 @@
 //! Command-line interface (clap derive); doc comments are the `--help` text.
 
+mod analyze;
 mod linearize;
 mod mte;
 #[cfg(feature = "render")]
@@ -40,6 +41,8 @@ pub enum Command {
     /// Re-simulate a recording, verify it bit for bit, and render it to numbered PNG frames.
     #[cfg(feature = "render")]
     Replay(replay::ReplayArgs),
+    /// ADS-33 handling-qualities analysis: sweeps, bandwidth / phase delay, quickness, report.
+    Analyze(analyze::AnalyzeArgs),
     /// Render the helicopter in trim over a course to a PNG, off-screen (GPU or software adapter).
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
@@ -93,6 +96,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Rate(a) => mte::run_rate(&a),
         #[cfg(feature = "render")]
         Command::Replay(a) => replay::run(&a),
+        Command::Analyze(a) => analyze::run(&a),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
     }
