@@ -11,6 +11,7 @@
 //! - [`autopilot`]: the thesis's PID holds (velocity, heading, height) used by batch runs.
 //! - [`course`]: ADS-33 course data (geometry, tolerances, provenance) from `assets/courses`.
 //! - [`guidance`]: the scripted MTE pilot (route from the course file → autopilot targets).
+//! - [`hud`]: the heads-up display (flight data, controls, MTE status) drawn on a plot canvas.
 //! - [`record`]: flight recordings (CSV with a metadata header) and their strict reader.
 //! - [`scoring`]: automatic ADS-33 MTE scoring (phase detection, desired/adequate), driven by
 //!   the course files only.
@@ -29,6 +30,7 @@ pub mod config;
 pub mod course;
 pub mod dynamics;
 pub mod guidance;
+pub mod hud;
 pub mod plot;
 pub mod record;
 #[cfg(feature = "render")]

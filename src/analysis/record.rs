@@ -212,3 +212,24 @@ impl Recording {
         Ok(rec)
     }
 }
+
+impl Recording {
+    /// The analysis channels of a flight recording ([`crate::record`]: `simulate`,
+    /// `autopilot`, `fly`): stick inputs, body rates, Euler attitude and climb rate.
+    pub fn from_flight(flight: &crate::record::Recording) -> Self {
+        let mut r = Recording::default();
+        for row in &flight.rows {
+            let s = &row.state;
+            let (roll, pitch, yaw) = s.euler();
+            let w = s.angular_velocity_body;
+            r.push(
+                s.time,
+                row.inputs.to_array(),
+                [w.x, w.y, w.z],
+                [roll, pitch, yaw],
+                -s.velocity_ned().z,
+            );
+        }
+        r
+    }
+}

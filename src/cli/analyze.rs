@@ -189,7 +189,12 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
             Some(p) => {
                 let text = std::fs::read_to_string(p)
                     .with_context(|| format!("cannot read {}", p.display()))?;
-                vec![Recording::parse_csv(&text, &p.display().to_string())?]
+                if text.lines().any(|l| l.starts_with("# format_version")) {
+                    let flight = rotorsim::record::parse(&text, &p.display().to_string())?;
+                    vec![Recording::from_flight(&flight)]
+                } else {
+                    vec![Recording::parse_csv(&text, &p.display().to_string())?]
+                }
             }
             None => {
                 let sweep = SweepConfig {

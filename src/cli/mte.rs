@@ -173,6 +173,9 @@ pub struct ScoreArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    /// Write `score.png` (ground track, height, heading and speed with the tolerance bands) here.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
 }
 
 /// Runs `score`.
@@ -185,7 +188,16 @@ pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
         a.run.display()
     );
     let c = course(&name)?;
-    let s = score(&c, &r.samples()).with_context(|| format!("scoring {}", a.run.display()))?;
+    let samples = r.samples();
+    let s = score(&c, &samples).with_context(|| format!("scoring {}", a.run.display()))?;
+    if let Some(dir) = &a.plot {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        let path = dir.join("score.png");
+        let png = rotorsim::scoring::score_figure(&c, &samples, &s).to_png()?;
+        std::fs::write(&path, png)
+            .with_context(|| format!("cannot write {} (check it is writable)", path.display()))?;
+        eprintln!("plot -> {}", path.display());
+    }
     print_score(&s, &r, a.format)
 }
 

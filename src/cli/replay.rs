@@ -7,10 +7,13 @@ use anyhow::Context;
 use clap::ValueEnum;
 use rotorsim::course::Course;
 use rotorsim::dynamics::{Environment, FlatGround, Helicopter, State};
+use rotorsim::hud::{CriterionStatus, HudFrame, MteStatus, draw};
+use rotorsim::plot::Canvas;
 use rotorsim::record::{Recording, config_hash};
 use rotorsim::render::offscreen::Msaa;
-use rotorsim::render::sequence::FrameWriter;
+use rotorsim::render::sequence::{FrameWriter, Overlay};
 use rotorsim::render::{AdapterChoice, CameraKind, Gpu, Offscreen, SceneSnapshot, helicopter_pose};
+use rotorsim::scoring::{Sample, Score, applies_at, instantaneous_rating, signal_value};
 
 use super::ModelArgs;
 use super::mte::read_recording;
@@ -56,6 +59,9 @@ pub struct ReplayArgs {
     /// Draw the per-component force arrows.
     #[arg(long)]
     pub forces: bool,
+    /// Leave the HUD (flight data, controls, MTE timer and tolerance status) out of the frames.
+    #[arg(long)]
+    pub no_hud: bool,
     /// Anti-aliasing.
     #[arg(long, value_enum, default_value_t = MsaaArg::Off)]
     pub msaa: MsaaArg,
@@ -132,6 +138,92 @@ pub fn resimulate(heli: &Helicopter, rec: &Recording) -> anyhow::Result<Vec<Stat
     Ok(states)
 }
 
+/// The HUD for one frame: flight data, controls and, with a scored course, the MTE timer and
+/// the live status of each plus/minus criterion that applies at `t`.
+fn hud_frame(
+    row: &rotorsim::record::Row,
+    state: &State,
+    eval: &rotorsim::dynamics::Evaluation,
+    course: Option<&Course>,
+    score: Option<&Score>,
+    t: f64,
+) -> HudFrame {
+    use rotorsim::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
+    let (roll, pitch, yaw) = state.euler();
+    let v = state.velocity_ned();
+    let sample = Sample {
+        time_s: t,
+        north_m: state.position_ned.x,
+        east_m: state.position_ned.y,
+        wheel_height_m: row.wheel_height_m,
+        heading_rad: yaw,
+        pitch_rad: pitch,
+        roll_rad: roll,
+        velocity_ned: [v.x, v.y, v.z],
+    };
+    let mte = course.map(|c| {
+        let final_s = c.detection.as_ref().map_or(0.0, |d| d.final_hover_s);
+        let (timer_s, criteria) = match score {
+            Some(s) => {
+                let end = s.end_s.unwrap_or(f64::INFINITY);
+                let timer = (t >= s.start_s).then(|| t.min(end) - s.start_s);
+                let live = c
+                    .tolerances
+                    .iter()
+                    .filter(|tol| applies_at(tol, t, s, final_s))
+                    .filter_map(|tol| {
+                        let value = signal_value(tol.signal?, &sample, tol.reference);
+                        let rating = instantaneous_rating(tol, value)?;
+                        Some(CriterionStatus {
+                            name: tol.quantity.replace('_', " "),
+                            value: format!("{:+.1} {}", value - tol.reference, tol.unit),
+                            rating,
+                        })
+                    })
+                    .collect();
+                (timer, live)
+            }
+            None => (None, Vec::new()),
+        };
+        MteStatus {
+            title: c.title.clone(),
+            phase: row.phase.clone(),
+            timer_s,
+            criteria,
+        }
+    });
+    HudFrame {
+        time_s: t,
+        airspeed_kt: eval.air.airspeed / MPS_PER_KT,
+        ground_speed_kt: v.x.hypot(v.y) / MPS_PER_KT,
+        radar_altitude_ft: row.wheel_height_m / M_PER_FT,
+        vertical_speed_fpm: -v.z / MPS_PER_FPM,
+        heading_deg: yaw.to_degrees().rem_euclid(360.0),
+        pitch_deg: pitch.to_degrees(),
+        roll_deg: roll.to_degrees(),
+        main_rotor_power_kw: eval.main_rotor.power / 1e3,
+        controls_pct: row.inputs.to_array(),
+        mte,
+    }
+}
+
+/// Draws `hud` over a read-back frame.
+fn burn_in(hud: HudFrame) -> Overlay {
+    Box::new(move |img: &mut image::RgbaImage| {
+        let (w, h) = img.dimensions();
+        let mut c = Canvas {
+            width: w,
+            height: h,
+            pixels: std::mem::take(img).into_raw(),
+        };
+        draw(&mut c, &hud);
+        // `draw` keeps the canvas size, so the buffer always fits.
+        if let Some(out) = image::RgbaImage::from_raw(w, h, c.pixels) {
+            *img = out;
+        }
+    })
+}
+
 /// Runs the subcommand.
 pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
     anyhow::ensure!(
@@ -163,6 +255,10 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         s
     };
     let course = Course::builtin(&rec.meta.course).ok();
+    let samples = rec.samples();
+    let score = course
+        .as_ref()
+        .and_then(|c| rotorsim::scoring::score(c, &samples).ok());
     let (first, last) = (
         rec.rows[0].state.time,
         rec.rows[rec.rows.len() - 1].state.time,
@@ -211,11 +307,22 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         scene.camera = camera;
         scene.show_forces = a.forces;
         scene.time_s = t;
-        writer.push(
+        let overlay = (!a.no_hud).then(|| {
+            burn_in(hud_frame(
+                r,
+                &states[row],
+                &eval,
+                course.as_ref(),
+                score.as_ref(),
+                t,
+            ))
+        });
+        writer.push_with_overlay(
             &gpu,
             &mut renderer,
             &scene,
             a.out.join(format!("frame_{k:05}.png")),
+            overlay,
         )?;
         let pct = (k + 1) * 100 / n;
         if pct >= shown + 5 || k + 1 == n {

@@ -6,7 +6,11 @@
 
 use serde::Serialize;
 
-use crate::course::{Bound, Course, Detection, Signal, Window};
+mod plot;
+
+pub use plot::score_figure;
+
+use crate::course::{Bound, Course, Detection, Signal, Tolerance, Window};
 
 /// One sample of the flown trajectory (SI, world NED).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -160,7 +164,9 @@ pub fn detect(d: &Detection, samples: &[Sample]) -> Result<(usize, Option<usize>
     Ok((start, end))
 }
 
-fn signal_value(sig: Signal, s: &Sample, reference: f64) -> f64 {
+/// The value of `sig` in sample `s`, in the signal's unit (deg, m, kt, s); a heading is
+/// unwrapped to within ±180° of `reference`.
+pub fn signal_value(sig: Signal, s: &Sample, reference: f64) -> f64 {
     match sig {
         Signal::NorthM => s.north_m,
         Signal::EastM => s.east_m,
@@ -185,6 +191,24 @@ fn rate(bound: Bound, worst: f64, desired: f64, adequate: f64) -> Rating {
     } else {
         Rating::NotAdequate
     }
+}
+
+/// Whether tolerance `t` applies at `time_s` of a run scored as `score` (`final_hover_s`: the
+/// course's final-hover length).
+pub fn applies_at(t: &Tolerance, time_s: f64, score: &Score, final_hover_s: f64) -> bool {
+    let end = score.end_s.unwrap_or(f64::INFINITY);
+    match t.window {
+        Window::Maneuver => time_s >= score.start_s && time_s <= end,
+        Window::FinalHover => time_s >= end && time_s <= end + final_hover_s,
+        Window::ManeuverAndFinalHover => time_s >= score.start_s && time_s <= end + final_hover_s,
+    }
+}
+
+/// The instantaneous rating of value `v` against a plus/minus tolerance; `None` for the other
+/// bounds, which only make sense over a whole window.
+pub fn instantaneous_rating(t: &Tolerance, v: f64) -> Option<Rating> {
+    (t.bound == Bound::PlusMinus)
+        .then(|| rate(t.bound, (v - t.reference).abs(), t.desired, t.adequate))
 }
 
 /// Scores `samples` (in time order) against `course`.

@@ -157,3 +157,66 @@ fn replay_rejects_bad_input_clearly() {
     let (ok, _, err) = rotorsim(&["score", "/nonexistent/run.csv"]);
     assert!(!ok && err.contains("/nonexistent/run.csv"), "{err}");
 }
+
+#[test]
+fn the_hud_is_burned_in_and_can_be_left_out() {
+    let run = tmp("hud.csv");
+    let run_s = run.to_str().expect("utf8");
+    let (ok, out, err) = rotorsim(&["autopilot", "--course", "vertical-remask", "--out", run_s]);
+    assert!(ok, "{out}{err}");
+    let render = |dir: &Path, hud: bool| {
+        let mut args = vec![
+            "replay",
+            run_s,
+            "--out",
+            dir.to_str().expect("utf8"),
+            "--fps",
+            "1",
+            "--start",
+            "20",
+            "--end",
+            "21",
+            "--width",
+            "320",
+            "--height",
+            "240",
+        ];
+        if !hud {
+            args.push("--no-hud");
+        }
+        let (ok, out, err) = rotorsim(&args);
+        assert!(ok, "{out}{err}");
+        image::open(dir.join("frame_00000.png"))
+            .expect("frame")
+            .to_rgba8()
+    };
+    let with = render(&tmp("hud_on"), true);
+    let without = render(&tmp("hud_off"), false);
+    // The flight-data panel (top left) changes the frame ...
+    let changed = (0..40)
+        .flat_map(|y| (0..120).map(move |x| (x, y)))
+        .filter(|&(x, y)| with.get_pixel(x, y) != without.get_pixel(x, y))
+        .count();
+    assert!(
+        changed > 2000,
+        "HUD panel changed only {changed} of 4800 pixels"
+    );
+    // ... the middle of the frame (the aircraft) is untouched ...
+    // (At 320×240 the MTE panel sits below the flight-data panel, down to y ≈ 116; the
+    // controls panel starts at y = 182.)
+    for y in 125..180 {
+        for x in 80..240 {
+            assert_eq!(with.get_pixel(x, y), without.get_pixel(x, y), "({x}, {y})");
+        }
+    }
+    // ... and at t = 20 s the unmask is in progress with criteria inside desired: green text.
+    let green = with.pixels().filter(|p| p.0 == [80, 220, 100, 255]).count();
+    let green_off = without
+        .pixels()
+        .filter(|p| p.0 == [80, 220, 100, 255])
+        .count();
+    assert!(
+        green > green_off + 100,
+        "green MTE status text: {green} vs {green_off}"
+    );
+}

@@ -150,3 +150,177 @@ fn linearize_json_lists_named_eigenvalues() {
             .all(|e| e["name"].as_str().is_some_and(|n| !n.is_empty()))
     );
 }
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("rotorsim-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("tmp");
+    d
+}
+
+#[test]
+fn score_plot_writes_a_readable_png() {
+    let d = scratch("plot");
+    let run = d.join("hover.csv");
+    let run_s = run.to_str().expect("utf8");
+    let (ok, _, err) = rotorsim(&["autopilot", "--course", "hover", "--out", run_s]);
+    assert!(ok, "{err}");
+    let plots = d.join("plots");
+    let (ok, table, err) = rotorsim(&["score", run_s, "--plot", plots.to_str().expect("utf8")]);
+    assert!(ok, "{err}");
+    assert!(table.contains("overall"), "{table}");
+    let img = image::open(plots.join("score.png")).expect("score.png decodes");
+    assert!(
+        img.width() >= 800 && img.height() >= 600,
+        "{}x{}",
+        img.width(),
+        img.height()
+    );
+    // An unwritable plot directory is a clear error naming it.
+    let blocker = d.join("not_a_dir");
+    std::fs::write(&blocker, "x").expect("write");
+    let (ok, _, err) = rotorsim(&["score", run_s, "--plot", blocker.to_str().expect("utf8")]);
+    assert!(
+        !ok && err.contains("not_a_dir") && !err.contains("panicked"),
+        "{err}"
+    );
+}
+
+#[test]
+fn analyze_writes_the_report_plots_records_and_json_keys() {
+    let d = scratch("analyze");
+    let out = d.join("roll");
+    let (ok, json, err) = rotorsim(&[
+        "analyze",
+        "--axis",
+        "roll",
+        "--test",
+        "all",
+        "--records",
+        "1",
+        "--sweep-s",
+        "60",
+        "--format",
+        "json",
+        "--out",
+        out.to_str().expect("utf8"),
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).expect("json");
+    for key in [
+        "w180_rad_s",
+        "bandwidth_phase_rad_s",
+        "bandwidth_gain_rad_s",
+        "bandwidth_rad_s",
+        "phase_delay_s",
+        "min_coherence_in_band",
+        "level",
+    ] {
+        assert!(v[key].is_number(), "{key} missing or not a number: {json}");
+    }
+    // Hover roll: ω180 near 10 rad/s (the 3 × 90 s analysis gives 9.90), Level 1 (README).
+    let w180 = v["w180_rad_s"].as_f64().expect("w180");
+    assert!((8.0..12.0).contains(&w180), "{w180}");
+    let q = v["quickness"].as_array().expect("quickness list");
+    assert!(q.len() >= 3);
+    for p in q {
+        for key in ["delta_min_deg", "peak_rate_deg_s", "quickness_per_s"] {
+            assert!(p[key].as_f64().is_some_and(f64::is_finite), "{key}: {p}");
+        }
+    }
+    for f in ["report.md", "results.json", "bode.png", "quickness.png"] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    assert_eq!(
+        serde_json::from_str::<serde_json::Value>(
+            &std::fs::read_to_string(out.join("results.json")).expect("results")
+        )
+        .expect("results.json")["w180_rad_s"],
+        v["w180_rad_s"]
+    );
+    let records: Vec<_> = std::fs::read_dir(out.join("records"))
+        .expect("records")
+        .collect();
+    assert!(!records.is_empty());
+
+    // Yaw at hover: every axis runs; a metric that cannot be found is reported, not invented.
+    let (ok, json, err) = rotorsim(&[
+        "analyze",
+        "--axis",
+        "yaw",
+        "--records",
+        "1",
+        "--sweep-s",
+        "60",
+        "--format",
+        "json",
+        "--out",
+        d.join("yaw").to_str().expect("utf8"),
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).expect("json");
+    assert!(
+        v["w180_rad_s"].is_number() || v["error"].is_string(),
+        "{json}"
+    );
+}
+
+#[test]
+fn analyze_rejects_bad_input_clearly() {
+    let d = scratch("analyze-bad");
+    let bad = d.join("bad.csv");
+    std::fs::write(&bad, "time_s,lat_pct,roll_deg\n0.0,50,0\n0.1,NaN,0\n").expect("write");
+    let out = d.join("out");
+    let out_s = out.to_str().expect("utf8");
+    for (args, needle) in [
+        (
+            vec![
+                "analyze",
+                "--axis",
+                "roll",
+                "--input",
+                "/nonexistent/run.csv",
+                "--out",
+                out_s,
+            ],
+            "/nonexistent/run.csv",
+        ),
+        (
+            vec![
+                "analyze",
+                "--axis",
+                "roll",
+                "--input",
+                bad.to_str().expect("utf8"),
+                "--out",
+                out_s,
+            ],
+            "bad.csv",
+        ),
+        (
+            vec![
+                "analyze",
+                "--axis",
+                "roll",
+                "--records",
+                "0",
+                "--out",
+                out_s,
+            ],
+            "--records",
+        ),
+        (
+            vec![
+                "analyze", "--axis", "roll", "--w-min", "5", "--w-max", "2", "--out", out_s,
+            ],
+            "w_min",
+        ),
+    ] {
+        let (ok, _, err) = rotorsim(&args);
+        assert!(!ok, "{args:?} should fail");
+        assert!(
+            err.contains(needle) && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
+    }
+}

@@ -1,0 +1,281 @@
+//! The heads-up display burned into replay frames (pure CPU, drawn on a [`Canvas`]): flight
+//! data, control positions and, during an MTE, the timer and each criterion's live status.
+
+use crate::plot::font::{draw_text, text_width};
+use crate::plot::{Canvas, Rgba};
+use crate::scoring::Rating;
+
+/// One criterion's live status.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CriterionStatus {
+    /// Criterion name.
+    pub name: String,
+    /// Current value and unit, as text.
+    pub value: String,
+    /// Where the current value stands.
+    pub rating: Rating,
+}
+
+/// MTE progress for the HUD.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MteStatus {
+    /// Course title.
+    pub title: String,
+    /// Phase name.
+    pub phase: String,
+    /// MTE timer (s): time since the detected start, frozen at the end.
+    pub timer_s: Option<f64>,
+    /// Live criterion status.
+    pub criteria: Vec<CriterionStatus>,
+}
+
+/// What the HUD shows in one frame (display units).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HudFrame {
+    /// Simulation time (s).
+    pub time_s: f64,
+    /// Airspeed (kt).
+    pub airspeed_kt: f64,
+    /// Ground speed (kt).
+    pub ground_speed_kt: f64,
+    /// Radar (wheel) altitude (ft).
+    pub radar_altitude_ft: f64,
+    /// Vertical speed (ft/min, + up).
+    pub vertical_speed_fpm: f64,
+    /// Heading (deg, 0–360).
+    pub heading_deg: f64,
+    /// Pitch (deg).
+    pub pitch_deg: f64,
+    /// Roll (deg).
+    pub roll_deg: f64,
+    /// Main-rotor shaft power (kW).
+    pub main_rotor_power_kw: f64,
+    /// Controls (collective, lon, lat, pedal) in % of travel.
+    pub controls_pct: [f64; 4],
+    /// MTE status, when a course is active.
+    pub mte: Option<MteStatus>,
+}
+
+const TEXT: Rgba = [235, 245, 235, 255];
+const GREEN: Rgba = [80, 220, 100, 255];
+const YELLOW: Rgba = [240, 210, 60, 255];
+const RED: Rgba = [240, 70, 60, 255];
+
+/// Darkens a rectangle (a translucent panel behind text).
+fn shade(c: &mut Canvas, x0: i64, y0: i64, x1: i64, y1: i64) {
+    let (w, h) = (i64::from(c.width), i64::from(c.height));
+    for y in y0.max(0)..y1.min(h) {
+        for x in x0.max(0)..x1.min(w) {
+            let i = ((y * w + x) * 4) as usize;
+            for k in 0..3 {
+                c.pixels[i + k] = (u16::from(c.pixels[i + k]) * 2 / 5) as u8;
+            }
+        }
+    }
+}
+
+fn rating_color(r: Rating) -> Rgba {
+    match r {
+        Rating::Desired => GREEN,
+        Rating::Adequate => YELLOW,
+        Rating::NotAdequate => RED,
+    }
+}
+
+/// Text scale for a frame of this size: 2 (10×14 px glyphs) from 1100×600, else 1.
+fn scale_for(c: &Canvas) -> i64 {
+    if c.width >= 1100 && c.height >= 600 {
+        2
+    } else {
+        1
+    }
+}
+
+/// Draws the HUD onto `c`.
+pub fn draw(c: &mut Canvas, h: &HudFrame) {
+    let s = scale_for(c);
+    let line = 10 * s;
+    let pad = 4 * s;
+    let lines = [
+        format!("T {:7.2} S", h.time_s),
+        format!(
+            "IAS {:5.1} KT  GS {:5.1} KT",
+            h.airspeed_kt, h.ground_speed_kt
+        ),
+        format!(
+            "RALT {:6.1} FT  VS {:+6.0} FPM",
+            h.radar_altitude_ft, h.vertical_speed_fpm
+        ),
+        format!(
+            "HDG {:05.1}  PITCH {:+5.1}  ROLL {:+5.1}",
+            h.heading_deg.rem_euclid(360.0),
+            h.pitch_deg,
+            h.roll_deg
+        ),
+        format!("MR POWER {:6.0} KW", h.main_rotor_power_kw),
+    ];
+    let w = lines.iter().map(|l| text_width(l, s)).max().unwrap_or(0) + 2 * pad;
+    let bottom = line * lines.len() as i64 + 2 * pad;
+    shade(c, 0, 0, w, bottom);
+    for (i, l) in lines.iter().enumerate() {
+        draw_text(c, pad, pad + i as i64 * line, l, s, TEXT);
+    }
+    draw_controls(c, &h.controls_pct, s);
+    if let Some(m) = &h.mte {
+        draw_mte(c, m, s, (w, bottom));
+    }
+}
+
+/// Control positions, bottom left: collective bar, cyclic box, pedal bar.
+fn draw_controls(c: &mut Canvas, u: &[f64; 4], s: i64) {
+    let size = 40 * s;
+    let (x0, y1) = (4 * s, i64::from(c.height) - 4 * s);
+    let y0 = y1 - size;
+    shade(c, 0, y0 - 14 * s, x0 + size + 26 * s, i64::from(c.height));
+    draw_text(c, x0, y0 - 11 * s, "COL CYC PED", s, TEXT);
+    // Collective: vertical bar, 0 % at the bottom.
+    let bx = x0;
+    c.rect(bx, y0, bx + 6 * s, y1, TEXT);
+    let fill = (u[0].clamp(0.0, 100.0) / 100.0 * size as f64) as i64;
+    c.fill_rect(bx + 1, y1 - fill, bx + 6 * s - 1, y1 - 1, GREEN);
+    // Cyclic: a box with a dot, forward up, right to the right.
+    let cx0 = bx + 10 * s;
+    c.rect(cx0, y0, cx0 + size, y1, TEXT);
+    c.line(
+        (cx0 + size / 2) as f64,
+        y0 as f64,
+        (cx0 + size / 2) as f64,
+        y1 as f64,
+        1.0,
+        [120, 120, 120, 255],
+    );
+    c.line(
+        cx0 as f64,
+        (y0 + size / 2) as f64,
+        (cx0 + size) as f64,
+        (y0 + size / 2) as f64,
+        1.0,
+        [120, 120, 120, 255],
+    );
+    let dx = cx0 + (u[2].clamp(0.0, 100.0) / 100.0 * size as f64) as i64;
+    let dy = y1 - (u[1].clamp(0.0, 100.0) / 100.0 * size as f64) as i64;
+    c.fill_rect(dx - 2 * s, dy - 2 * s, dx + 2 * s, dy + 2 * s, GREEN);
+    // Pedals: horizontal bar under nothing, to the right of the cyclic.
+    let px0 = cx0 + size + 4 * s;
+    let pw = 12 * s;
+    c.rect(px0, y0, px0 + pw, y1, TEXT);
+    let py = y1 - (u[3].clamp(0.0, 100.0) / 100.0 * size as f64) as i64;
+    c.fill_rect(px0 + 1, py - s, px0 + pw - 1, py + s, GREEN);
+}
+
+/// MTE panel, top right: title, phase, timer and each criterion coloured by its status.
+/// `left_panel`: the flight-data panel's right edge and bottom; a frame too narrow for both
+/// side by side gets the MTE panel below it.
+fn draw_mte(c: &mut Canvas, m: &MteStatus, s: i64, left_panel: (i64, i64)) {
+    let line = 10 * s;
+    let pad = 4 * s;
+    let mut rows: Vec<(String, Rgba)> = vec![
+        (m.title.to_uppercase(), TEXT),
+        (format!("PHASE {}", m.phase.to_uppercase()), TEXT),
+    ];
+    rows.push((
+        match m.timer_s {
+            Some(t) => format!("MTE TIMER {t:6.2} S"),
+            None => "MTE TIMER  --.-- S".to_string(),
+        },
+        TEXT,
+    ));
+    for k in &m.criteria {
+        let tag = match k.rating {
+            Rating::Desired => "DES",
+            Rating::Adequate => "ADQ",
+            Rating::NotAdequate => "OUT",
+        };
+        rows.push((
+            format!("{tag} {} {}", k.name.to_uppercase(), k.value),
+            rating_color(k.rating),
+        ));
+    }
+    let w = rows.iter().map(|r| text_width(&r.0, s)).max().unwrap_or(0) + 2 * pad;
+    let x0 = (i64::from(c.width) - w).max(0);
+    let y0 = if x0 < left_panel.0 { left_panel.1 } else { 0 };
+    shade(
+        c,
+        x0,
+        y0,
+        i64::from(c.width),
+        y0 + line * rows.len() as i64 + 2 * pad,
+    );
+    for (i, (text, col)) in rows.iter().enumerate() {
+        draw_text(c, x0 + pad, y0 + pad + i as i64 * line, text, s, *col);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame(rating: Option<Rating>) -> HudFrame {
+        HudFrame {
+            time_s: 12.5,
+            airspeed_kt: 3.0,
+            ground_speed_kt: 2.0,
+            radar_altitude_ft: 45.0,
+            vertical_speed_fpm: 500.0,
+            heading_deg: 359.9,
+            pitch_deg: 5.0,
+            roll_deg: -2.0,
+            main_rotor_power_kw: 1200.0,
+            controls_pct: [60.0, 50.0, 50.0, 50.0],
+            mte: rating.map(|rating| MteStatus {
+                title: "Vertical remask".into(),
+                phase: "unmask".into(),
+                timer_s: Some(3.0),
+                criteria: vec![CriterionStatus {
+                    name: "heading".into(),
+                    value: "+1.0 deg".into(),
+                    rating,
+                }],
+            }),
+        }
+    }
+
+    fn count(c: &Canvas, color: Rgba) -> usize {
+        c.pixels.chunks(4).filter(|p| *p == color).count()
+    }
+
+    #[test]
+    fn criteria_are_coloured_by_their_rating() {
+        for (rating, color) in [(Rating::Adequate, YELLOW), (Rating::NotAdequate, RED)] {
+            let mut without = Canvas::new(640, 480, [90, 120, 160, 255]);
+            draw(&mut without, &frame(None));
+            let mut with = Canvas::new(640, 480, [90, 120, 160, 255]);
+            draw(&mut with, &frame(Some(rating)));
+            assert_eq!(count(&without, color), 0);
+            assert!(
+                count(&with, color) > 50,
+                "{rating:?} text drawn in its colour"
+            );
+        }
+    }
+
+    #[test]
+    fn the_hud_leaves_the_middle_of_the_frame_alone_and_survives_tiny_frames() {
+        let bg = [90, 120, 160, 255];
+        let mut c = Canvas::new(640, 480, bg);
+        draw(&mut c, &frame(Some(Rating::Desired)));
+        let w = c.width as usize;
+        for y in 150..330 {
+            for x in 200..440 {
+                let i = (y * w + x) * 4;
+                assert_eq!(c.pixels[i..i + 4], bg, "pixel ({x}, {y})");
+            }
+        }
+        assert_ne!(count(&c, TEXT), 0);
+        for (w, h) in [(1, 1), (16, 9), (64, 48)] {
+            let mut small = Canvas::new(w, h, bg);
+            draw(&mut small, &frame(Some(Rating::NotAdequate)));
+            assert_eq!(small.pixels.len(), (w * h * 4) as usize);
+        }
+    }
+}
