@@ -3,7 +3,10 @@
 //! Architecture (pure modules build with `--no-default-features`):
 //! - [`dynamics`]: the thesis's 6-DoF model — main rotor, tail rotor, fuselage, empennage,
 //!   controls — with RK4 stepping ([`dynamics::Helicopter::step`]) and trim
-//!   ([`dynamics::trim`]). Pure and deterministic: no files, clocks, GPU or window.
+//!   ([`dynamics::trim`]), landing gear and obstacles through parry3d queries
+//!   ([`dynamics::ContactWorld`]). Pure and deterministic: no files, clocks, GPU or window.
+//! - [`airfield`]: the solid airfield (reference shapes, standing course markers) shared by
+//!   the renderer and the contact world.
 //! - [`analysis`]: linearisation about a trim, eigenvalues with mode names, and the ADS-33
 //!   handling-qualities pipeline (sweeps, composite-window FRF, bandwidth / phase delay,
 //!   attitude quickness, Level boundaries from `assets/ads33`, the linear cross-check).
@@ -24,6 +27,7 @@
 //!
 //! The `rotorsim` binary (`src/main.rs`, `src/cli/`) is a thin clap front end over these.
 
+pub mod airfield;
 pub mod analysis;
 pub mod autopilot;
 pub mod config;

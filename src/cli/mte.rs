@@ -62,7 +62,12 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         "--max-duration-s must be > 0"
     );
     let heli = a.model.helicopter()?;
-    let env = Environment::default();
+    // Flown in the solid airfield: ground contact, the mask and poles, ground effect over them.
+    let world = rotorsim::airfield::contact_world(Some(&course));
+    let env = Environment {
+        ground: &world,
+        ..Environment::default()
+    };
     let t = start_hover(&heli, &course, &env)?;
     let (config_name, config_text) = match &a.model.config {
         Some(p) => (
@@ -110,7 +115,7 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         + 15.0;
     let mut finished_at = None;
     let mut state = t.state;
-    let wind = env.wind_ned;
+    let mut event = String::new();
     while state.time < a.max_duration_s {
         let targets = pilot.targets(&state);
         let u = ap.update(&state, &targets, &t.inputs, DT);
@@ -119,10 +124,11 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
             &state,
             &u,
             &step.at_start,
-            &wind,
+            &env,
             pilot.phase(state.time),
-            "",
+            &event,
         )?;
+        event = step.events.describe();
         state = step.state;
         if pilot.finished() {
             let f = *finished_at.get_or_insert(state.time);

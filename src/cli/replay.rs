@@ -6,7 +6,7 @@ use std::str::FromStr;
 use anyhow::Context;
 use clap::ValueEnum;
 use rotorsim::course::Course;
-use rotorsim::dynamics::{Environment, FlatGround, Helicopter, State};
+use rotorsim::dynamics::{ContactWorld, Environment, Helicopter, State};
 use rotorsim::hud::{CriterionStatus, HudFrame, MteStatus, draw};
 use rotorsim::plot::Canvas;
 use rotorsim::record::{Recording, config_hash};
@@ -104,18 +104,26 @@ const FIELD_NAMES: [&str; 21] = [
     "time_s",
 ];
 
+/// The solid airfield a recording was flown in: its course's (none: the bare airfield).
+pub fn world_of(rec: &Recording) -> ContactWorld {
+    let course = Course::builtin(&rec.meta.course).ok();
+    rotorsim::airfield::contact_world(course.as_ref())
+}
+
 /// Re-simulates `rec` from its first state with its inputs and wind; returns the states, or
 /// the first divergence.
 pub fn resimulate(heli: &Helicopter, rec: &Recording) -> anyhow::Result<Vec<State>> {
     let dt = rec.meta.dt_s;
+    let world = world_of(rec);
     let mut states = Vec::with_capacity(rec.rows.len());
     let mut s = rec.rows[0].state;
     states.push(s);
     for (k, pair) in rec.rows.windows(2).enumerate() {
         let env = Environment {
-            ground: &FlatGround,
+            ground: &world,
             wind_ned: pair[0].wind_ned,
             field_elevation: 0.0,
+            wheel_brake: pair[0].wheel_brake,
         };
         s = heli
             .step(&s, &pair[0].inputs, &env, dt)
@@ -255,6 +263,7 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         s
     };
     let course = Course::builtin(&rec.meta.course).ok();
+    let world = world_of(&rec);
     let samples = rec.samples();
     let score = course
         .as_ref()
@@ -297,9 +306,10 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         }
         let r = &rec.rows[row];
         let env = Environment {
-            ground: &FlatGround,
+            ground: &world,
             wind_ned: r.wind_ned,
             field_elevation: 0.0,
+            wheel_brake: r.wheel_brake,
         };
         let eval = heli.evaluate(&states[row], &r.inputs.clamped()?, &env);
         let mut scene = SceneSnapshot::new(helicopter_pose(&heli, &states[row], &eval));

@@ -103,12 +103,18 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         a.dt.is_finite() && a.dt > 0.0 && a.dt <= 0.05,
         "--dt must be within (0, 0.05] s"
     );
-    anyhow::ensure!(
-        a.altitude_m.is_finite() && a.altitude_m > 2.0,
-        "--altitude-m must be above 2 m (ground contact is not modelled yet)"
-    );
     let heli = a.model.helicopter()?;
-    let env = Environment::default();
+    let cg = heli.params().gear.cg_above_wheels;
+    anyhow::ensure!(
+        a.altitude_m.is_finite() && a.altitude_m > cg + 0.5,
+        "--altitude-m is the CG height of the trimmed start: it must be above {:.2} m (wheels 0.5 m off the ground); to start on the ground use `fly --start ground`",
+        cg + 0.5
+    );
+    let world = rotorsim::airfield::contact_world(None);
+    let env = Environment {
+        ground: &world,
+        ..Environment::default()
+    };
     let mut req = TrimRequest::level(a.speed * MPS_PER_KT);
     req.altitude = a.altitude_m;
     let t = trim(&heli, &req, &env)?;
@@ -190,6 +196,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let n = (a.duration / a.dt).round() as u64;
     let started = Instant::now();
     let mut steps = 0u64;
+    let mut event = String::new();
     for _ in 0..n {
         let mut u = match &targets {
             Some(tg) => ap.update(&state, tg, &t.inputs, a.dt),
@@ -199,15 +206,12 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         arr[input.axis.index()] += input.value(state.time);
         u = PilotInputs::from_array(arr);
         let step = heli.step(&state, &u, &env, a.dt)?;
-        rec.write(&state, &u, &step.at_start, &env.wind_ned, "", "")?;
+        rec.write(&state, &u, &step.at_start, &env, "", &event)?;
+        event = step.events.describe();
         state = step.state;
         steps += 1;
-        if state.altitude() < 1.0 {
-            eprintln!(
-                "stopped at t = {:.2} s: the aircraft reached the ground (ground contact comes with `fly`)",
-                state.time
-            );
-            break;
+        if !event.is_empty() {
+            eprintln!("t = {:.2} s: {event}", state.time);
         }
     }
     rec.finish()?

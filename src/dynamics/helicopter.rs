@@ -11,37 +11,25 @@ use super::atmosphere::{self, G0, RHO0};
 use super::controls::{BladePitch, FlightControls, InputError, PilotInputs};
 use super::empennage::{Empennage, EmpennageInputs, EmpennageOutput};
 use super::fuselage::{Fuselage, FuselageOutput};
+use super::gear::{ContactEvents, GearOutput, LandingGear};
 use super::loads::Loads;
 use super::main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 use super::params::HelicopterParams;
 use super::state::{STATE_LEN, State, StateVector};
 use super::tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
-
-/// The terrain under the aircraft, as the dynamics sees it.
-pub trait Ground {
-    /// Ground elevation (m, + up) at world position (north, east) in metres.
-    fn elevation(&self, north: f64, east: f64) -> f64;
-}
-
-/// Flat ground at elevation 0 (z = 0 in NED).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct FlatGround;
-
-impl Ground for FlatGround {
-    fn elevation(&self, _north: f64, _east: f64) -> f64 {
-        0.0
-    }
-}
+use super::terrain::{FlatGround, Ground};
 
 /// What the world supplies to the dynamics besides the pilot.
 #[derive(Clone, Copy)]
 pub struct Environment<'a> {
-    /// Terrain (for ground effect).
+    /// Terrain and obstacles (ground effect, wheel contact, rotor strikes).
     pub ground: &'a dyn Ground,
     /// Wind velocity, world NED (m/s): air moving towards +x is a wind *from* the south.
     pub wind_ned: Vector3<f64>,
     /// Elevation of the airfield origin above mean sea level for the ISA (m).
     pub field_elevation: f64,
+    /// Main-wheel brakes applied (the pilot's toe brakes / parking brake).
+    pub wheel_brake: bool,
 }
 
 impl std::fmt::Debug for Environment<'_> {
@@ -58,6 +46,7 @@ impl Default for Environment<'static> {
             ground: &FlatGround,
             wind_ned: Vector3::zeros(),
             field_elevation: 0.0,
+            wheel_brake: true,
         }
     }
 }
@@ -75,7 +64,9 @@ pub struct ComponentLoads {
     pub tailplane: Loads,
     /// Vertical fin.
     pub fin: Loads,
-    /// Sum of the aerodynamic loads (no gravity).
+    /// Landing gear (wheels on the ground; zero in the air).
+    pub gear: Loads,
+    /// Sum of the aerodynamic and gear loads (no gravity).
     pub total: Loads,
 }
 
@@ -107,6 +98,8 @@ pub struct Evaluation {
     pub fuselage: FuselageOutput,
     /// Empennage details.
     pub empennage: EmpennageOutput,
+    /// Landing-gear details (per-wheel penetration and forces).
+    pub gear: GearOutput,
     /// Commanded blade angles (the actuators' targets).
     pub commanded_pitch: BladePitch,
     /// Air data.
@@ -141,6 +134,8 @@ pub struct StepOutput {
     pub state: State,
     /// Evaluation at the start of the step (time t, the state that was passed in).
     pub at_start: Evaluation,
+    /// Touchdowns, hard landings and rotor strikes in this step.
+    pub events: ContactEvents,
 }
 
 /// The nonlinear UH-60A model: component models plus the rigid body.
@@ -152,6 +147,7 @@ pub struct Helicopter {
     fuselage: Fuselage,
     empennage: Empennage,
     controls: FlightControls,
+    gear: LandingGear,
     inertia: Matrix3<f64>,
     inertia_inv: Matrix3<f64>,
     aerodynamics: bool,
@@ -187,6 +183,7 @@ impl Helicopter {
                 mr.radius,
             ),
             controls: FlightControls::new(params.controls.clone()),
+            gear: LandingGear::new(params.gear.clone()),
             inertia,
             inertia_inv,
             aerodynamics: true,
@@ -214,6 +211,57 @@ impl Helicopter {
     /// The flight-control system (gearings, percent ↔ inches).
     pub fn controls(&self) -> &FlightControls {
         &self.controls
+    }
+
+    /// The landing gear.
+    pub fn gear(&self) -> &LandingGear {
+        &self.gear
+    }
+
+    /// Main-rotor hub (world NED), shaft axis (unit, world, pointing up the shaft) and radius:
+    /// the disc checked for rotor strikes.
+    pub fn rotor_disc(&self, state: &State) -> (Vector3<f64>, Vector3<f64>, f64) {
+        let mr = &self.params.main_rotor;
+        let hub = state.position_ned + state.world_from_body * mr.hub_body;
+        // Shaft tilted forward by i_s: "up the shaft" is (sin i_s, 0, −cos i_s) in body axes.
+        let axis_body = Vector3::new(mr.shaft_tilt.sin(), 0.0, -mr.shaft_tilt.cos());
+        (hub, state.world_from_body * axis_body, mr.radius)
+    }
+
+    /// The aircraft at rest on its wheels on flat ground of `elevation` (m, + up) at
+    /// (north, east), level, heading `heading` (rad), with the actuators settled at `inputs`
+    /// (the rotor turning at its governed speed). The struts carry their static load there.
+    pub fn on_ground(
+        &self,
+        north_east: [f64; 2],
+        elevation: f64,
+        heading: f64,
+        inputs: &PilotInputs,
+    ) -> State {
+        let mut s = State {
+            time: 0.0,
+            position_ned: Vector3::new(
+                north_east[0],
+                north_east[1],
+                -elevation - self.params.gear.cg_above_wheels,
+            ),
+            velocity_body: Vector3::zeros(),
+            world_from_body: super::state::attitude_from_euler(0.0, 0.0, heading),
+            angular_velocity_body: Vector3::zeros(),
+            blade_pitch: Default::default(),
+            pitch_bias_pct: 0.0,
+            lambda0_main: 0.05,
+            lambda0_tail: 0.05,
+            gear: Default::default(),
+        };
+        s.pitch_bias_pct = self.controls.pitch_bias_command(0.0, 0.0, 0.0);
+        s.blade_pitch = self.controls.command(
+            &inputs.clamped().unwrap_or_default(),
+            (0.0, 0.0),
+            (0.0, 0.0),
+            s.pitch_bias_pct,
+        );
+        s
     }
 
     /// The empennage model (stabilator schedule, wake window).
@@ -259,7 +307,8 @@ impl Helicopter {
         let bp = state.blade_pitch;
 
         let hub_world = state.position_ned + state.world_from_body * p.main_rotor.hub_body;
-        let hub_height = -hub_world.z - env.ground.elevation(hub_world.x, hub_world.y);
+        // Ground effect sees whatever is under the hub: terrain, a roof, the top of the mask.
+        let hub_height = env.ground.height_above_surface(&hub_world);
         let mr = self.main_rotor.evaluate(&MainRotorInputs {
             velocity_body: v_air,
             angular_velocity_body: w,
@@ -291,11 +340,21 @@ impl Helicopter {
             equivalent_airspeed: airspeed * (rho / RHO0).sqrt(),
             collective_pct: inputs.collective_pct,
         });
-        let total = if self.aerodynamics {
+        let gear = self.gear.evaluate(
+            &state.position_ned,
+            &state.world_from_body,
+            &v,
+            &w,
+            &state.gear,
+            env.ground,
+            env.wheel_brake,
+        );
+        let aero = if self.aerodynamics {
             mr.loads + tr.loads + fus.loads + emp.tailplane + emp.fin
         } else {
             Loads::default()
         };
+        let total = aero + gear.loads;
 
         // Rigid body (eq. 2-1…2-6) with gravity resolved through the quaternion.
         let g_body = body_from_world * Vector3::new(0.0, 0.0, G0);
@@ -327,8 +386,10 @@ impl Helicopter {
                 fuselage: fus.loads,
                 tailplane: emp.tailplane,
                 fin: emp.fin,
+                gear: gear.loads,
                 total,
             },
+            gear,
             main_rotor: mr,
             tail_rotor: tr,
             fuselage: fus,
@@ -395,9 +456,21 @@ impl Helicopter {
         if !next.is_finite() {
             return Err(StepError::NonFinite { time: state.time });
         }
+        let (gear, events) = self.gear.update_memory(
+            &next.position_ned,
+            &next.world_from_body,
+            &next.velocity_body,
+            &next.angular_velocity_body,
+            &state.gear,
+            env.ground,
+            env.wheel_brake,
+            self.rotor_disc(&next),
+        );
+        next.gear = gear;
         Ok(StepOutput {
             state: next,
             at_start: e1,
+            events,
         })
     }
 }

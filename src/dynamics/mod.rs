@@ -1,31 +1,37 @@
 //! The pure flight-dynamics core: no GPU, window, joystick, files or clocks; f64, SI, radians.
 //!
 //! [`Helicopter::step`] advances a [`State`] by one fixed RK4 step given [`PilotInputs`] and an
-//! [`Environment`] (terrain for ground effect, wind). [`trim`] finds steady flight.
+//! [`Environment`] (terrain and obstacles for ground effect, wheel contact and rotor strikes;
+//! wind). [`trim`] finds steady flight.
 
 mod atmosphere;
 mod controls;
 mod empennage;
 mod fuselage;
+mod gear;
 mod helicopter;
 mod loads;
 mod main_rotor;
 mod params;
 mod state;
 mod tail_rotor;
+mod terrain;
 mod trim;
 
 pub use atmosphere::{Air, G0, RHO0, isa};
 pub use controls::{BladePitch, FlightControls, InputError, PilotInputs, StickInches};
 pub use empennage::{Empennage, EmpennageInputs, EmpennageOutput};
 pub use fuselage::{Fuselage, FuselageOutput};
+pub use gear::{ContactEvents, GearMemory, GearOutput, LandingGear, WheelMemory, WheelOutput};
 pub use helicopter::{
-    AirData, ComponentLoads, Environment, Evaluation, FlatGround, Ground, Helicopter, StepError,
-    StepOutput,
+    AirData, ComponentLoads, Environment, Evaluation, Helicopter, StepError, StepOutput,
 };
 pub use loads::Loads;
 pub use main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
-pub use params::{HelicopterParams, ParamsError, ParamsFile, Table1, UH60A_TOML};
+pub use params::{
+    GearParams, HelicopterParams, ParamsError, ParamsFile, Table1, UH60A_TOML, WheelParams,
+};
 pub use state::{STATE_LEN, State, StateVector, attitude_from_euler};
 pub use tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
+pub use terrain::{ContactWorld, FAR_ABOVE_M, FlatGround, Ground, Obstacle, SurfaceContact};
 pub use trim::{TrimError, TrimPoint, TrimRequest, default_guess, trim, trim_from, trim_sequence};

@@ -105,10 +105,17 @@ file_section!(
     }
 );
 file_section!(
-    /// `[gear]`: landing-gear geometry (stations of the wheel contact points).
+    /// `[gear]`: landing-gear geometry (stations of the wheel contact points), struts, tyres,
+    /// friction and the hard-landing limit.
     GearFile {
         main_wheel_station_in: f64, main_wheel_butt_line_in: f64, tail_wheel_station_in: f64,
-        ground_line_waterline_in: f64,
+        ground_line_waterline_in: f64, main_tyre_radius_m: f64, tail_tyre_radius_m: f64,
+        main_stiffness_n_per_m: f64, tail_stiffness_n_per_m: f64,
+        main_damping_n_s_per_m: f64, tail_damping_n_s_per_m: f64,
+        main_stroke_m: f64, tail_stroke_m: f64, bottoming_stiffness_factor: f64,
+        friction_static: f64, friction_dynamic: f64, rolling_resistance: f64,
+        tangential_stiffness_n_per_m: f64, tangential_damping_n_s_per_m: f64,
+        tail_wheel_locked: bool, hard_landing_sink_rate_m_s: f64,
     }
 );
 file_section!(
@@ -363,15 +370,54 @@ pub struct ControlParams {
     pub k_p: f64,
 }
 
-/// Landing-gear geometry (body axes about the CG, m).
+/// One wheel and its strut (SI, body axes about the CG).
+#[derive(Debug, Clone)]
+pub struct WheelParams {
+    /// Name: `left_main`, `right_main`, `tail`.
+    pub name: &'static str,
+    /// Contact point on the static ground line (m).
+    pub static_contact_body: Vector3<f64>,
+    /// Centre of the tyre sphere with the strut fully extended (m).
+    pub centre_body: Vector3<f64>,
+    /// Tyre radius (m).
+    pub radius: f64,
+    /// Strut + tyre stiffness (N/m).
+    pub stiffness: f64,
+    /// Strut damping (N s/m).
+    pub damping: f64,
+    /// Stroke before the strut bottoms (m).
+    pub stroke: f64,
+    /// Extra stiffness once bottomed (N/m).
+    pub bottoming_stiffness: f64,
+    /// Whether the wheel has a brake (the mains).
+    pub brakes: bool,
+}
+
+/// Landing gear (body axes about the CG, m; SI).
 #[derive(Debug, Clone)]
 pub struct GearParams {
+    /// Left main, right main, tail wheel.
+    pub wheels: [WheelParams; 3],
     /// Left and right main-wheel contact points on the static ground line.
     pub main_wheels_body: [Vector3<f64>; 2],
-    /// Tail-wheel contact point.
+    /// Tail-wheel contact point on the static ground line.
     pub tail_wheel_body: Vector3<f64>,
     /// Height of the CG above the wheel contact points (m), level attitude.
     pub cg_above_wheels: f64,
+    /// Static friction coefficient μ_s.
+    pub friction_static: f64,
+    /// Sliding friction coefficient μ_d.
+    pub friction_dynamic: f64,
+    /// Rolling-resistance coefficient μ_r of a free main wheel.
+    pub rolling_resistance: f64,
+    /// Tangential (tyre) stiffness while sticking (N/m).
+    pub tangential_stiffness: f64,
+    /// Tangential damping while sticking (N s/m).
+    pub tangential_damping: f64,
+    /// Whether the tail wheel is locked (resists rolling sideways and along).
+    pub tail_wheel_locked: bool,
+    /// Touchdown sink rate above which a landing is hard (m/s).
+    pub hard_landing_sink_rate: f64,
 }
 
 /// Every parameter the model uses, in SI units and body axes.
@@ -736,21 +782,129 @@ impl HelicopterParams {
                 "the ground line must be below the CG waterline",
             ));
         }
+        for (k, x) in [
+            ("gear.main_tyre_radius_m", g.main_tyre_radius_m),
+            ("gear.tail_tyre_radius_m", g.tail_tyre_radius_m),
+            ("gear.main_stiffness_n_per_m", g.main_stiffness_n_per_m),
+            ("gear.tail_stiffness_n_per_m", g.tail_stiffness_n_per_m),
+            ("gear.main_stroke_m", g.main_stroke_m),
+            ("gear.tail_stroke_m", g.tail_stroke_m),
+            (
+                "gear.tangential_stiffness_n_per_m",
+                g.tangential_stiffness_n_per_m,
+            ),
+            (
+                "gear.hard_landing_sink_rate_m_s",
+                g.hard_landing_sink_rate_m_s,
+            ),
+        ] {
+            v.positive(k, x)?;
+        }
+        for (k, x) in [
+            ("gear.main_damping_n_s_per_m", g.main_damping_n_s_per_m),
+            ("gear.tail_damping_n_s_per_m", g.tail_damping_n_s_per_m),
+            (
+                "gear.tangential_damping_n_s_per_m",
+                g.tangential_damping_n_s_per_m,
+            ),
+            (
+                "gear.bottoming_stiffness_factor",
+                g.bottoming_stiffness_factor,
+            ),
+            ("gear.rolling_resistance", g.rolling_resistance),
+        ] {
+            v.range(k, x, 0.0, 1.0e9)?;
+        }
+        v.range("gear.friction_static", g.friction_static, 0.0, 2.0)?;
+        v.range(
+            "gear.friction_dynamic",
+            g.friction_dynamic,
+            0.0,
+            g.friction_static,
+        )?;
+        let main_wheels_body = [
+            body(
+                g.main_wheel_station_in,
+                -g.main_wheel_butt_line_in,
+                g.ground_line_waterline_in,
+            ),
+            body(
+                g.main_wheel_station_in,
+                g.main_wheel_butt_line_in,
+                g.ground_line_waterline_in,
+            ),
+        ];
+        let tail_wheel_body = body(g.tail_wheel_station_in, 0.0, g.ground_line_waterline_in);
+        // Static load shares from the wheel stations (moments about the CG, level aircraft):
+        // the struts are extended below the static ground line by their static deflection, so
+        // the aircraft at rest on flat ground sits on the ground line.
+        let (x_main, x_tail) = (main_wheels_body[0].x, tail_wheel_body.x);
+        if !(x_main > 0.0 && x_tail < 0.0) {
+            return Err(v.invalid(
+                "gear.main_wheel_station_in",
+                "the main wheels must be ahead of the CG and the tail wheel behind it",
+            ));
+        }
+        let weight = m.mass_kg * super::atmosphere::G0;
+        let tail_share = x_main / (x_main - x_tail);
+        let wheel = |name, contact: Vector3<f64>, radius, k: f64, c, stroke, load: f64, brakes| {
+            let extended = contact + Vector3::new(0.0, 0.0, load / k);
+            WheelParams {
+                name,
+                static_contact_body: contact,
+                centre_body: extended - Vector3::new(0.0, 0.0, radius),
+                radius,
+                stiffness: k,
+                damping: c,
+                stroke,
+                bottoming_stiffness: k * g.bottoming_stiffness_factor,
+                brakes,
+            }
+        };
+        let main_load = 0.5 * (1.0 - tail_share) * weight;
         let gear = GearParams {
-            main_wheels_body: [
-                body(
-                    g.main_wheel_station_in,
-                    -g.main_wheel_butt_line_in,
-                    g.ground_line_waterline_in,
+            wheels: [
+                wheel(
+                    "left_main",
+                    main_wheels_body[0],
+                    g.main_tyre_radius_m,
+                    g.main_stiffness_n_per_m,
+                    g.main_damping_n_s_per_m,
+                    g.main_stroke_m,
+                    main_load,
+                    true,
                 ),
-                body(
-                    g.main_wheel_station_in,
-                    g.main_wheel_butt_line_in,
-                    g.ground_line_waterline_in,
+                wheel(
+                    "right_main",
+                    main_wheels_body[1],
+                    g.main_tyre_radius_m,
+                    g.main_stiffness_n_per_m,
+                    g.main_damping_n_s_per_m,
+                    g.main_stroke_m,
+                    main_load,
+                    true,
+                ),
+                wheel(
+                    "tail",
+                    tail_wheel_body,
+                    g.tail_tyre_radius_m,
+                    g.tail_stiffness_n_per_m,
+                    g.tail_damping_n_s_per_m,
+                    g.tail_stroke_m,
+                    tail_share * weight,
+                    false,
                 ),
             ],
-            tail_wheel_body: body(g.tail_wheel_station_in, 0.0, g.ground_line_waterline_in),
+            main_wheels_body,
+            tail_wheel_body,
             cg_above_wheels: (f.cg.waterline_in - g.ground_line_waterline_in) * M_PER_IN,
+            friction_static: g.friction_static,
+            friction_dynamic: g.friction_dynamic,
+            rolling_resistance: g.rolling_resistance,
+            tangential_stiffness: g.tangential_stiffness_n_per_m,
+            tangential_damping: g.tangential_damping_n_s_per_m,
+            tail_wheel_locked: g.tail_wheel_locked,
+            hard_landing_sink_rate: g.hard_landing_sink_rate_m_s,
         };
         Ok(Self {
             gear,

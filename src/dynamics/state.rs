@@ -8,6 +8,7 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use super::controls::BladePitch;
+use super::gear::GearMemory;
 
 /// Number of integrated states.
 pub const STATE_LEN: usize = 18;
@@ -37,6 +38,9 @@ pub struct State {
     pub lambda0_main: f64,
     /// Last converged tail-rotor inflow λ0T (warm start).
     pub lambda0_tail: f64,
+    /// Landing-gear friction anchors and rotor-strike flag: discrete memory, not integrated
+    /// (default: airborne, nothing touching).
+    pub gear: GearMemory,
 }
 
 impl State {
@@ -81,6 +85,7 @@ impl State {
             pitch_bias_pct: x[17],
             lambda0_main: self.lambda0_main,
             lambda0_tail: self.lambda0_tail,
+            gear: self.gear,
         }
     }
 

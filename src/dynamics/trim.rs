@@ -128,6 +128,7 @@ fn state_for(
         pitch_bias_pct: 0.0,
         lambda0_main: lambda.0,
         lambda0_tail: lambda.1,
+        gear: Default::default(),
     };
     s.pitch_bias_pct = heli
         .controls()

@@ -12,16 +12,16 @@ use std::io::Write;
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-use crate::dynamics::{BladePitch, Evaluation, Helicopter, Loads, PilotInputs, State};
+use crate::dynamics::{BladePitch, Environment, Evaluation, Helicopter, Loads, PilotInputs, State};
 
 /// Recording format version written and accepted.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 /// Rows between flushes.
 pub const FLUSH_EVERY: usize = 256;
 
 /// The columns, in order. The first 28 are the exact simulation state and inputs; the rest
 /// are derived values for people and tools.
-pub const COLUMNS: [&str; 70] = [
+pub const COLUMNS: [&str; 77] = [
     "time_s",
     "collective_pct",
     "lon_cyclic_pct",
@@ -90,6 +90,13 @@ pub const COLUMNS: [&str; 70] = [
     "fin_mx_nm",
     "fin_my_nm",
     "fin_mz_nm",
+    "gear_fx_n",
+    "gear_fy_n",
+    "gear_fz_n",
+    "gear_mx_nm",
+    "gear_my_nm",
+    "gear_mz_nm",
+    "wheel_brake",
     "phase",
     "event",
 ];
@@ -140,6 +147,8 @@ pub struct Row {
     pub inputs: PilotInputs,
     /// Wind, world NED (m/s).
     pub wind_ned: Vector3<f64>,
+    /// Main-wheel brakes applied over the next step.
+    pub wheel_brake: bool,
     /// Heading (rad), as derived from the state.
     pub heading_rad: f64,
     /// Wheel height above flat ground (m).
@@ -228,17 +237,20 @@ impl<W: Write> Recorder<W> {
         })
     }
 
-    /// Writes one row: `state` at its time, the `inputs` applied from it, and `eval` (the
-    /// model evaluated at `state`, e.g. `StepOutput::at_start`).
+    /// Writes one row: `state` at its time, the `inputs` and environment (wind, brakes)
+    /// applied from it, and `eval` (the model evaluated at `state`, e.g.
+    /// `StepOutput::at_start`); `event`: what the step into this state reported
+    /// ([`ContactEvents::describe`](crate::dynamics::ContactEvents::describe)), or empty.
     pub fn write(
         &mut self,
         state: &State,
         inputs: &PilotInputs,
         eval: &Evaluation,
-        wind_ned: &Vector3<f64>,
+        env: &Environment<'_>,
         phase: &str,
         event: &str,
     ) -> std::io::Result<()> {
+        let wind_ned = &env.wind_ned;
         let q = state.world_from_body.quaternion();
         let b = state.blade_pitch;
         let (roll, pitch, yaw) = state.euler();
@@ -289,10 +301,12 @@ impl<W: Write> Recorder<W> {
             &l.fuselage,
             &l.tailplane,
             &l.fin,
+            &l.gear,
         ] {
             let c: &Loads = c;
             v.extend(c.force.iter().chain(c.moment.iter()));
         }
+        v.push(if env.wheel_brake { 1.0 } else { 0.0 });
         let clean = |s: &str| s.replace([',', '\n', '\r'], " ");
         let mut line: Vec<String> = v.into_iter().map(num).collect();
         line.push(clean(phase));
@@ -454,6 +468,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             pitch_bias_pct: v[9],
             lambda0_main: v[23],
             lambda0_tail: v[24],
+            gear: Default::default(),
         };
         if let Some(prev) = rows.last() {
             let prev: &Row = prev;
@@ -471,6 +486,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             state,
             inputs: PilotInputs::from_array([v[1], v[2], v[3], v[4]]),
             wind_ned: Vector3::new(v[25], v[26], v[27]),
+            wheel_brake: v[NUMERIC - 1] != 0.0,
             heading_rad: v[30].to_radians(),
             wheel_height_m: v[32],
             flapping: [v[33], v[34], v[35]],

@@ -1,13 +1,11 @@
 //! Static world geometry in NED: the seeded reference shapes around the field and the course markers.
 
+use crate::airfield::ShapeKind;
 use crate::course::{Course, Marker, MarkerColor};
 use crate::render::mesh::{MeshBuilder, srgb};
 use glam::DVec3;
 
-/// Seed of the reference-shape placement (the same field every run).
-pub const REFERENCE_SEED: u64 = 0x5EED_60A0;
-/// Number of reference shapes.
-pub const REFERENCE_COUNT: usize = 160;
+pub use crate::airfield::{REFERENCE_COUNT, REFERENCE_SEED};
 
 /// Linear colour of a course marker colour.
 pub fn marker_color(c: MarkerColor) -> [f32; 4] {
@@ -23,33 +21,8 @@ pub fn marker_color(c: MarkerColor) -> [f32; 4] {
     }
 }
 
-/// SplitMix64: a tiny deterministic generator (placement must not depend on a crate's version).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * unit
-    }
-}
-
-/// Areas kept clear of reference shapes: (north min, north max, east min, east max), m.
-const CLEAR_AREAS: [[f64; 4]; 2] = [
-    [-120.0, 420.0, -90.0, 200.0],   // courses and helipad
-    [-340.0, 740.0, -200.0, -100.0], // runway
-];
-
-/// The thesis-style reference environment: cubes, cones and cylinders scattered 60–900 m out.
+/// The thesis-style reference environment ([`crate::airfield::reference_shapes`]) as meshes.
 pub fn reference_shapes(seed: u64, out: &mut MeshBuilder) {
-    let mut rng = SplitMix(seed);
     let palette = [
         srgb(0.55, 0.22, 0.15, 1.0),
         srgb(0.60, 0.58, 0.52, 1.0),
@@ -58,24 +31,12 @@ pub fn reference_shapes(seed: u64, out: &mut MeshBuilder) {
         srgb(0.85, 0.85, 0.82, 1.0),
         srgb(0.14, 0.28, 0.10, 1.0),
     ];
-    let mut placed = 0;
-    while placed < REFERENCE_COUNT {
-        let north = rng.range(-900.0, 900.0);
-        let east = rng.range(-900.0, 900.0);
-        let kind = rng.next_u64() % 3;
-        let color = palette[(rng.next_u64() % palette.len() as u64) as usize];
-        let size = rng.range(2.0, 9.0);
-        let r = (north * north + east * east).sqrt();
-        let clear = CLEAR_AREAS
-            .iter()
-            .any(|[n0, n1, e0, e1]| (*n0..*n1).contains(&north) && (*e0..*e1).contains(&east));
-        if !(60.0..900.0).contains(&r) || clear {
-            continue;
-        }
-        let base = DVec3::new(north, east, 0.0);
-        match kind {
-            0 => {
-                let yaw = rng.range(0.0, std::f64::consts::PI);
+    for r in crate::airfield::reference_shapes(seed) {
+        let color = palette[r.palette % palette.len()];
+        let size = r.size_m;
+        let base = DVec3::new(r.ground_ned_m[0], r.ground_ned_m[1], 0.0);
+        match r.kind {
+            ShapeKind::Cube { yaw } => {
                 let (s, c) = yaw.sin_cos();
                 out.oriented_box(
                     base - DVec3::Z * size * 0.5,
@@ -85,10 +46,11 @@ pub fn reference_shapes(seed: u64, out: &mut MeshBuilder) {
                     color,
                 );
             }
-            1 => out.cone(base, base - DVec3::Z * size * 1.6, size * 0.5, 12, color),
-            _ => out.cylinder(base, base - DVec3::Z * size * 1.3, size * 0.35, 12, color),
+            ShapeKind::Cone => out.cone(base, base - DVec3::Z * size * 1.6, size * 0.5, 12, color),
+            ShapeKind::Cylinder => {
+                out.cylinder(base, base - DVec3::Z * size * 1.3, size * 0.35, 12, color)
+            }
         }
-        placed += 1;
     }
 }
 

@@ -15,6 +15,29 @@ pub fn helicopter_pose(heli: &Helicopter, state: &State, eval: &Evaluation) -> H
             force_body_n: [force.x, force.y, force.z],
         };
     let l = &eval.loads;
+    let mut forces = vec![
+        arrow(
+            Component::MainRotor,
+            p.main_rotor.hub_body,
+            l.main_rotor.force,
+        ),
+        arrow(
+            Component::TailRotor,
+            p.tail_rotor.hub_body,
+            l.tail_rotor.force,
+        ),
+        arrow(Component::Fuselage, p.fuselage.ref_body, l.fuselage.force),
+        arrow(Component::Tailplane, p.tailplane.ac_body, l.tailplane.force),
+        arrow(Component::Fin, p.fin.ac_body, l.fin.force),
+    ];
+    // One arrow per wheel on the ground.
+    forces.extend(
+        eval.gear
+            .wheels
+            .iter()
+            .filter(|w| w.normal_force > 0.0)
+            .map(|w| arrow(Component::Gear, w.point_body, w.force_body)),
+    );
     HelicopterPose {
         position_ned: [
             state.position_ned.x,
@@ -28,20 +51,6 @@ pub fn helicopter_pose(heli: &Helicopter, state: &State, eval: &Evaluation) -> H
             beta1s_rad: eval.main_rotor.beta1s,
             azimuth_rad: (p.main_rotor.omega * state.time).rem_euclid(std::f64::consts::TAU),
         },
-        forces: vec![
-            arrow(
-                Component::MainRotor,
-                p.main_rotor.hub_body,
-                l.main_rotor.force,
-            ),
-            arrow(
-                Component::TailRotor,
-                p.tail_rotor.hub_body,
-                l.tail_rotor.force,
-            ),
-            arrow(Component::Fuselage, p.fuselage.ref_body, l.fuselage.force),
-            arrow(Component::Tailplane, p.tailplane.ac_body, l.tailplane.force),
-            arrow(Component::Fin, p.fin.ac_body, l.fin.force),
-        ],
+        forces,
     }
 }

@@ -2,7 +2,6 @@
 //! bit-for-bit replay check (criterion). Frame rendering throughput is in the `render` bench.
 
 use criterion::Criterion;
-use nalgebra::Vector3;
 use rotorsim::autopilot::{Autopilot, AutopilotGains};
 use rotorsim::course::Course;
 use rotorsim::dynamics::{Environment, Helicopter};
@@ -31,15 +30,8 @@ fn main() {
     while s.time < 60.0 {
         let u = ap.update(&s, &pilot.targets(&s), &t.inputs, DT);
         let out = heli.step(&s, &u, &env, DT).expect("step");
-        rec.write(
-            &s,
-            &u,
-            &out.at_start,
-            &Vector3::zeros(),
-            pilot.phase(s.time),
-            "",
-        )
-        .expect("row");
+        rec.write(&s, &u, &out.at_start, &env, pilot.phase(s.time), "")
+            .expect("row");
         s = out.state;
     }
     let text = String::from_utf8(rec.finish().expect("finish")).expect("utf8");

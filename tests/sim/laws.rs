@@ -20,6 +20,7 @@ fn still_state(altitude: f64) -> State {
         pitch_bias_pct: 0.0,
         lambda0_main: 0.05,
         lambda0_tail: 0.05,
+        gear: Default::default(),
     }
 }
 

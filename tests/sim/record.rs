@@ -2,7 +2,6 @@
 //! truncated, wrong-version and NaN-holding files; a file cut off mid-line keeps every
 //! complete line.
 
-use nalgebra::Vector3;
 use rotorsim::dynamics::{Environment, PilotInputs};
 use rotorsim::record::{COLUMNS, Meta, Recorder, config_hash, parse};
 
@@ -27,7 +26,7 @@ fn recording(steps: usize) -> (String, Vec<rotorsim::dynamics::State>) {
         let mut u: PilotInputs = t.inputs;
         u.lat_cyclic_pct += (k as f64 * 0.05).sin();
         let out = h.step(&s, &u, &env, DT).expect("step");
-        rec.write(&s, &u, &out.at_start, &Vector3::zeros(), "cruise", "")
+        rec.write(&s, &u, &out.at_start, &env, "cruise", "")
             .expect("row");
         states.push(s);
         s = out.state;
@@ -128,9 +127,9 @@ fn corrupt_wrong_version_and_nan_are_named() {
     assert!(e.contains("fields"), "{e}");
 
     // Wrong version.
-    let v2 = text.replace("# format_version = 1", "# format_version = 2");
-    let e = parse(&v2, "v2.csv").unwrap_err().to_string();
-    assert!(e.contains("v2.csv:2") && e.contains("version 2"), "{e}");
+    let v1 = text.replace("# format_version = 2", "# format_version = 1");
+    let e = parse(&v1, "v1.csv").unwrap_err().to_string();
+    assert!(e.contains("v1.csv:2") && e.contains("version 1"), "{e}");
 
     // Not a recording at all.
     assert!(parse("", "empty.csv").is_err());

@@ -79,8 +79,9 @@ fn ten_thousand_seconds_of_random_inputs_stay_finite() {
             assert!(s.is_finite(), "non-finite state");
             min_altitude = min_altitude.min(s.altitude());
             max_rate = max_rate.max(s.angular_velocity_body.norm());
-            // No ground contact yet (later issue): re-seat a run that falls far, at trim.
-            if s.altitude() < -400.0 || s.velocity_body.norm() > 150.0 {
+            // Re-seat at trim a run that reaches the ground (it crashed: the gear tests cover
+            // contact), climbs past the 5.8 km service ceiling or exceeds 150 m/s.
+            if s.altitude() < 20.0 || s.altitude() > 5800.0 || s.velocity_body.norm() > 150.0 {
                 s = t.state;
             }
         }

@@ -86,6 +86,7 @@ fn pid_hover_hold_recovers_from_a_5_m_s_gust() {
             ground: &FlatGround,
             wind_ned: Vector3::new(0.0, -g, 0.0),
             field_elevation: 0.0,
+            wheel_brake: true,
         };
         let u = ap.update(&s, &targets, &t.inputs, DT);
         s = h.step(&s, &u, &env, DT).expect("step").state;

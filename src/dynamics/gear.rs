@@ -1,0 +1,340 @@
+//! Landing gear: two main wheels and the tail wheel against the terrain and obstacles
+//! ([`Ground`], parry3d queries), replacing the thesis's Simulink ground model.
+//!
+//! Each wheel is a sphere of the tyre radius at the bottom of a fully extended strut. Normal
+//! force: a spring–damper on the penetration δ along the surface normal,
+//! `N = k δ + k_b max(0, δ − stroke) − c δ̇`, never pulling (`N ≥ 0`); `k_b` is the stiff
+//! bottomed strut and tyre. Friction is elasto-plastic Coulomb: while a wheel sticks, a
+//! tangential spring–damper ties its contact point to an anchor on the surface, so an aircraft
+//! on its wheels holds its place without creeping; when that force would exceed `μ_s N` the
+//! wheel slips, the force is `μ_d N` against the sliding velocity and the anchor follows the
+//! wheel; it sticks again once the sliding velocity has died out. An unbraked main wheel rolls
+//! freely along the aircraft's heading (rolling resistance `μ_r N`); a braked one, and the tail
+//! wheel with its lock in, resist both ways.
+//!
+//! The anchors and stick/slip flags are discrete memory in [`GearMemory`], updated once per
+//! step after the RK4 stages (as the inflow warm start is), so a run stays deterministic and a
+//! replay from a state with empty memory (every recording's first row) reproduces it.
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use super::loads::Loads;
+use super::params::{GearParams, WheelParams};
+use super::terrain::{Ground, SurfaceContact};
+
+/// Sliding speed below which a slipping wheel sticks again (m/s).
+const STICK_SPEED: f64 = 0.05;
+/// Sink rate below which a wheel's first contact is not reported as a touchdown (m/s).
+const TOUCHDOWN_MIN_SINK: f64 = 0.05;
+/// Velocity scale that smooths the sign of the rolling resistance and of sliding (m/s).
+const SMOOTH_SPEED: f64 = 0.02;
+
+/// Per-wheel discrete memory.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelMemory {
+    /// Where the contact point sticks, world NED (m); `None` when the wheel is off the ground.
+    pub anchor_ned: Option<[f64; 3]>,
+    /// Whether the wheel is sliding (dynamic friction).
+    pub slipping: bool,
+}
+
+/// Discrete memory of the gear and the rotor-strike detector (not integrated).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GearMemory {
+    /// Left main, right main, tail wheel.
+    pub wheels: [WheelMemory; 3],
+    /// Whether the rotor disc touched something at the end of the last step.
+    pub rotor_touching: bool,
+}
+
+/// One wheel's contact in one evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelOutput {
+    /// Penetration (m, 0 off the ground).
+    pub depth: f64,
+    /// Normal force (N).
+    pub normal_force: f64,
+    /// Tangential (friction) force magnitude (N).
+    pub friction_force: f64,
+    /// The wheel's whole force, body axes (N).
+    pub force_body: Vector3<f64>,
+    /// Where it acts (the contact point), body axes from the CG (m).
+    pub point_body: Vector3<f64>,
+}
+
+/// Gear loads and per-wheel details.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GearOutput {
+    /// Sum of the wheel loads about the CG, body axes.
+    pub loads: Loads,
+    /// Left main, right main, tail wheel.
+    pub wheels: [WheelOutput; 3],
+}
+
+/// What happened in one step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactEvents {
+    /// Largest sink rate of a wheel that touched down in this step (m/s), if any did.
+    pub touchdown_sink_rate: Option<f64>,
+    /// A touchdown faster than the gear's hard-landing limit.
+    pub hard_landing: bool,
+    /// The rotor disc began touching an obstacle or the ground in this step.
+    pub rotor_strike: bool,
+}
+
+impl ContactEvents {
+    /// The recording's `event` cell: `hard_landing:4.87` (sink rate m/s), `rotor_strike`,
+    /// `touchdown:1.20`, joined by `;`; empty when nothing happened.
+    pub fn describe(&self) -> String {
+        let mut parts = Vec::new();
+        if let Some(v) = self.touchdown_sink_rate {
+            parts.push(if self.hard_landing {
+                format!("hard_landing:{v:.2}")
+            } else {
+                format!("touchdown:{v:.2}")
+            });
+        }
+        if self.rotor_strike {
+            parts.push("rotor_strike".to_string());
+        }
+        parts.join(";")
+    }
+}
+
+/// Kinematics of one wheel at one state.
+struct WheelKin {
+    centre: Vector3<f64>,
+    velocity: Vector3<f64>,
+    contact: Option<SurfaceContact>,
+}
+
+fn kinematics(
+    w: &WheelParams,
+    position: &Vector3<f64>,
+    attitude: &UnitQuaternion<f64>,
+    velocity_body: &Vector3<f64>,
+    rates_body: &Vector3<f64>,
+    ground: &dyn Ground,
+) -> WheelKin {
+    let centre = position + attitude * w.centre_body;
+    let velocity = attitude * (velocity_body + rates_body.cross(&w.centre_body));
+    let contact = ground.sphere_contact(&centre, w.radius);
+    WheelKin {
+        centre,
+        velocity,
+        contact,
+    }
+}
+
+/// Directions on the surface: (rolling, sideways), unit, world NED.
+fn surface_axes(n: &Vector3<f64>, attitude: &UnitQuaternion<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let fwd = attitude * Vector3::x();
+    let roll = fwd - n * fwd.dot(n);
+    let roll = if roll.norm() > 1e-6 {
+        roll.normalize()
+    } else {
+        // Nose straight down or up: any tangent will do.
+        let t = n.cross(&Vector3::y());
+        if t.norm() > 1e-6 {
+            t.normalize()
+        } else {
+            n.cross(&Vector3::x()).normalize()
+        }
+    };
+    (roll, n.cross(&roll))
+}
+
+/// The landing gear.
+#[derive(Debug, Clone)]
+pub struct LandingGear {
+    params: GearParams,
+}
+
+impl LandingGear {
+    /// From validated parameters.
+    pub fn new(params: GearParams) -> Self {
+        Self { params }
+    }
+
+    /// Parameters.
+    pub fn params(&self) -> &GearParams {
+        &self.params
+    }
+
+    fn resists_rolling(&self, i: usize, brake: bool) -> bool {
+        let w = &self.params.wheels[i];
+        if w.brakes {
+            brake
+        } else {
+            self.params.tail_wheel_locked
+        }
+    }
+
+    /// Gear loads at a state (`memory`: the anchors from the start of the step).
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the rigid-body state, unpacked once by the caller"
+    )]
+    pub fn evaluate(
+        &self,
+        position: &Vector3<f64>,
+        attitude: &UnitQuaternion<f64>,
+        velocity_body: &Vector3<f64>,
+        rates_body: &Vector3<f64>,
+        memory: &GearMemory,
+        ground: &dyn Ground,
+        brake: bool,
+    ) -> GearOutput {
+        let p = &self.params;
+        let body_from_world = attitude.inverse();
+        let mut out = GearOutput::default();
+        for (i, w) in p.wheels.iter().enumerate() {
+            let k = kinematics(w, position, attitude, velocity_body, rates_body, ground);
+            let Some(c) = k.contact else { continue };
+            let n = c.normal_ned;
+            let vn = k.velocity.dot(&n);
+            let normal = (w.stiffness * c.depth
+                + w.bottoming_stiffness * (c.depth - w.stroke).max(0.0)
+                - w.damping * vn)
+                .max(0.0);
+            let point = k.centre - n * (w.radius - c.depth);
+            let vt = k.velocity - n * vn;
+            let (e_roll, _) = surface_axes(&n, attitude);
+            let rolls_free = !self.resists_rolling(i, brake);
+            let mem = memory.wheels[i];
+            let mut friction = match (mem.anchor_ned, mem.slipping) {
+                (Some(a), false) => {
+                    let d = point - Vector3::new(a[0], a[1], a[2]);
+                    let d = d - n * d.dot(&n);
+                    let mut f = -(d * p.tangential_stiffness + vt * p.tangential_damping);
+                    if rolls_free {
+                        f -= e_roll * f.dot(&e_roll);
+                    }
+                    let limit = p.friction_static * normal;
+                    if f.norm() > limit {
+                        f *= limit / f.norm();
+                    }
+                    f
+                }
+                _ => {
+                    // Sliding (or the first contact step, before an anchor exists).
+                    let mut v = vt;
+                    if rolls_free {
+                        v -= e_roll * v.dot(&e_roll);
+                    }
+                    let s = v.norm();
+                    if s > 0.0 {
+                        -v / s * p.friction_dynamic * normal * (s / SMOOTH_SPEED).tanh()
+                    } else {
+                        Vector3::zeros()
+                    }
+                }
+            };
+            if rolls_free {
+                let v_roll = vt.dot(&e_roll);
+                friction -= e_roll * p.rolling_resistance * normal * (v_roll / SMOOTH_SPEED).tanh();
+            }
+            let force_world = n * normal + friction;
+            let force_body = body_from_world * force_world;
+            let arm_body = body_from_world * (point - position);
+            out.loads = out.loads + Loads::at_point(force_body, arm_body);
+            out.wheels[i] = WheelOutput {
+                depth: c.depth,
+                normal_force: normal,
+                friction_force: friction.norm(),
+                force_body,
+                point_body: arm_body,
+            };
+        }
+        out
+    }
+
+    /// The memory and events after a step that ended at this state (`previous`: the memory
+    /// the step started with; `rotor`: hub centre, disc axis, radius for the strike check).
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the rigid-body state, unpacked once by the caller"
+    )]
+    pub fn update_memory(
+        &self,
+        position: &Vector3<f64>,
+        attitude: &UnitQuaternion<f64>,
+        velocity_body: &Vector3<f64>,
+        rates_body: &Vector3<f64>,
+        previous: &GearMemory,
+        ground: &dyn Ground,
+        brake: bool,
+        rotor: (Vector3<f64>, Vector3<f64>, f64),
+    ) -> (GearMemory, ContactEvents) {
+        let p = &self.params;
+        let mut next = GearMemory::default();
+        let mut events = ContactEvents::default();
+        for (i, w) in p.wheels.iter().enumerate() {
+            let k = kinematics(w, position, attitude, velocity_body, rates_body, ground);
+            let Some(c) = k.contact else { continue };
+            let n = c.normal_ned;
+            let vn = k.velocity.dot(&n);
+            let point = k.centre - n * (w.radius - c.depth);
+            let prev = previous.wheels[i];
+            let Some(a) = prev.anchor_ned else {
+                // Touchdown (a wheel placed on the ground at rest is not one).
+                let sink = (-vn).max(0.0);
+                if sink >= TOUCHDOWN_MIN_SINK {
+                    events.touchdown_sink_rate = Some(
+                        events
+                            .touchdown_sink_rate
+                            .map_or(sink, |s: f64| s.max(sink)),
+                    );
+                }
+                next.wheels[i] = WheelMemory {
+                    anchor_ned: Some([point.x, point.y, point.z]),
+                    slipping: false,
+                };
+                continue;
+            };
+            let normal = (w.stiffness * c.depth
+                + w.bottoming_stiffness * (c.depth - w.stroke).max(0.0)
+                - w.damping * vn)
+                .max(0.0);
+            let vt = k.velocity - n * vn;
+            let (e_roll, _) = surface_axes(&n, attitude);
+            let rolls_free = !self.resists_rolling(i, brake);
+            let mut anchor = Vector3::new(a[0], a[1], a[2]);
+            let mut d = point - anchor;
+            d -= n * d.dot(&n);
+            if rolls_free {
+                // The anchor rolls along with the wheel.
+                anchor += e_roll * d.dot(&e_roll);
+                d -= e_roll * d.dot(&e_roll);
+            }
+            let mut v_slide = vt;
+            if rolls_free {
+                v_slide -= e_roll * v_slide.dot(&e_roll);
+            }
+            let spring = d.norm() * p.tangential_stiffness;
+            let slipping = if prev.slipping {
+                v_slide.norm() > STICK_SPEED
+            } else {
+                spring > p.friction_static * normal
+            };
+            if slipping {
+                // Elasto-plastic: the anchor is dragged so the spring carries μ_d N at most.
+                let max_d = p.friction_dynamic * normal / p.tangential_stiffness;
+                if d.norm() > max_d {
+                    anchor = point - d * (max_d / d.norm());
+                }
+            }
+            next.wheels[i] = WheelMemory {
+                anchor_ned: Some([anchor.x, anchor.y, anchor.z]),
+                slipping,
+            };
+        }
+        if let Some(s) = events.touchdown_sink_rate {
+            events.hard_landing = s > p.hard_landing_sink_rate;
+        }
+        let (hub, axis, radius) = rotor;
+        next.rotor_touching = ground.disc_strikes(&hub, &axis, radius);
+        events.rotor_strike = next.rotor_touching && !previous.rotor_touching;
+        (next, events)
+    }
+}

@@ -1,0 +1,404 @@
+//! The ground and the static obstacles on it, as the dynamics sees them: wheel contact, the
+//! height of the rotor hub above whatever is under it (ground effect) and rotor-disc strikes,
+//! all answered by parry3d queries.
+//!
+//! parry3d works in `f32`; every query is made in a frame centred on the query point (the
+//! wheel, the hub), so positions hundreds of metres from the origin keep sub-millimetre
+//! resolution. The results are deterministic: the same state gives the same bits.
+
+use nalgebra::{UnitQuaternion, Vector3};
+use parry3d::math::{Pose, Rotation, Vector};
+use parry3d::query::{self, Ray};
+use parry3d::shape::{Ball, Cone, Cuboid, Cylinder, HalfSpace, Shape};
+
+/// Height above the surface reported when nothing lies below within this distance (m).
+pub const FAR_ABOVE_M: f64 = 1.0e4;
+
+/// A contact between a wheel (sphere) and the surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceContact {
+    /// Outward surface normal at the contact, world NED (unit).
+    pub normal_ned: Vector3<f64>,
+    /// Penetration depth (m, > 0).
+    pub depth: f64,
+}
+
+/// The terrain and obstacles under and around the aircraft.
+pub trait Ground {
+    /// Terrain elevation (m, + up) at world position (north, east) in metres.
+    fn elevation(&self, north: f64, east: f64) -> f64;
+    /// The deepest contact of a sphere (centre world NED, radius m) with the terrain or an
+    /// obstacle; `None` when it touches nothing.
+    fn sphere_contact(&self, centre_ned: &Vector3<f64>, radius: f64) -> Option<SurfaceContact>;
+    /// Height of `point_ned` above the first surface straight below it (terrain, a roof, the
+    /// top of the mask), m; [`FAR_ABOVE_M`] when there is none; 0 when inside an obstacle.
+    fn height_above_surface(&self, point_ned: &Vector3<f64>) -> f64;
+    /// Whether a rotor disc (centre world NED, unit axis, radius m) touches the terrain or
+    /// an obstacle.
+    fn disc_strikes(&self, centre_ned: &Vector3<f64>, axis_ned: &Vector3<f64>, radius: f64)
+    -> bool;
+}
+
+/// One static obstacle: a parry3d shape at a world pose.
+#[derive(Clone)]
+pub struct Obstacle {
+    /// What it is (for messages): "pole", "mask", "building", ...
+    pub name: String,
+    shape: ObstacleShape,
+    centre_ned: Vector3<f64>,
+    rotation: Rotation,
+    /// World bounding box (min, max), NED, m.
+    aabb: (Vector3<f64>, Vector3<f64>),
+}
+
+#[derive(Debug, Clone, Copy)]
+enum ObstacleShape {
+    Cuboid(Cuboid),
+    Cylinder(Cylinder),
+    Cone(Cone),
+}
+
+impl ObstacleShape {
+    fn as_shape(&self) -> &dyn Shape {
+        match self {
+            ObstacleShape::Cuboid(s) => s,
+            ObstacleShape::Cylinder(s) => s,
+            ObstacleShape::Cone(s) => s,
+        }
+    }
+}
+
+impl std::fmt::Debug for Obstacle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Obstacle")
+            .field("name", &self.name)
+            .field("shape", &self.shape)
+            .field("centre_ned", &self.centre_ned)
+            .finish_non_exhaustive()
+    }
+}
+
+/// parry's cylinders and cones stand along their local +Y; this turns +Y to world "up" (−z).
+fn y_up() -> Rotation {
+    Rotation::from_rotation_x(-std::f32::consts::FRAC_PI_2)
+}
+
+fn v32(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+fn v64(v: Vector) -> Vector3<f64> {
+    Vector3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z))
+}
+
+impl Obstacle {
+    /// A box of half extents (along, across, up) m, standing on the ground at
+    /// (north, east) on elevation `base_up` (m, + up), its long axis along `yaw` (rad from north).
+    pub fn box_on_ground(
+        name: &str,
+        north_east: [f64; 2],
+        base_up: f64,
+        half_extents: [f64; 3],
+        yaw: f64,
+    ) -> Self {
+        let [a, b, h] = half_extents;
+        let centre = Vector3::new(north_east[0], north_east[1], -base_up - h);
+        let rotation = Rotation::from_rotation_z(yaw as f32);
+        let (s, c) = yaw.sin_cos();
+        let ex = a * c.abs() + b * s.abs();
+        let ey = a * s.abs() + b * c.abs();
+        Self {
+            name: name.into(),
+            shape: ObstacleShape::Cuboid(Cuboid::new(Vector::new(a as f32, b as f32, h as f32))),
+            centre_ned: centre,
+            rotation,
+            aabb: (
+                centre - Vector3::new(ex, ey, h),
+                centre + Vector3::new(ex, ey, h),
+            ),
+        }
+    }
+
+    /// A vertical cylinder (pole, tank) of `radius` and `height` standing at (north, east).
+    pub fn cylinder_on_ground(
+        name: &str,
+        north_east: [f64; 2],
+        base_up: f64,
+        radius: f64,
+        height: f64,
+    ) -> Self {
+        let centre = Vector3::new(north_east[0], north_east[1], -base_up - 0.5 * height);
+        let half = Vector3::new(radius, radius, 0.5 * height);
+        Self {
+            name: name.into(),
+            shape: ObstacleShape::Cylinder(Cylinder::new((0.5 * height) as f32, radius as f32)),
+            centre_ned: centre,
+            rotation: y_up(),
+            aabb: (centre - half, centre + half),
+        }
+    }
+
+    /// A vertical cone, apex up, of base `radius` and `height` standing at (north, east).
+    pub fn cone_on_ground(
+        name: &str,
+        north_east: [f64; 2],
+        base_up: f64,
+        radius: f64,
+        height: f64,
+    ) -> Self {
+        let centre = Vector3::new(north_east[0], north_east[1], -base_up - 0.5 * height);
+        let half = Vector3::new(radius, radius, 0.5 * height);
+        Self {
+            name: name.into(),
+            shape: ObstacleShape::Cone(Cone::new((0.5 * height) as f32, radius as f32)),
+            centre_ned: centre,
+            rotation: y_up(),
+            aabb: (centre - half, centre + half),
+        }
+    }
+
+    /// Pose relative to `origin` (the query frame).
+    fn pose_from(&self, origin: &Vector3<f64>) -> Pose {
+        Pose::from_parts(v32(&(self.centre_ned - origin)), self.rotation)
+    }
+
+    /// Whether the world box, grown by `margin`, contains `p`.
+    fn near(&self, p: &Vector3<f64>, margin: f64) -> bool {
+        (0..3).all(|i| p[i] >= self.aabb.0[i] - margin && p[i] <= self.aabb.1[i] + margin)
+    }
+}
+
+/// Flat terrain at one elevation plus static obstacles: the airfield of a course.
+#[derive(Debug, Clone, Default)]
+pub struct ContactWorld {
+    /// Terrain elevation (m, + up).
+    pub terrain_elevation: f64,
+    /// The obstacles.
+    pub obstacles: Vec<Obstacle>,
+}
+
+/// Flat ground at elevation 0 (z = 0 in NED) and nothing on it.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FlatGround;
+
+fn ground_plane_contact(
+    elevation: f64,
+    centre: &Vector3<f64>,
+    radius: f64,
+) -> Option<SurfaceContact> {
+    // The terrain half-space (outward normal up, −z) in the query frame.
+    let plane = HalfSpace::new(Vector::new(0.0, 0.0, -1.0));
+    let pose_plane = Pose::from_translation(Vector::new(0.0, 0.0, (-elevation - centre.z) as f32));
+    let ball = Ball::new(radius as f32);
+    // Half-space first: parry3d 0.31.1 passes the (ball, half-space) pair's relative pose to
+    // the half-space routine un-inverted, so a ball above the plane reads as deep inside it.
+    let c = query::contact(&pose_plane, &plane, &Pose::IDENTITY, &ball, 0.0).ok()??;
+    (c.dist < 0.0).then(|| SurfaceContact {
+        normal_ned: v64(c.normal1),
+        depth: -f64::from(c.dist),
+    })
+}
+
+fn disc_hits_plane(
+    elevation: f64,
+    centre: &Vector3<f64>,
+    axis: &Vector3<f64>,
+    radius: f64,
+) -> bool {
+    // Lowest point of a disc: the centre plus radius along the in-plane direction closest to down.
+    let down = Vector3::z();
+    let in_plane = down - axis * axis.dot(&down);
+    let lowest = if in_plane.norm() > 1e-9 {
+        centre + in_plane.normalize() * radius
+    } else {
+        *centre
+    };
+    -lowest.z <= elevation
+}
+
+impl Ground for FlatGround {
+    fn elevation(&self, _north: f64, _east: f64) -> f64 {
+        0.0
+    }
+
+    fn sphere_contact(&self, centre_ned: &Vector3<f64>, radius: f64) -> Option<SurfaceContact> {
+        if -centre_ned.z > radius {
+            return None;
+        }
+        ground_plane_contact(0.0, centre_ned, radius)
+    }
+
+    fn height_above_surface(&self, point_ned: &Vector3<f64>) -> f64 {
+        (-point_ned.z).max(0.0)
+    }
+
+    fn disc_strikes(
+        &self,
+        centre_ned: &Vector3<f64>,
+        axis_ned: &Vector3<f64>,
+        radius: f64,
+    ) -> bool {
+        disc_hits_plane(0.0, centre_ned, axis_ned, radius)
+    }
+}
+
+impl Ground for ContactWorld {
+    fn elevation(&self, _north: f64, _east: f64) -> f64 {
+        self.terrain_elevation
+    }
+
+    fn sphere_contact(&self, centre_ned: &Vector3<f64>, radius: f64) -> Option<SurfaceContact> {
+        let mut best = if -centre_ned.z - self.terrain_elevation <= radius {
+            ground_plane_contact(self.terrain_elevation, centre_ned, radius)
+        } else {
+            None
+        };
+        let ball = Ball::new(radius as f32);
+        for o in self.obstacles.iter().filter(|o| o.near(centre_ned, radius)) {
+            let pose = o.pose_from(centre_ned);
+            if let Ok(Some(c)) =
+                query::contact(&Pose::IDENTITY, &ball, &pose, o.shape.as_shape(), 0.0)
+                && c.dist < 0.0
+                && best.is_none_or(|b| -f64::from(c.dist) > b.depth)
+            {
+                best = Some(SurfaceContact {
+                    normal_ned: -v64(c.normal1),
+                    depth: -f64::from(c.dist),
+                });
+            }
+        }
+        best
+    }
+
+    fn height_above_surface(&self, point_ned: &Vector3<f64>) -> f64 {
+        let mut h = (-point_ned.z - self.terrain_elevation).max(0.0);
+        let ray = Ray::new(Vector::ZERO, Vector::new(0.0, 0.0, 1.0));
+        for o in &self.obstacles {
+            let (lo, hi) = o.aabb;
+            if point_ned.x < lo.x || point_ned.x > hi.x || point_ned.y < lo.y || point_ned.y > hi.y
+            {
+                continue;
+            }
+            if point_ned.z > hi.z {
+                continue; // entirely above the point
+            }
+            let pose = o.pose_from(point_ned);
+            if let Some(toi) = o.shape.as_shape().cast_ray(&pose, &ray, h as f32, true) {
+                h = h.min(f64::from(toi));
+            }
+        }
+        h.min(FAR_ABOVE_M)
+    }
+
+    fn disc_strikes(
+        &self,
+        centre_ned: &Vector3<f64>,
+        axis_ned: &Vector3<f64>,
+        radius: f64,
+    ) -> bool {
+        if disc_hits_plane(self.terrain_elevation, centre_ned, axis_ned, radius) {
+            return true;
+        }
+        let disc = Cylinder::new(0.05, radius as f32);
+        // The disc's local +Y along its axis.
+        let rot = UnitQuaternion::rotation_between(&Vector3::y(), axis_ned).unwrap_or_else(|| {
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+        });
+        let q = rot.quaternion();
+        let disc_pose = Pose::from_parts(
+            Vector::ZERO,
+            Rotation::from_xyzw(q.i as f32, q.j as f32, q.k as f32, q.w as f32),
+        );
+        self.obstacles
+            .iter()
+            .filter(|o| o.near(centre_ned, radius))
+            .any(|o| {
+                query::intersection_test(
+                    &disc_pose,
+                    &disc,
+                    &o.pose_from(centre_ned),
+                    o.shape.as_shape(),
+                )
+                .is_ok_and(|i| i.intersecting)
+            })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sphere_on_flat_ground_and_on_a_box() {
+        let c = FlatGround
+            .sphere_contact(&Vector3::new(300.0, -200.0, -0.25), 0.3)
+            .expect("touching");
+        assert!((c.depth - 0.05).abs() < 1e-5, "{c:?}");
+        assert!((c.normal_ned - Vector3::new(0.0, 0.0, -1.0)).norm() < 1e-6);
+        assert!(
+            FlatGround
+                .sphere_contact(&Vector3::new(0.0, 0.0, -0.31), 0.3)
+                .is_none()
+        );
+
+        let w = ContactWorld {
+            terrain_elevation: 0.0,
+            obstacles: vec![Obstacle::box_on_ground(
+                "roof",
+                [100.0, 50.0],
+                0.0,
+                [5.0, 5.0, 2.0],
+                0.3,
+            )],
+        };
+        // On the roof (4 m up) and to the side of the wall.
+        let roof = w
+            .sphere_contact(&Vector3::new(100.0, 50.0, -4.2), 0.3)
+            .expect("roof");
+        assert!((roof.depth - 0.1).abs() < 1e-4, "{roof:?}");
+        assert!(roof.normal_ned.z < -0.999);
+        assert!((w.height_above_surface(&Vector3::new(101.0, 51.0, -10.0)) - 6.0).abs() < 1e-4);
+        assert!((w.height_above_surface(&Vector3::new(200.0, 51.0, -10.0)) - 10.0).abs() < 1e-9);
+        assert!(w.disc_strikes(
+            &Vector3::new(100.0, 58.0, -3.0),
+            &Vector3::new(0.0, 0.0, -1.0),
+            8.2
+        ));
+        assert!(!w.disc_strikes(
+            &Vector3::new(100.0, 58.0, -6.0),
+            &Vector3::new(0.0, 0.0, -1.0),
+            8.2
+        ));
+        // A disc rolled 60° hits the ground with its lowest tip.
+        let axis = Vector3::new(0.0, (60f64).to_radians().sin(), -(60f64).to_radians().cos());
+        assert!(FlatGround.disc_strikes(&Vector3::new(0.0, 0.0, -3.3), &axis, 8.18));
+        assert!(!FlatGround.disc_strikes(
+            &Vector3::new(0.0, 0.0, -3.3),
+            &Vector3::new(0.0, 0.0, -1.0),
+            8.18
+        ));
+    }
+
+    #[test]
+    fn a_pole_is_hit_from_the_side() {
+        let w = ContactWorld {
+            terrain_elevation: 0.0,
+            obstacles: vec![Obstacle::cylinder_on_ground(
+                "pole",
+                [0.0, 0.0],
+                0.0,
+                0.15,
+                10.0,
+            )],
+        };
+        let c = w
+            .sphere_contact(&Vector3::new(0.4, 0.0, -5.0), 0.3)
+            .expect("pole");
+        assert!((c.depth - 0.05).abs() < 1e-4, "{c:?}");
+        assert!(c.normal_ned.x > 0.999, "{c:?}");
+        assert!(
+            w.sphere_contact(&Vector3::new(0.0, 0.0, -10.5), 0.3)
+                .is_none()
+        );
+    }
+}
