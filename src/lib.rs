@@ -14,6 +14,10 @@
 //! - [`autopilot`]: the thesis's PID holds (velocity, heading, height) used by batch runs.
 //! - [`course`]: ADS-33 course data (geometry, tolerances, provenance) from `assets/courses`.
 //! - [`guidance`]: the scripted MTE pilot (route from the course file → autopilot targets).
+//! - [`clock`]: the piloted loop's fixed-step clock (accumulator, catch-up limit, pause,
+//!   time scale), pure: the window passes the wall time in.
+//! - [`input`]: joystick axis shaping from `assets/input` (dead zones, expo, calibration),
+//!   force/beep trim, the keyboard pilot and the hot-plug policy, with no device code.
 //! - [`hud`]: the heads-up display (flight data, controls, MTE status) drawn on a plot canvas.
 //! - [`record`]: flight recordings (CSV with a metadata header) and their strict reader.
 //! - [`scoring`]: automatic ADS-33 MTE scoring (phase detection, desired/adequate), driven by
@@ -30,11 +34,13 @@
 pub mod airfield;
 pub mod analysis;
 pub mod autopilot;
+pub mod clock;
 pub mod config;
 pub mod course;
 pub mod dynamics;
 pub mod guidance;
 pub mod hud;
+pub mod input;
 pub mod plot;
 pub mod record;
 #[cfg(feature = "render")]
