@@ -54,6 +54,11 @@ pub struct HudFrame {
     pub controls_pct: [f64; 4],
     /// MTE status, when a course is active.
     pub mte: Option<MteStatus>,
+    /// Warnings shown in red at the top centre (hard landing, rotor strike, unplugged stick,
+    /// paused, time scale).
+    pub alerts: Vec<String>,
+    /// Lines of a help overlay (key bindings) shown in the middle; empty: none.
+    pub help: Vec<String>,
 }
 
 const TEXT: Rgba = [235, 245, 235, 255];
@@ -61,14 +66,23 @@ const GREEN: Rgba = [80, 220, 100, 255];
 const YELLOW: Rgba = [240, 210, 60, 255];
 const RED: Rgba = [240, 70, 60, 255];
 
-/// Darkens a rectangle (a translucent panel behind text).
+/// Opacity of a panel drawn on a transparent canvas (the window overlay).
+const PANEL_ALPHA: u8 = 150;
+
+/// Darkens a rectangle (a translucent panel behind text): on an opaque frame it scales the
+/// colour to 40 %; on a transparent overlay canvas it lays translucent black.
 fn shade(c: &mut Canvas, x0: i64, y0: i64, x1: i64, y1: i64) {
     let (w, h) = (i64::from(c.width), i64::from(c.height));
     for y in y0.max(0)..y1.min(h) {
         for x in x0.max(0)..x1.min(w) {
             let i = ((y * w + x) * 4) as usize;
-            for k in 0..3 {
-                c.pixels[i + k] = (u16::from(c.pixels[i + k]) * 2 / 5) as u8;
+            if c.pixels[i + 3] == 255 {
+                for k in 0..3 {
+                    c.pixels[i + k] = (u16::from(c.pixels[i + k]) * 2 / 5) as u8;
+                }
+            } else {
+                let a = PANEL_ALPHA.max(c.pixels[i + 3]);
+                c.pixels[i..i + 4].copy_from_slice(&[0, 0, 0, a]);
             }
         }
     }
@@ -121,8 +135,33 @@ pub fn draw(c: &mut Canvas, h: &HudFrame) {
         draw_text(c, pad, pad + i as i64 * line, l, s, TEXT);
     }
     draw_controls(c, &h.controls_pct, s);
+    let mut mte_bottom = 0;
     if let Some(m) = &h.mte {
-        draw_mte(c, m, s, (w, bottom));
+        mte_bottom = draw_mte(c, m, s, (w, bottom));
+    }
+    let cw = i64::from(c.width);
+    let mut y = bottom.max(mte_bottom) + pad;
+    for a in &h.alerts {
+        let tw = text_width(a, s);
+        let x = (cw - tw) / 2;
+        shade(c, x - pad, y - pad / 2, x + tw + pad, y + line);
+        draw_text(c, x, y, a, s, RED);
+        y += line + pad;
+    }
+    if !h.help.is_empty() {
+        let tw = h.help.iter().map(|l| text_width(l, s)).max().unwrap_or(0);
+        let th = line * h.help.len() as i64;
+        let (x, y0) = ((cw - tw) / 2, (i64::from(c.height) - th) / 2);
+        shade(
+            c,
+            x - 2 * pad,
+            y0 - 2 * pad,
+            x + tw + 2 * pad,
+            y0 + th + 2 * pad,
+        );
+        for (i, l) in h.help.iter().enumerate() {
+            draw_text(c, x, y0 + i as i64 * line, l, s, TEXT);
+        }
     }
 }
 
@@ -171,7 +210,8 @@ fn draw_controls(c: &mut Canvas, u: &[f64; 4], s: i64) {
 /// MTE panel, top right: title, phase, timer and each criterion coloured by its status.
 /// `left_panel`: the flight-data panel's right edge and bottom; a frame too narrow for both
 /// side by side gets the MTE panel below it.
-fn draw_mte(c: &mut Canvas, m: &MteStatus, s: i64, left_panel: (i64, i64)) {
+/// Returns the panel's bottom edge.
+fn draw_mte(c: &mut Canvas, m: &MteStatus, s: i64, left_panel: (i64, i64)) -> i64 {
     let line = 10 * s;
     let pad = 4 * s;
     let mut rows: Vec<(String, Rgba)> = vec![
@@ -209,6 +249,7 @@ fn draw_mte(c: &mut Canvas, m: &MteStatus, s: i64, left_panel: (i64, i64)) {
     for (i, (text, col)) in rows.iter().enumerate() {
         draw_text(c, x0 + pad, y0 + pad + i as i64 * line, text, s, *col);
     }
+    y0 + line * rows.len() as i64 + 2 * pad
 }
 
 #[cfg(test)]
@@ -237,6 +278,8 @@ mod tests {
                     rating,
                 }],
             }),
+            alerts: Vec::new(),
+            help: Vec::new(),
         }
     }
 
@@ -257,6 +300,18 @@ mod tests {
                 "{rating:?} text drawn in its colour"
             );
         }
+    }
+
+    #[test]
+    fn on_a_transparent_canvas_panels_are_translucent_and_the_rest_stays_clear() {
+        let mut c = Canvas::new(640, 480, [0, 0, 0, 0]);
+        let mut f = frame(None);
+        f.alerts.push("HARD LANDING 4.2 M/S".into());
+        draw(&mut c, &f);
+        let at = |x: usize, y: usize| &c.pixels[(y * 640 + x) * 4..(y * 640 + x) * 4 + 4];
+        assert_eq!(at(320, 240), [0, 0, 0, 0], "middle untouched");
+        assert_eq!(at(1, 1)[3], PANEL_ALPHA, "panel corner translucent");
+        assert!(count(&c, RED) > 50, "the alert is drawn in red");
     }
 
     #[test]

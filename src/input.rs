@@ -226,22 +226,37 @@ impl InputMapping {
         };
         for (name, a) in CONTROLS.iter().zip(m.axes.as_array()) {
             let Some(a) = a else { continue };
-            for (k, v) in [("dead_zone_low", a.dead_zone_low), ("dead_zone_high", a.dead_zone_high)] {
+            for (k, v) in [
+                ("dead_zone_low", a.dead_zone_low),
+                ("dead_zone_high", a.dead_zone_high),
+            ] {
                 if !(0.0..0.9).contains(&v) {
                     return Err(bad(format!("axes.{name}.{k}"), v, "must be in [0, 0.9)"));
                 }
             }
             if !(0.0..=1.0).contains(&a.expo) {
-                return Err(bad(format!("axes.{name}.expo"), a.expo, "must be in [0, 1]"));
+                return Err(bad(
+                    format!("axes.{name}.expo"),
+                    a.expo,
+                    "must be in [0, 1]",
+                ));
             }
-            for (k, v) in [("raw_min", a.raw_min), ("raw_centre", a.raw_centre), ("raw_max", a.raw_max)] {
+            for (k, v) in [
+                ("raw_min", a.raw_min),
+                ("raw_centre", a.raw_centre),
+                ("raw_max", a.raw_max),
+            ] {
                 if !v.is_finite() {
-                    return Err(bad(format!("axes.{name}.{k}"), v, "must be a finite number"));
+                    return Err(bad(
+                        format!("axes.{name}.{k}"),
+                        v,
+                        "must be a finite number",
+                    ));
                 }
             }
-            if !(a.raw_min < a.raw_centre && a.raw_centre < a.raw_max)
-                && !(a.raw_min > a.raw_centre && a.raw_centre > a.raw_max)
-            {
+            let increasing = a.raw_min < a.raw_centre && a.raw_centre < a.raw_max;
+            let decreasing = a.raw_min > a.raw_centre && a.raw_centre > a.raw_max;
+            if !(increasing || decreasing) {
                 return Err(bad(
                     format!("axes.{name}.raw_centre"),
                     a.raw_centre,
@@ -261,7 +276,11 @@ impl InputMapping {
             }
         }
         if !(k.max_deflection > 0.0 && k.max_deflection <= 1.0) {
-            return Err(bad("keyboard.max_deflection".into(), k.max_deflection, "must be in (0, 1]"));
+            return Err(bad(
+                "keyboard.max_deflection".into(),
+                k.max_deflection,
+                "must be in (0, 1]",
+            ));
         }
         Ok(m)
     }
@@ -277,8 +296,7 @@ impl InputMapping {
 
     /// The bundled default (`assets/input/default.toml`).
     pub fn builtin() -> Self {
-        Self::from_toml_str(DEFAULT_MAPPING_TOML, "assets/input/default.toml")
-            .unwrap_or_default()
+        Self::from_toml_str(DEFAULT_MAPPING_TOML, "assets/input/default.toml").unwrap_or_default()
     }
 }
 
@@ -300,7 +318,11 @@ impl AxisMapping {
         if self.invert {
             x = -x;
         }
-        let dz = if x >= 0.0 { self.dead_zone_high } else { self.dead_zone_low };
+        let dz = if x >= 0.0 {
+            self.dead_zone_high
+        } else {
+            self.dead_zone_low
+        };
         let mag = ((x.abs() - dz) / (1.0 - dz)).max(0.0);
         let y = mag.copysign(x);
         (1.0 - self.expo) * y + self.expo * y * y * y
@@ -311,7 +333,11 @@ impl AxisMapping {
 /// the cyclics and pedal are centred at 50 %.
 pub fn to_percent(control: usize, deflection: f64) -> f64 {
     let d = deflection.clamp(-1.0, 1.0);
-    if control == 0 { 50.0 * (d + 1.0) } else { 50.0 + 50.0 * d }
+    if control == 0 {
+        50.0 * (d + 1.0)
+    } else {
+        50.0 + 50.0 * d
+    }
 }
 
 /// Force trim and beep trim on the cyclic and pedal (deflections in [−1, 1]; index 0 lon,
@@ -339,14 +365,14 @@ impl ForceTrim {
     /// (lon + forward, lat + right; −1/0/1) times `beep_per_s × dt`; returns the outputs.
     pub fn update(&mut self, stick: [f64; 3], release_held: bool, beep: [f64; 2]) -> [f64; 3] {
         if self.held && !release_held {
-            for i in 0..3 {
-                self.neutral[i] = (self.neutral[i] + stick[i]).clamp(-1.0, 1.0);
-                self.frozen[i] = stick[i].abs() > CENTRED;
+            for ((n, f), s) in self.neutral.iter_mut().zip(&mut self.frozen).zip(stick) {
+                *n = (*n + s).clamp(-1.0, 1.0);
+                *f = s.abs() > CENTRED;
             }
         }
         self.held = release_held;
-        for i in 0..2 {
-            self.neutral[i] = (self.neutral[i] + beep[i]).clamp(-1.0, 1.0);
+        for (n, b) in self.neutral.iter_mut().zip(beep) {
+            *n = (*n + b).clamp(-1.0, 1.0);
         }
         std::array::from_fn(|i| {
             if self.frozen[i] && stick[i].abs() <= CENTRED {
@@ -422,11 +448,16 @@ impl KeyboardPilot {
                 *d = (*d + cmd * r.deflect_per_s * dt).clamp(-r.max_deflection, r.max_deflection);
             } else {
                 let step = r.centre_per_s * dt;
-                *d = if d.abs() <= step { 0.0 } else { *d - step.copysign(*d) };
+                *d = if d.abs() <= step {
+                    0.0
+                } else {
+                    *d - step.copysign(*d)
+                };
             }
         }
         let c = f64::from(u8::from(keys.collective_up)) - f64::from(u8::from(keys.collective_down));
-        self.collective_pct = (self.collective_pct + c * r.collective_pct_per_s * dt).clamp(0.0, 100.0);
+        self.collective_pct =
+            (self.collective_pct + c * r.collective_pct_per_s * dt).clamp(0.0, 100.0);
     }
 }
 
@@ -642,7 +673,12 @@ mod tests {
         let start = PilotInputs::default();
         let mut s = InputShaper::new(m.clone(), &start);
         let (u, missing) = s.update(
-            [AxisReading::Unmapped, AxisReading::Raw(0.5), AxisReading::Unmapped, AxisReading::Unmapped],
+            [
+                AxisReading::Unmapped,
+                AxisReading::Raw(0.5),
+                AxisReading::Unmapped,
+                AxisReading::Unmapped,
+            ],
             false,
             [0.0; 2],
             0.01,
@@ -650,14 +686,24 @@ mod tests {
         assert_eq!(u.lon_cyclic_pct, 75.0);
         assert_eq!(u.collective_pct, 50.0, "keyboard collective");
         assert_eq!(missing, [false; 4]);
-        let gone = [AxisReading::Unmapped, AxisReading::Disconnected, AxisReading::Unmapped, AxisReading::Unmapped];
+        let gone = [
+            AxisReading::Unmapped,
+            AxisReading::Disconnected,
+            AxisReading::Unmapped,
+            AxisReading::Unmapped,
+        ];
         let (u, missing) = s.update(gone, false, [0.0; 2], 0.01);
         assert_eq!(u.lon_cyclic_pct, 75.0, "holds the last value");
         assert!(missing[1]);
         m.on_disconnect = OnDisconnect::Centre;
         let mut s = InputShaper::new(m, &start);
         s.update(
-            [AxisReading::Unmapped, AxisReading::Raw(0.5), AxisReading::Unmapped, AxisReading::Unmapped],
+            [
+                AxisReading::Unmapped,
+                AxisReading::Raw(0.5),
+                AxisReading::Unmapped,
+                AxisReading::Unmapped,
+            ],
             false,
             [0.0; 2],
             0.01,
@@ -667,13 +713,15 @@ mod tests {
 
     #[test]
     fn bad_mapping_files_name_the_key() {
-        let e = InputMapping::from_toml_str("[axes.pedal]\naxis = \"LeftZ\"\nexpo = 2.0\n", "m.toml")
-            .unwrap_err()
-            .to_string();
+        let e =
+            InputMapping::from_toml_str("[axes.pedal]\naxis = \"LeftZ\"\nexpo = 2.0\n", "m.toml")
+                .unwrap_err()
+                .to_string();
         assert!(e.contains("m.toml") && e.contains("axes.pedal.expo"), "{e}");
-        let e = InputMapping::from_toml_str("[axes.pedal]\naxis = \"LeftZ\"\nexpoo = 0.1\n", "m.toml")
-            .unwrap_err()
-            .to_string();
+        let e =
+            InputMapping::from_toml_str("[axes.pedal]\naxis = \"LeftZ\"\nexpoo = 0.1\n", "m.toml")
+                .unwrap_err()
+                .to_string();
         assert!(e.contains("m.toml") && e.contains("expoo"), "{e}");
         let e = InputMapping::from_toml_str(
             "[axes.collective]\naxis = \"RightZ\"\nraw_min = 0\nraw_centre = 0\nraw_max = 1\n",

@@ -1,6 +1,12 @@
 //! Command-line interface (clap derive); doc comments are the `--help` text.
 
 mod analyze;
+#[cfg(feature = "window")]
+mod fly;
+#[cfg(feature = "window")]
+mod input_cmd;
+#[cfg(feature = "window")]
+mod joystick;
 mod linearize;
 mod mte;
 #[cfg(feature = "render")]
@@ -46,6 +52,12 @@ pub enum Command {
     /// Render the helicopter in trim over a course to a PNG, off-screen (GPU or software adapter).
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
+    /// Fly it: the piloted window with joystick or keyboard, HUD, ground contact, recording.
+    #[cfg(feature = "window")]
+    Fly(fly::FlyArgs),
+    /// List joysticks and show their live raw and mapped axis values (to write a mapping).
+    #[cfg(feature = "window")]
+    Input(input_cmd::InputArgs),
 }
 
 /// Output format for tables.
@@ -99,5 +111,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Analyze(a) => analyze::run(&a),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
+        #[cfg(feature = "window")]
+        Command::Fly(a) => fly::run(a),
+        #[cfg(feature = "window")]
+        Command::Input(a) => input_cmd::run(&a),
     }
 }

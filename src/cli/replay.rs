@@ -155,6 +155,7 @@ fn hud_frame(
     course: Option<&Course>,
     score: Option<&Score>,
     t: f64,
+    alerts: &[String],
 ) -> HudFrame {
     use rotorsim::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
     let (roll, pitch, yaw) = state.euler();
@@ -212,7 +213,37 @@ fn hud_frame(
         main_rotor_power_kw: eval.main_rotor.power / 1e3,
         controls_pct: row.inputs.to_array(),
         mte,
+        alerts: alerts.to_vec(),
+        help: Vec::new(),
     }
+}
+
+/// How long a hard landing or rotor strike stays on the HUD (s).
+const ALERT_S: f64 = 3.0;
+
+/// HUD text of a recorded event cell (`hard_landing:4.87;rotor_strike`), alerts only.
+pub fn event_alerts(event: &str) -> Vec<String> {
+    event
+        .split(';')
+        .filter_map(|e| {
+            if let Some(v) = e.strip_prefix("hard_landing:") {
+                Some(format!("HARD LANDING {v} M/S"))
+            } else if e == "rotor_strike" {
+                Some("ROTOR STRIKE".to_string())
+            } else {
+                None
+            }
+        })
+        .collect()
+}
+
+/// The alerts raised in the last [`ALERT_S`] before `t`.
+fn recent_alerts(events: &[(f64, String)], t: f64) -> Vec<String> {
+    events
+        .iter()
+        .filter(|(at, _)| *at <= t + 1e-9 && t - at < ALERT_S)
+        .map(|(_, a)| a.clone())
+        .collect()
 }
 
 /// Draws `hud` over a read-back frame.
@@ -264,6 +295,15 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
     };
     let course = Course::builtin(&rec.meta.course).ok();
     let world = world_of(&rec);
+    let alert_events: Vec<(f64, String)> = rec
+        .rows
+        .iter()
+        .flat_map(|r| {
+            event_alerts(&r.event)
+                .into_iter()
+                .map(move |a| (r.state.time, a))
+        })
+        .collect();
     let samples = rec.samples();
     let score = course
         .as_ref()
@@ -325,6 +365,7 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
                 course.as_ref(),
                 score.as_ref(),
                 t,
+                &recent_alerts(&alert_events, t),
             ))
         });
         writer.push_with_overlay(

@@ -89,10 +89,23 @@ fn gpu_rank(info: &wgpu::AdapterInfo) -> u8 {
 impl Gpu {
     /// Pick an adapter and create a device (blocking).
     pub fn new(choice: AdapterChoice) -> Result<Gpu, RenderError> {
-        let choice = choice.resolve_env()?;
         let instance =
             wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        Self::with_instance(choice, instance, None)
+    }
+
+    /// As [`Gpu::new`] on a given `instance`, keeping only adapters that can present to
+    /// `surface` when one is given (the window).
+    pub fn with_instance(
+        choice: AdapterChoice,
+        instance: wgpu::Instance,
+        surface: Option<&wgpu::Surface<'_>>,
+    ) -> Result<Gpu, RenderError> {
+        let choice = choice.resolve_env()?;
         let mut adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all()));
+        if let Some(surface) = surface {
+            adapters.retain(|a| a.is_surface_supported(surface));
+        }
         // Prefer the primary backends (Vulkan/Metal/DX12) over GL for the same device.
         adapters.sort_by_key(|a| {
             let info = a.get_info();

@@ -23,6 +23,7 @@ mod from_dynamics;
 pub mod gpu;
 pub mod mesh;
 pub mod offscreen;
+pub mod overlay;
 pub mod renderer;
 pub mod rotor_mesh;
 pub mod scene;

@@ -1,5 +1,6 @@
 //! render: renderer tests on the software adapter (Mesa lavapipe in CI): golden images,
-//! camera math, readback row padding, shader validation, bad input and the pipelined sequence API.
+//! camera math, readback row padding, shader validation, bad input, the pipelined sequence API and the
+//! piloted window under Xvfb.
 
 mod camera;
 mod cli;
@@ -12,3 +13,5 @@ mod scenes;
 mod sequence;
 mod shaders;
 mod snapshots;
+#[cfg(feature = "window")]
+mod window;

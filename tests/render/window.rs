@@ -1,0 +1,170 @@
+//! The piloted window (`rotorsim fly`) under Xvfb and lavapipe: 120 scripted frames with a
+//! screenshot and a recording that re-simulates bit for bit; bad input gives clear errors
+//! before any window opens; no display is a clear error that names xvfb-run.
+//!
+//! Needs `xvfb-run` (package xvfb, installed by `.ci/setup`); without it the windowed tests
+//! fail with that message rather than pass silently.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rotorsim-window-{}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("tmp");
+    d.join(name)
+}
+
+fn xvfb(args: &[&str]) -> (bool, String) {
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x720x24"])
+        .arg(env!("CARGO_BIN_EXE_rotorsim"))
+        .args(args)
+        .env("ROTORSIM_ADAPTER", "software")
+        .output()
+        .expect("xvfb-run is needed for the window tests: apt-get install xvfb (bash .ci/setup)");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr),
+    )
+}
+
+fn rotorsim(args: &[&str], envs: &[(&str, Option<&str>)]) -> (bool, String) {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_rotorsim"));
+    c.args(args).env("ROTORSIM_ADAPTER", "software");
+    for (k, v) in envs {
+        match v {
+            Some(v) => c.env(k, v),
+            None => c.env_remove(k),
+        };
+    }
+    let out = c.output().expect("run rotorsim");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr),
+    )
+}
+
+#[test]
+fn fly_120_frames_writes_a_screenshot_and_a_replayable_recording() {
+    let shot = tmp("shot.png");
+    let rec = tmp("fly.csv");
+    let (ok, out) = xvfb(&[
+        "fly",
+        "--frames",
+        "120",
+        "--width",
+        "640",
+        "--height",
+        "360",
+        "--screenshot",
+        shot.to_str().expect("utf8"),
+        "--record",
+        rec.to_str().expect("utf8"),
+        "--bench",
+        "--no-vsync",
+    ]);
+    assert!(ok, "{out}");
+    assert!(out.contains("frames/s") && out.contains("steps/s"), "{out}");
+    let img = image::open(&shot).expect("screenshot decodes").to_rgba8();
+    assert_eq!(img.dimensions(), (640, 360));
+    // Not blank: sky, ground and the HUD give many distinct colours.
+    let mut colours: Vec<[u8; 4]> = img.pixels().map(|p| p.0).collect();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(colours.len() > 200, "only {} colours", colours.len());
+    // The HUD's flight-data panel is burned in (darkened top-left corner).
+    let corner = img.get_pixel(2, 2).0;
+    assert!(corner[0] < 110 && corner[1] < 110, "{corner:?}");
+    // The recording re-simulates bit for bit and the scripted takeoff left the ground.
+    let text = std::fs::read_to_string(&rec).expect("recording");
+    let r = rotorsim::record::parse(&text, "fly.csv").expect("parses");
+    assert_eq!(r.meta.source, "fly");
+    let max_wheel = r
+        .rows
+        .iter()
+        .map(|row| row.wheel_height_m)
+        .fold(f64::MIN, f64::max);
+    assert!(max_wheel > 0.5, "never lifted off: {max_wheel} m");
+    let frames = tmp("fly_frames");
+    let (ok, out) = rotorsim(
+        &[
+            "replay",
+            rec.to_str().expect("utf8"),
+            "--out",
+            frames.to_str().expect("utf8"),
+            "--fps",
+            "2",
+            "--width",
+            "64",
+            "--height",
+            "48",
+        ],
+        &[],
+    );
+    assert!(ok && out.contains("bit for bit"), "{out}");
+}
+
+#[test]
+fn a_missing_device_falls_back_to_the_keyboard_with_a_message() {
+    let map = tmp("stick.toml");
+    std::fs::write(
+        &map,
+        "[axes.lon_cyclic]\ndevice = \"NoSuchStick\"\naxis = \"LeftStickY\"\n",
+    )
+    .expect("write");
+    let (ok, out) = xvfb(&[
+        "fly",
+        "--frames",
+        "3",
+        "--width",
+        "320",
+        "--height",
+        "240",
+        "--input",
+        map.to_str().expect("utf8"),
+    ]);
+    assert!(ok, "{out}");
+    assert!(
+        out.contains("NOT FOUND - KEYBOARD") || out.contains("joysticks unavailable"),
+        "{out}"
+    );
+}
+
+#[test]
+fn bad_input_and_no_display_are_clear_errors() {
+    let bad = tmp("bad.toml");
+    std::fs::write(&bad, "[axes.pedal]\naxis = \"LeftZ\"\nexpo = 3\n").expect("write");
+    let (ok, out) = rotorsim(&["fly", "--input", bad.to_str().expect("utf8")], &[]);
+    assert!(
+        !ok && out.contains("bad.toml") && out.contains("axes.pedal.expo"),
+        "{out}"
+    );
+    let (ok, out) = rotorsim(&["fly", "--input", "/nonexistent/map.toml"], &[]);
+    assert!(!ok && out.contains("/nonexistent/map.toml"), "{out}");
+    std::fs::write(&bad, "[axes.pedal]\naxis = \"Twist\"\n").expect("write");
+    let (ok, out) = rotorsim(&["fly", "--input", bad.to_str().expect("utf8")], &[]);
+    assert!(
+        !ok && out.contains("axes.pedal.axis") && out.contains("Twist"),
+        "{out}"
+    );
+    let (ok, out) = rotorsim(
+        &["fly", "--record", "/nonexistent/dir/run.csv"],
+        &[("DISPLAY", None), ("WAYLAND_DISPLAY", None)],
+    );
+    assert!(!ok && out.contains("/nonexistent/dir/run.csv"), "{out}");
+    let (ok, out) = rotorsim(
+        &["fly", "--frames", "3"],
+        &[("DISPLAY", None), ("WAYLAND_DISPLAY", None)],
+    );
+    assert!(
+        !ok && out.contains("xvfb-run") && !out.contains("panicked"),
+        "{out}"
+    );
+    let (ok, out) = rotorsim(&["fly", "--start", "fast"], &[]);
+    assert!(!ok && out.contains("--start"), "{out}");
+    let (ok, out) = rotorsim(&["fly", "--help"], &[]);
+    assert!(
+        ok && out.contains("force-trim release") && out.contains("Z/X pedals"),
+        "{out}"
+    );
+}
