@@ -63,8 +63,8 @@ pub struct FlyArgs {
     /// Camera: chase, cockpit or ground.
     #[arg(long, default_value = "chase")]
     pub camera: String,
-    /// Fly this many frames with scripted inputs (a hover-hold takeoff) and quit: for smoke
-    /// tests and the benchmark.
+    /// Fly this many frames with scripted inputs (the hover hold: a takeoff to 3 m from the
+    /// ground, or holding the start height) and quit: for smoke tests and the benchmark.
     #[arg(long)]
     pub frames: Option<u64>,
     /// With --frames: write the last frame (scene + HUD) to this PNG.
@@ -82,8 +82,45 @@ pub struct FlyArgs {
     /// GPU adapter: auto, gpu or software (default: ROTORSIM_ADAPTER or auto).
     #[arg(long)]
     pub adapter: Option<String>,
+    /// With --record: after the window closes, ask on the terminal for a pilot rating on
+    /// this scale and attach it to the recording (as `rotorsim rate` does).
+    #[arg(long, value_enum)]
+    pub rate: Option<super::mte::Scale>,
     #[command(flatten)]
     pub model: ModelArgs,
+}
+
+/// Asks for a rating on the terminal and appends it to the recording.
+fn ask_rating(scale: super::mte::Scale, run: &std::path::Path) -> anyhow::Result<()> {
+    use std::io::BufRead;
+    let name = match scale {
+        super::mte::Scale::Iai => "IAI pilot rating (1-10)",
+        super::mte::Scale::CooperHarper => "Cooper-Harper rating (1-10)",
+    };
+    let stdin = std::io::stdin();
+    let mut lines = stdin.lock().lines();
+    let value = loop {
+        eprint!("{name}, Enter to skip: ");
+        let Some(line) = lines.next().transpose()? else {
+            return Ok(());
+        };
+        let line = line.trim();
+        if line.is_empty() {
+            return Ok(());
+        }
+        match line.parse::<u8>() {
+            Ok(v) if (1..=10).contains(&v) => break v,
+            _ => eprintln!("'{line}' is not a whole number from 1 to 10"),
+        }
+    };
+    eprint!("comment (one line): ");
+    let comment = lines.next().transpose()?.unwrap_or_default();
+    super::mte::run_rate(&super::mte::RateArgs {
+        run: run.to_path_buf(),
+        scale,
+        value,
+        comment,
+    })
 }
 
 /// Physics step (s).
@@ -294,7 +331,7 @@ impl Sim {
                     forward_speed: Some(0.0),
                     lateral_speed: Some(0.0),
                     heading: Some(self.start.euler().2),
-                    height: Some(cg + 3.0),
+                    height: Some(self.start.altitude().max(cg + 3.0)),
                     ..Default::default()
                 };
                 self.inputs = ap.update(&self.state, &t, &self.hover_inputs, DT);
@@ -894,6 +931,9 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     }
     if let Some(e) = app.error {
         return Err(e);
+    }
+    if let (Some(scale), Some(p)) = (app.args.rate, &app.args.record) {
+        ask_rating(scale, p)?;
     }
     run.context("the window's event loop failed")?;
     if app.args.bench

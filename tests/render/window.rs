@@ -168,3 +168,52 @@ fn bad_input_and_no_display_are_clear_errors() {
         "{out}"
     );
 }
+
+#[test]
+fn a_rating_asked_at_the_end_of_fly_is_attached_to_the_recording() {
+    use std::io::Write;
+    let rec = tmp("rated.csv");
+    let mut child = Command::new("xvfb-run")
+        .args(["-a"])
+        .arg(env!("CARGO_BIN_EXE_rotorsim"))
+        .args([
+            "fly", "--frames", "5", "--width", "320", "--height", "240", "--rate", "iai",
+        ])
+        .args(["--record", rec.to_str().expect("utf8")])
+        .env("ROTORSIM_ADAPTER", "software")
+        .stdin(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("xvfb-run is needed for the window tests: apt-get install xvfb (bash .ci/setup)");
+    child
+        .stdin
+        .take()
+        .expect("stdin")
+        .write_all(b"11\n4\nsteady, slight drift\n")
+        .expect("write");
+    let out = child.wait_with_output().expect("wait");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        err.contains("'11' is not a whole number from 1 to 10"),
+        "{err}"
+    );
+    let text = std::fs::read_to_string(&rec).expect("recording");
+    let r = rotorsim::record::parse(&text, "rated.csv").expect("still a valid recording");
+    assert!(
+        r.meta
+            .extra
+            .iter()
+            .any(|(k, v)| k == "rating" && v.contains("value=4") && v.contains("slight drift")),
+        "{:?}",
+        r.meta.extra
+    );
+}
+
+#[test]
+fn input_lists_devices_without_any() {
+    let (ok, out) = rotorsim(&["input", "--seconds", "0"], &[]);
+    assert!(ok, "{out}");
+    assert!(out.contains("mapping: assets/input/default.toml"), "{out}");
+    assert!(out.contains("mapped: collective"), "{out}");
+}
