@@ -211,10 +211,7 @@ pub fn contact_world(course: Option<&Course>) -> ContactWorld {
     if let Some(c) = course {
         obstacles.extend(course_obstacles(c));
     }
-    ContactWorld {
-        terrain_elevation: 0.0,
-        obstacles,
-    }
+    ContactWorld::new(0.0, obstacles)
 }
 
 #[cfg(test)]
@@ -228,7 +225,7 @@ mod tests {
         let course = Course::builtin("vertical-remask").expect("course");
         let w = contact_world(Some(&course));
         assert_eq!(
-            w.obstacles.len(),
+            w.obstacles().len(),
             REFERENCE_COUNT + course_obstacles(&course).len()
         );
         // Somewhere on top of the mask the hub is closer to a surface than to the ground.

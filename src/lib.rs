@@ -27,9 +27,12 @@
 //! - [`units`]: unit conversions at the I/O boundaries.
 //! - `render` (feature `render`): the wgpu renderer; one entry point
 //!   (`render::Renderer::render`) draws a `render::SceneSnapshot` into any texture view, used
-//!   by the off-screen PNG path and the window.
+//!   by the off-screen PNG path and the window; `render::overlay` blends a [`hud`] canvas
+//!   over the window's frame.
 //!
-//! The `rotorsim` binary (`src/main.rs`, `src/cli/`) is a thin clap front end over these.
+//! The `rotorsim` binary (`src/main.rs`, `src/cli/`) is a thin clap front end over these; its
+//! `fly` and `input` subcommands (feature `window`: winit, gilrs) are the only code that opens
+//! a window or reads a device.
 
 pub mod airfield;
 pub mod analysis;

@@ -168,13 +168,105 @@ impl Obstacle {
     }
 }
 
-/// Flat terrain at one elevation plus static obstacles: the airfield of a course.
+/// Flat terrain at one elevation plus static obstacles: the airfield of a course. A uniform
+/// grid of [`GRID_CELL_M`] cells over the obstacles' footprints keeps a query to the few
+/// obstacles near the point.
 #[derive(Debug, Clone, Default)]
 pub struct ContactWorld {
+    terrain_elevation: f64,
+    obstacles: Vec<Obstacle>,
+    /// Grid origin (north, east), cell counts, and per cell the obstacle indices.
+    grid_origin: [f64; 2],
+    grid_size: [usize; 2],
+    cells: Vec<Vec<u32>>,
+}
+
+/// Side of a broad-phase grid cell (m).
+pub const GRID_CELL_M: f64 = 40.0;
+
+impl ContactWorld {
+    /// Terrain at `terrain_elevation` (m, + up) with `obstacles`.
+    pub fn new(terrain_elevation: f64, obstacles: Vec<Obstacle>) -> Self {
+        let mut w = Self {
+            terrain_elevation,
+            obstacles,
+            ..Self::default()
+        };
+        if w.obstacles.is_empty() {
+            return w;
+        }
+        let lo = w.obstacles.iter().fold([f64::INFINITY; 2], |a, o| {
+            [a[0].min(o.aabb.0.x), a[1].min(o.aabb.0.y)]
+        });
+        let hi = w.obstacles.iter().fold([f64::NEG_INFINITY; 2], |a, o| {
+            [a[0].max(o.aabb.1.x), a[1].max(o.aabb.1.y)]
+        });
+        let n = |i: usize| (((hi[i] - lo[i]) / GRID_CELL_M).floor() as usize + 1).min(4096);
+        w.grid_origin = lo;
+        w.grid_size = [n(0), n(1)];
+        w.cells = vec![Vec::new(); w.grid_size[0] * w.grid_size[1]];
+        for (k, o) in w.obstacles.iter().enumerate() {
+            let (c0, c1) = w.cell_range(o.aabb.0.x, o.aabb.1.x, o.aabb.0.y, o.aabb.1.y);
+            for i in c0[0]..=c1[0] {
+                for j in c0[1]..=c1[1] {
+                    w.cells[i * w.grid_size[1] + j].push(k as u32);
+                }
+            }
+        }
+        w
+    }
+
     /// Terrain elevation (m, + up).
-    pub terrain_elevation: f64,
+    pub fn terrain_elevation(&self) -> f64 {
+        self.terrain_elevation
+    }
+
     /// The obstacles.
-    pub obstacles: Vec<Obstacle>,
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// Cells covering north `n0..n1`, east `e0..e1` (clamped to the grid).
+    fn cell_range(&self, n0: f64, n1: f64, e0: f64, e1: f64) -> ([usize; 2], [usize; 2]) {
+        let c = |v: f64, i: usize| {
+            (((v - self.grid_origin[i]) / GRID_CELL_M).floor().max(0.0) as usize)
+                .min(self.grid_size[i] - 1)
+        };
+        ([c(n0, 0), c(e0, 1)], [c(n1, 0), c(e1, 1)])
+    }
+
+    /// Obstacles whose box, grown by `margin`, contains `p`.
+    fn near(&self, p: &Vector3<f64>, margin: f64) -> impl Iterator<Item = &Obstacle> {
+        self.in_cells(p, margin).filter(move |o| o.near(p, margin))
+    }
+
+    /// Obstacles in the grid cells within `margin` of `p` horizontally (ascending index
+    /// order, so the answers do not depend on the grid).
+    fn in_cells(&self, p: &Vector3<f64>, margin: f64) -> impl Iterator<Item = &Obstacle> {
+        let mut idx: Vec<u32> = Vec::new();
+        if !self.cells.is_empty() {
+            let (n0, n1) = (p.x - margin, p.x + margin);
+            let (e0, e1) = (p.y - margin, p.y + margin);
+            let lo = self.grid_origin;
+            let hi = [
+                lo[0] + self.grid_size[0] as f64 * GRID_CELL_M,
+                lo[1] + self.grid_size[1] as f64 * GRID_CELL_M,
+            ];
+            if n1 >= lo[0] && n0 <= hi[0] && e1 >= lo[1] && e0 <= hi[1] {
+                let (c0, c1) = self.cell_range(n0, n1, e0, e1);
+                for i in c0[0]..=c1[0] {
+                    for j in c0[1]..=c1[1] {
+                        idx.extend_from_slice(&self.cells[i * self.grid_size[1] + j]);
+                    }
+                }
+                if c0 != c1 {
+                    idx.sort_unstable();
+                    idx.dedup();
+                }
+            }
+        }
+        idx.into_iter().map(|k| &self.obstacles[k as usize])
+    }
 }
 
 /// Flat ground at elevation 0 (z = 0 in NED) and nothing on it.
@@ -254,7 +346,7 @@ impl Ground for ContactWorld {
             None
         };
         let ball = Ball::new(radius as f32);
-        for o in self.obstacles.iter().filter(|o| o.near(centre_ned, radius)) {
+        for o in self.near(centre_ned, radius) {
             let pose = o.pose_from(centre_ned);
             if let Ok(Some(c)) =
                 query::contact(&Pose::IDENTITY, &ball, &pose, o.shape.as_shape(), 0.0)
@@ -273,7 +365,7 @@ impl Ground for ContactWorld {
     fn height_above_surface(&self, point_ned: &Vector3<f64>) -> f64 {
         let mut h = (-point_ned.z - self.terrain_elevation).max(0.0);
         let ray = Ray::new(Vector::ZERO, Vector::new(0.0, 0.0, 1.0));
-        for o in &self.obstacles {
+        for o in self.in_cells(point_ned, 0.0) {
             let (lo, hi) = o.aabb;
             if point_ned.x < lo.x || point_ned.x > hi.x || point_ned.y < lo.y || point_ned.y > hi.y
             {
@@ -309,18 +401,15 @@ impl Ground for ContactWorld {
             Vector::ZERO,
             Rotation::from_xyzw(q.i as f32, q.j as f32, q.k as f32, q.w as f32),
         );
-        self.obstacles
-            .iter()
-            .filter(|o| o.near(centre_ned, radius))
-            .any(|o| {
-                query::intersection_test(
-                    &disc_pose,
-                    &disc,
-                    &o.pose_from(centre_ned),
-                    o.shape.as_shape(),
-                )
-                .is_ok_and(|i| i.intersecting)
-            })
+        self.near(centre_ned, radius).any(|o| {
+            query::intersection_test(
+                &disc_pose,
+                &disc,
+                &o.pose_from(centre_ned),
+                o.shape.as_shape(),
+            )
+            .is_ok_and(|i| i.intersecting)
+        })
     }
 }
 
@@ -341,16 +430,16 @@ mod tests {
                 .is_none()
         );
 
-        let w = ContactWorld {
-            terrain_elevation: 0.0,
-            obstacles: vec![Obstacle::box_on_ground(
+        let w = ContactWorld::new(
+            0.0,
+            vec![Obstacle::box_on_ground(
                 "roof",
                 [100.0, 50.0],
                 0.0,
                 [5.0, 5.0, 2.0],
                 0.3,
             )],
-        };
+        );
         // On the roof (4 m up) and to the side of the wall.
         let roof = w
             .sphere_contact(&Vector3::new(100.0, 50.0, -4.2), 0.3)
@@ -381,16 +470,16 @@ mod tests {
 
     #[test]
     fn a_pole_is_hit_from_the_side() {
-        let w = ContactWorld {
-            terrain_elevation: 0.0,
-            obstacles: vec![Obstacle::cylinder_on_ground(
+        let w = ContactWorld::new(
+            0.0,
+            vec![Obstacle::cylinder_on_ground(
                 "pole",
                 [0.0, 0.0],
                 0.0,
                 0.15,
                 10.0,
             )],
-        };
+        );
         let c = w
             .sphere_contact(&Vector3::new(0.4, 0.0, -5.0), 0.3)
             .expect("pole");

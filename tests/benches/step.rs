@@ -1,4 +1,4 @@
-//! Dynamics benchmarks: one RK4 step, one trim, a 300 s batch simulation (criterion).
+//! Dynamics benchmarks: one RK4 step (flat ground; in the airfield; on the wheels), one trim, a 300 s batch simulation (criterion).
 //! Run with `cargo bench --bench step`; README quotes the medians.
 
 use criterion::Criterion;
@@ -22,6 +22,34 @@ fn benches(c: &mut Criterion) {
             })
         });
     }
+    // The same steps in the solid airfield of a course (160 reference shapes + the markers),
+    // and on the ground (wheels in contact), as `fly` and `autopilot` run them.
+    let course = rotorsim::course::Course::builtin("vertical-remask").expect("course");
+    let world = rotorsim::airfield::contact_world(Some(&course));
+    let env_world = Environment {
+        ground: &world,
+        ..Environment::default()
+    };
+    let t = trim(&heli, &TrimRequest::level(0.0), &env).expect("trim");
+    c.bench_function("rk4_step_0kt_airfield", |b| {
+        b.iter(|| {
+            heli.step(black_box(&t.state), black_box(&t.inputs), &env_world, DT)
+                .expect("step")
+        })
+    });
+    let mut ground = heli.on_ground([0.0, 0.0], 0.0, 0.0, &t.inputs);
+    for _ in 0..512 {
+        ground = heli
+            .step(&ground, &t.inputs, &env_world, DT)
+            .expect("step")
+            .state;
+    }
+    c.bench_function("rk4_step_on_the_wheels_airfield", |b| {
+        b.iter(|| {
+            heli.step(black_box(&ground), black_box(&t.inputs), &env_world, DT)
+                .expect("step")
+        })
+    });
     c.bench_function("trim_hover_from_default_guess", |b| {
         b.iter(|| trim(&heli, black_box(&TrimRequest::level(0.0)), &env).expect("trim"))
     });

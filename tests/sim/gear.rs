@@ -245,16 +245,16 @@ fn takes_off_to_a_hover_under_the_pid_hold_and_lands_again() {
 fn the_rotor_striking_a_pole_is_reported_once() {
     let h = heli();
     // A 10 m pole 5 m ahead of the hub; the aircraft on the ground, rotor at 3.3 m.
-    let world = ContactWorld {
-        terrain_elevation: 0.0,
-        obstacles: vec![Obstacle::cylinder_on_ground(
+    let world = ContactWorld::new(
+        0.0,
+        vec![Obstacle::cylinder_on_ground(
             "pole",
             [5.0, 0.0],
             0.0,
             0.15,
             10.0,
         )],
-    };
+    );
     let env = Environment {
         ground: &world,
         ..Environment::default()
