@@ -15,7 +15,7 @@ use rotorsim::dynamics::{
 use rotorsim::hud::{CriterionStatus, HudFrame, MteStatus};
 use rotorsim::input::{InputMapping, InputShaper, Keys};
 use rotorsim::plot::Canvas;
-use rotorsim::record::{Meta, Recorder, config_hash};
+use rotorsim::record::Recorder;
 use rotorsim::render::overlay::HudOverlay;
 use rotorsim::render::{
     AdapterChoice, CameraKind, Gpu, Offscreen, Renderer, SceneSnapshot, helicopter_pose,
@@ -799,29 +799,12 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     // Open the recording before the window, so an unwritable path fails at once.
     let recorder = match &a.record {
         Some(p) => {
-            let (config_name, config_text) = match &a.model.config {
-                Some(c) => (
-                    c.display().to_string(),
-                    std::fs::read_to_string(c)
-                        .with_context(|| format!("reading {}", c.display()))?,
-                ),
-                None => (
-                    "assets/helicopters/uh60a.toml".to_string(),
-                    rotorsim::dynamics::UH60A_TOML.to_string(),
-                ),
-            };
-            let meta = Meta {
-                format_version: rotorsim::record::FORMAT_VERSION,
-                rotorsim_version: env!("CARGO_PKG_VERSION").into(),
-                model_config_hash: config_hash(&config_text),
-                model_config: config_name,
-                dt_s: DT,
-                course: course.as_ref().map_or("none".into(), |c| c.name.clone()),
-                start: format!("fly --start {}", a.start),
-                seed: 0,
-                source: "fly".into(),
-                extra: Vec::new(),
-            };
+            let meta = a.model.recording_meta(
+                DT,
+                &course.as_ref().map_or("none".into(), |c| c.name.clone()),
+                format!("fly --start {}", a.start),
+                "fly",
+            )?;
             let file = std::fs::File::create(p).with_context(|| {
                 format!(
                     "cannot write the recording {}: check the directory exists and is writable",

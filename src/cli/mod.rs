@@ -95,6 +95,45 @@ impl ModelArgs {
         }
         Ok(rotorsim::dynamics::Helicopter::new(p))
     }
+
+    /// The parameter file's name and text (the bundled UH-60A when none is given).
+    pub fn config_source(&self) -> anyhow::Result<(String, String)> {
+        use anyhow::Context;
+        Ok(match &self.config {
+            Some(p) => (
+                p.display().to_string(),
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?,
+            ),
+            None => (
+                "assets/helicopters/uh60a.toml (bundled)".to_string(),
+                rotorsim::dynamics::UH60A_TOML.to_string(),
+            ),
+        })
+    }
+
+    /// Recording metadata for a run of this model (format and program versions, config
+    /// hash), with the step, course, start condition and writing program.
+    pub fn recording_meta(
+        &self,
+        dt_s: f64,
+        course: &str,
+        start: String,
+        source: &str,
+    ) -> anyhow::Result<rotorsim::record::Meta> {
+        let (name, text) = self.config_source()?;
+        Ok(rotorsim::record::Meta {
+            format_version: rotorsim::record::FORMAT_VERSION,
+            rotorsim_version: env!("CARGO_PKG_VERSION").into(),
+            model_config_hash: rotorsim::record::config_hash(&text),
+            model_config: name,
+            dt_s,
+            course: course.into(),
+            start,
+            seed: 0,
+            source: source.into(),
+            extra: Vec::new(),
+        })
+    }
 }
 
 /// Runs a parsed command line.

@@ -9,7 +9,7 @@ use rotorsim::autopilot::{Autopilot, AutopilotGains};
 use rotorsim::course::Course;
 use rotorsim::dynamics::Environment;
 use rotorsim::guidance::{RoutePilot, start_hover};
-use rotorsim::record::{Meta, Recorder, Recording, config_hash};
+use rotorsim::record::{Recorder, Recording};
 use rotorsim::scoring::{Score, score};
 
 use super::{Format, ModelArgs};
@@ -69,35 +69,20 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         ..Environment::default()
     };
     let t = start_hover(&heli, &course, &env)?;
-    let (config_name, config_text) = match &a.model.config {
-        Some(p) => (
-            p.display().to_string(),
-            std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?,
-        ),
-        None => (
-            "assets/helicopters/uh60a.toml (bundled)".to_string(),
-            rotorsim::dynamics::UH60A_TOML.to_string(),
-        ),
-    };
-    let meta = Meta {
-        format_version: rotorsim::record::FORMAT_VERSION,
-        rotorsim_version: env!("CARGO_PKG_VERSION").into(),
-        model_config_hash: config_hash(&config_text),
-        model_config: config_name,
-        dt_s: DT,
-        course: course.name.clone(),
-        start: format!(
+    let mut meta = a.model.recording_meta(
+        DT,
+        &course.name,
+        format!(
             "trimmed hover over the course start, {} m wheel height",
             course.start.wheel_height_m
         ),
-        seed: 0,
-        source: "autopilot".into(),
-        extra: a
-            .model
-            .weight_kg
-            .map(|w| vec![("weight_kg".to_string(), w.to_string())])
-            .unwrap_or_default(),
-    };
+        "autopilot",
+    )?;
+    meta.extra = a
+        .model
+        .weight_kg
+        .map(|w| vec![("weight_kg".to_string(), w.to_string())])
+        .unwrap_or_default();
     let file = std::fs::File::create(&a.out).with_context(|| {
         format!(
             "cannot create {} (check the directory exists and is writable)",

@@ -275,12 +275,7 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
     let states = if a.from_states {
         rec.rows.iter().map(|r| r.state).collect()
     } else {
-        let text = match &a.model.config {
-            Some(p) => {
-                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?
-            }
-            None => rotorsim::dynamics::UH60A_TOML.to_string(),
-        };
+        let (_, text) = a.model.config_source()?;
         let hash = config_hash(&text);
         anyhow::ensure!(
             rec.meta.model_config_hash.is_empty() || rec.meta.model_config_hash == hash,

@@ -8,7 +8,7 @@ use anyhow::Context;
 use clap::ValueEnum;
 use rotorsim::autopilot::{Autopilot, AutopilotGains, Targets};
 use rotorsim::dynamics::{Environment, PilotInputs, TrimRequest, trim};
-use rotorsim::record::{Meta, Recorder, config_hash};
+use rotorsim::record::Recorder;
 use rotorsim::signals::{Axis, Shape, TestInput};
 use rotorsim::units::MPS_PER_KT;
 
@@ -118,38 +118,23 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let mut req = TrimRequest::level(a.speed * MPS_PER_KT);
     req.altitude = a.altitude_m;
     let t = trim(&heli, &req, &env)?;
-    let (config_name, config_text) = match &a.model.config {
-        Some(p) => (
-            p.display().to_string(),
-            std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?,
-        ),
-        None => (
-            "assets/helicopters/uh60a.toml (bundled)".to_string(),
-            rotorsim::dynamics::UH60A_TOML.to_string(),
-        ),
-    };
-    let meta = Meta {
-        format_version: rotorsim::record::FORMAT_VERSION,
-        rotorsim_version: env!("CARGO_PKG_VERSION").into(),
-        model_config_hash: config_hash(&config_text),
-        model_config: config_name,
-        dt_s: a.dt,
-        course: "none".into(),
-        start: format!(
+    let mut meta = a.model.recording_meta(
+        a.dt,
+        "none",
+        format!(
             "level trim at {} kt, {} m above the ground",
             a.speed, a.altitude_m
         ),
-        seed: 0,
-        source: format!(
+        &format!(
             "simulate (autopilot {:?}, input {:?} on {:?}, {} %)",
             a.autopilot, a.input, a.axis, a.amplitude_pct
         ),
-        extra: a
-            .model
-            .weight_kg
-            .map(|w| vec![("weight_kg".to_string(), w.to_string())])
-            .unwrap_or_default(),
-    };
+    )?;
+    meta.extra = a
+        .model
+        .weight_kg
+        .map(|w| vec![("weight_kg".to_string(), w.to_string())])
+        .unwrap_or_default();
     let file = std::fs::File::create(&a.out).with_context(|| {
         format!(
             "cannot create {} (check the directory exists and is writable)",

@@ -126,6 +126,13 @@ fn kinematics(
     }
 }
 
+/// Strut + tyre normal force at penetration `depth` and normal velocity `vn` (+ separating):
+/// spring, bottoming spring and damper, never pulling.
+fn strut_force(w: &WheelParams, depth: f64, vn: f64) -> f64 {
+    (w.stiffness * depth + w.bottoming_stiffness * (depth - w.stroke).max(0.0) - w.damping * vn)
+        .max(0.0)
+}
+
 /// Directions on the surface: (rolling, sideways), unit, world NED.
 fn surface_axes(n: &Vector3<f64>, attitude: &UnitQuaternion<f64>) -> (Vector3<f64>, Vector3<f64>) {
     let fwd = attitude * Vector3::x();
@@ -193,10 +200,7 @@ impl LandingGear {
             let Some(c) = k.contact else { continue };
             let n = c.normal_ned;
             let vn = k.velocity.dot(&n);
-            let normal = (w.stiffness * c.depth
-                + w.bottoming_stiffness * (c.depth - w.stroke).max(0.0)
-                - w.damping * vn)
-                .max(0.0);
+            let normal = strut_force(w, c.depth, vn);
             let point = k.centre - n * (w.radius - c.depth);
             let vt = k.velocity - n * vn;
             let (e_roll, _) = surface_axes(&n, attitude);
@@ -292,10 +296,7 @@ impl LandingGear {
                 };
                 continue;
             };
-            let normal = (w.stiffness * c.depth
-                + w.bottoming_stiffness * (c.depth - w.stroke).max(0.0)
-                - w.damping * vn)
-                .max(0.0);
+            let normal = strut_force(w, c.depth, vn);
             let vt = k.velocity - n * vn;
             let (e_roll, _) = surface_axes(&n, attitude);
             let rolls_free = !self.resists_rolling(i, brake);

@@ -127,15 +127,8 @@ impl Obstacle {
         radius: f64,
         height: f64,
     ) -> Self {
-        let centre = Vector3::new(north_east[0], north_east[1], -base_up - 0.5 * height);
-        let half = Vector3::new(radius, radius, 0.5 * height);
-        Self {
-            name: name.into(),
-            shape: ObstacleShape::Cylinder(Cylinder::new((0.5 * height) as f32, radius as f32)),
-            centre_ned: centre,
-            rotation: y_up(),
-            aabb: (centre - half, centre + half),
-        }
+        let shape = ObstacleShape::Cylinder(Cylinder::new((0.5 * height) as f32, radius as f32));
+        Self::upright(name, shape, north_east, base_up, radius, height)
     }
 
     /// A vertical cone, apex up, of base `radius` and `height` standing at (north, east).
@@ -146,11 +139,24 @@ impl Obstacle {
         radius: f64,
         height: f64,
     ) -> Self {
+        let shape = ObstacleShape::Cone(Cone::new((0.5 * height) as f32, radius as f32));
+        Self::upright(name, shape, north_east, base_up, radius, height)
+    }
+
+    /// A shape of revolution about its local +Y, stood up on the ground.
+    fn upright(
+        name: &str,
+        shape: ObstacleShape,
+        north_east: [f64; 2],
+        base_up: f64,
+        radius: f64,
+        height: f64,
+    ) -> Self {
         let centre = Vector3::new(north_east[0], north_east[1], -base_up - 0.5 * height);
         let half = Vector3::new(radius, radius, 0.5 * height);
         Self {
             name: name.into(),
-            shape: ObstacleShape::Cone(Cone::new((0.5 * height) as f32, radius as f32)),
+            shape,
             centre_ned: centre,
             rotation: y_up(),
             aabb: (centre - half, centre + half),
