@@ -155,12 +155,25 @@ fn surface_axes(n: &Vector3<f64>, attitude: &UnitQuaternion<f64>) -> (Vector3<f6
 #[derive(Debug, Clone)]
 pub struct LandingGear {
     params: GearParams,
+    /// Radius about the CG of a sphere holding every tyre (m): when it touches nothing, no
+    /// wheel can, and the per-wheel queries are skipped.
+    reach: f64,
 }
 
 impl LandingGear {
     /// From validated parameters.
     pub fn new(params: GearParams) -> Self {
-        Self { params }
+        let reach = params
+            .wheels
+            .iter()
+            .map(|w| w.centre_body.norm() + w.radius)
+            .fold(0.0, f64::max);
+        Self { params, reach }
+    }
+
+    /// Whether some wheel may touch something (one broad query instead of three).
+    fn may_touch(&self, position: &Vector3<f64>, ground: &dyn Ground) -> bool {
+        ground.sphere_contact(position, self.reach).is_some()
     }
 
     /// Parameters.
@@ -193,8 +206,11 @@ impl LandingGear {
         brake: bool,
     ) -> GearOutput {
         let p = &self.params;
-        let body_from_world = attitude.inverse();
         let mut out = GearOutput::default();
+        if !self.may_touch(position, ground) {
+            return out;
+        }
+        let body_from_world = attitude.inverse();
         for (i, w) in p.wheels.iter().enumerate() {
             let k = kinematics(w, position, attitude, velocity_body, rates_body, ground);
             let Some(c) = k.contact else { continue };
@@ -273,7 +289,12 @@ impl LandingGear {
         let p = &self.params;
         let mut next = GearMemory::default();
         let mut events = ContactEvents::default();
-        for (i, w) in p.wheels.iter().enumerate() {
+        let wheels = if self.may_touch(position, ground) {
+            &p.wheels[..]
+        } else {
+            &[]
+        };
+        for (i, w) in wheels.iter().enumerate() {
             let k = kinematics(w, position, attitude, velocity_body, rates_body, ground);
             let Some(c) = k.contact else { continue };
             let n = c.normal_ned;

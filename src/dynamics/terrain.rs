@@ -241,37 +241,45 @@ impl ContactWorld {
         ([c(n0, 0), c(e0, 1)], [c(n1, 0), c(e1, 1)])
     }
 
-    /// Obstacles whose box, grown by `margin`, contains `p`.
-    fn near(&self, p: &Vector3<f64>, margin: f64) -> impl Iterator<Item = &Obstacle> {
-        self.in_cells(p, margin).filter(move |o| o.near(p, margin))
-    }
-
-    /// Obstacles in the grid cells within `margin` of `p` horizontally (ascending index
-    /// order, so the answers do not depend on the grid).
-    fn in_cells(&self, p: &Vector3<f64>, margin: f64) -> impl Iterator<Item = &Obstacle> {
-        let mut idx: Vec<u32> = Vec::new();
-        if !self.cells.is_empty() {
-            let (n0, n1) = (p.x - margin, p.x + margin);
-            let (e0, e1) = (p.y - margin, p.y + margin);
-            let lo = self.grid_origin;
-            let hi = [
-                lo[0] + self.grid_size[0] as f64 * GRID_CELL_M,
-                lo[1] + self.grid_size[1] as f64 * GRID_CELL_M,
-            ];
-            if n1 >= lo[0] && n0 <= hi[0] && e1 >= lo[1] && e0 <= hi[1] {
-                let (c0, c1) = self.cell_range(n0, n1, e0, e1);
-                for i in c0[0]..=c1[0] {
-                    for j in c0[1]..=c1[1] {
-                        idx.extend_from_slice(&self.cells[i * self.grid_size[1] + j]);
-                    }
-                }
-                if c0 != c1 {
-                    idx.sort_unstable();
-                    idx.dedup();
+    /// Calls `f` with each obstacle in the grid cells within `margin` of `p` horizontally,
+    /// in ascending index order (so answers do not depend on the grid), until `f` returns
+    /// false. A query inside one cell allocates nothing.
+    fn visit_cells(&self, p: &Vector3<f64>, margin: f64, mut f: impl FnMut(&Obstacle) -> bool) {
+        if self.cells.is_empty() {
+            return;
+        }
+        let (n0, n1) = (p.x - margin, p.x + margin);
+        let (e0, e1) = (p.y - margin, p.y + margin);
+        let lo = self.grid_origin;
+        let hi = [
+            lo[0] + self.grid_size[0] as f64 * GRID_CELL_M,
+            lo[1] + self.grid_size[1] as f64 * GRID_CELL_M,
+        ];
+        if n1 < lo[0] || n0 > hi[0] || e1 < lo[1] || e0 > hi[1] {
+            return;
+        }
+        let (c0, c1) = self.cell_range(n0, n1, e0, e1);
+        if c0 == c1 {
+            for &k in &self.cells[c0[0] * self.grid_size[1] + c0[1]] {
+                if !f(&self.obstacles[k as usize]) {
+                    return;
                 }
             }
+            return;
         }
-        idx.into_iter().map(|k| &self.obstacles[k as usize])
+        let mut idx: Vec<u32> = Vec::new();
+        for i in c0[0]..=c1[0] {
+            for j in c0[1]..=c1[1] {
+                idx.extend_from_slice(&self.cells[i * self.grid_size[1] + j]);
+            }
+        }
+        idx.sort_unstable();
+        idx.dedup();
+        for k in idx {
+            if !f(&self.obstacles[k as usize]) {
+                return;
+            }
+        }
     }
 }
 
@@ -352,7 +360,10 @@ impl Ground for ContactWorld {
             None
         };
         let ball = Ball::new(radius as f32);
-        for o in self.near(centre_ned, radius) {
+        self.visit_cells(centre_ned, radius, |o| {
+            if !o.near(centre_ned, radius) {
+                return true;
+            }
             let pose = o.pose_from(centre_ned);
             if let Ok(Some(c)) =
                 query::contact(&Pose::IDENTITY, &ball, &pose, o.shape.as_shape(), 0.0)
@@ -364,27 +375,32 @@ impl Ground for ContactWorld {
                     depth: -f64::from(c.dist),
                 });
             }
-        }
+            true
+        });
         best
     }
 
     fn height_above_surface(&self, point_ned: &Vector3<f64>) -> f64 {
         let mut h = (-point_ned.z - self.terrain_elevation).max(0.0);
         let ray = Ray::new(Vector::ZERO, Vector::new(0.0, 0.0, 1.0));
-        for o in self.in_cells(point_ned, 0.0) {
+        self.visit_cells(point_ned, 0.0, |o| {
             let (lo, hi) = o.aabb;
-            if point_ned.x < lo.x || point_ned.x > hi.x || point_ned.y < lo.y || point_ned.y > hi.y
+            let over = point_ned.x >= lo.x
+                && point_ned.x <= hi.x
+                && point_ned.y >= lo.y
+                && point_ned.y <= hi.y
+                // Not entirely above the point.
+                && point_ned.z <= hi.z;
+            if over
+                && let Some(toi) =
+                    o.shape
+                        .as_shape()
+                        .cast_ray(&o.pose_from(point_ned), &ray, h as f32, true)
             {
-                continue;
-            }
-            if point_ned.z > hi.z {
-                continue; // entirely above the point
-            }
-            let pose = o.pose_from(point_ned);
-            if let Some(toi) = o.shape.as_shape().cast_ray(&pose, &ray, h as f32, true) {
                 h = h.min(f64::from(toi));
             }
-        }
+            true
+        });
         h.min(FAR_ABOVE_M)
     }
 
@@ -407,15 +423,19 @@ impl Ground for ContactWorld {
             Vector::ZERO,
             Rotation::from_xyzw(q.i as f32, q.j as f32, q.k as f32, q.w as f32),
         );
-        self.near(centre_ned, radius).any(|o| {
-            query::intersection_test(
-                &disc_pose,
-                &disc,
-                &o.pose_from(centre_ned),
-                o.shape.as_shape(),
-            )
-            .is_ok_and(|i| i.intersecting)
-        })
+        let mut hit = false;
+        self.visit_cells(centre_ned, radius, |o| {
+            hit = o.near(centre_ned, radius)
+                && query::intersection_test(
+                    &disc_pose,
+                    &disc,
+                    &o.pose_from(centre_ned),
+                    o.shape.as_shape(),
+                )
+                .is_ok_and(|i| i.intersecting);
+            !hit
+        });
+        hit
     }
 }
 
