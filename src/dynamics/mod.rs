@@ -33,5 +33,7 @@ pub use params::{
 };
 pub use state::{STATE_LEN, State, StateVector, attitude_from_euler};
 pub use tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
-pub use terrain::{ContactWorld, FAR_ABOVE_M, FlatGround, Ground, Obstacle, SurfaceContact};
+pub use terrain::{
+    ContactWorld, FAR_ABOVE_M, FlatGround, GRID_CELL_M, Ground, Obstacle, SurfaceContact,
+};
 pub use trim::{TrimError, TrimPoint, TrimRequest, default_guess, trim, trim_from, trim_sequence};
