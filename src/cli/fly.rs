@@ -33,7 +33,7 @@ use super::joystick::Joysticks;
 /// The keyboard bindings (shown by `--help` and by H in the window).
 pub const BINDINGS: &str = "\
 Keys: arrows cyclic (centre-returning) | Z/X pedals | W/S or PgUp/PgDn collective
-      T (hold) force-trim release: fly the stick, let go = new neutral
+      T (hold) force-trim release: fly the stick, let go = new neutral | I/K/J/L beep trim
       B wheel brakes | P pause | R reset to start | C camera | F force arrows
       [ / ] time scale slower / faster | H help | Esc quit";
 
@@ -292,6 +292,8 @@ struct Sim {
     shaper: InputShaper,
     keys: Keys,
     trim_key: bool,
+    /// Beep-trim keys held: forward, aft, left, right.
+    beep_keys: [bool; 4],
     brake: bool,
     camera: CameraKind,
     forces: bool,
@@ -575,6 +577,10 @@ impl App {
             KeyCode::KeyW | KeyCode::PageUp => k.collective_up = pressed,
             KeyCode::KeyS | KeyCode::PageDown => k.collective_down = pressed,
             KeyCode::KeyT => self.sim.trim_key = pressed,
+            KeyCode::KeyI => self.sim.beep_keys[0] = pressed,
+            KeyCode::KeyK => self.sim.beep_keys[1] = pressed,
+            KeyCode::KeyJ => self.sim.beep_keys[2] = pressed,
+            KeyCode::KeyL => self.sim.beep_keys[3] = pressed,
             _ if !pressed => {}
             KeyCode::Escape => el.exit(),
             KeyCode::KeyP => {
@@ -625,11 +631,13 @@ impl App {
             self.sim.camera = next_camera(self.sim.camera);
         }
         let readings = self.joysticks.readings(&mapping);
+        let k = self.sim.beep_keys;
+        let held = |btn: Option<&rotorsim::input::ButtonMapping>, key: bool| {
+            f64::from(u8::from(key || self.joysticks.held(btn)))
+        };
         let beep = [
-            f64::from(u8::from(self.joysticks.held(b.beep_forward.as_ref())))
-                - f64::from(u8::from(self.joysticks.held(b.beep_aft.as_ref()))),
-            f64::from(u8::from(self.joysticks.held(b.beep_right.as_ref())))
-                - f64::from(u8::from(self.joysticks.held(b.beep_left.as_ref()))),
+            held(b.beep_forward.as_ref(), k[0]) - held(b.beep_aft.as_ref(), k[1]),
+            held(b.beep_right.as_ref(), k[3]) - held(b.beep_left.as_ref(), k[2]),
         ];
         let trim = self.sim.trim_key || self.joysticks.held(b.trim_release.as_ref());
         let keys = self.sim.keys;
@@ -845,6 +853,7 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         shaper,
         keys: Keys::default(),
         trim_key: false,
+        beep_keys: [false; 4],
         brake: true,
         camera,
         forces: false,

@@ -173,7 +173,7 @@ impl LandingGear {
 
     /// Whether some wheel may touch something (one broad query instead of three).
     fn may_touch(&self, position: &Vector3<f64>, ground: &dyn Ground) -> bool {
-        ground.sphere_contact(position, self.reach).is_some()
+        ground.may_touch(position, self.reach)
     }
 
     /// Parameters.

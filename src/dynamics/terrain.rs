@@ -30,6 +30,11 @@ pub trait Ground {
     /// The deepest contact of a sphere (centre world NED, radius m) with the terrain or an
     /// obstacle; `None` when it touches nothing.
     fn sphere_contact(&self, centre_ned: &Vector3<f64>, radius: f64) -> Option<SurfaceContact>;
+    /// A cheap, conservative test: `false` only when nothing can be within `radius` of
+    /// `centre_ned` (used to skip per-wheel queries); the default asks [`Ground::sphere_contact`].
+    fn may_touch(&self, centre_ned: &Vector3<f64>, radius: f64) -> bool {
+        self.sphere_contact(centre_ned, radius).is_some()
+    }
     /// Height of `point_ned` above the first surface straight below it (terrain, a roof, the
     /// top of the mask), m; [`FAR_ABOVE_M`] when there is none; 0 when inside an obstacle.
     fn height_above_surface(&self, point_ned: &Vector3<f64>) -> f64;
@@ -327,6 +332,10 @@ impl Ground for FlatGround {
         0.0
     }
 
+    fn may_touch(&self, centre_ned: &Vector3<f64>, radius: f64) -> bool {
+        -centre_ned.z <= radius
+    }
+
     fn sphere_contact(&self, centre_ned: &Vector3<f64>, radius: f64) -> Option<SurfaceContact> {
         if -centre_ned.z > radius {
             return None;
@@ -351,6 +360,18 @@ impl Ground for FlatGround {
 impl Ground for ContactWorld {
     fn elevation(&self, _north: f64, _east: f64) -> f64 {
         self.terrain_elevation
+    }
+
+    fn may_touch(&self, centre_ned: &Vector3<f64>, radius: f64) -> bool {
+        if -centre_ned.z - self.terrain_elevation <= radius {
+            return true;
+        }
+        let mut near = false;
+        self.visit_cells(centre_ned, radius, |o| {
+            near = o.near(centre_ned, radius);
+            !near
+        });
+        near
     }
 
     fn sphere_contact(&self, centre_ned: &Vector3<f64>, radius: f64) -> Option<SurfaceContact> {
