@@ -218,7 +218,7 @@ fn analyze_writes_the_report_plots_records_and_json_keys() {
     ] {
         assert!(v[key].is_number(), "{key} missing or not a number: {json}");
     }
-    // Hover roll: ω180 near 10 rad/s (the 3 × 90 s analysis gives 9.90), Level 1 (README).
+    // Hover roll: ω180 near 10 rad/s (the default 3 × 90 s analysis gives 10.07), Level 1.
     let w180 = v["w180_rad_s"].as_f64().expect("w180");
     assert!((8.0..12.0).contains(&w180), "{w180}");
     let q = v["quickness"].as_array().expect("quickness list");

@@ -340,8 +340,8 @@ mod nonlinear {
     /// from 2 rad/s up wherever γ² ≥ 0.6. Below 2 rad/s the two differ by design: the sweep
     /// flies with the off-axis PID holds closed (as a pilot would), the linear Bode is the bare
     /// airframe with every loop open, and the holds' coupling (roll–pitch through Lq, Mp) is
-    /// felt up to their crossover (~1–2 rad/s). Measured: roll ≤ 0.4 dB / 4.8°, pitch
-    /// ≤ 0.4 dB / 3.2° from 2 rad/s.
+    /// felt up to their crossover (~1–2 rad/s). Measured (2026-12-16): roll ≤ 0.26 dB /
+    /// 4.2°, pitch ≤ 0.23 dB / 4.5° from 2 rad/s.
     #[test]
     fn roll_sweep_matches_linear_bode_above_2_rad_s() {
         let (db, deg, table) = sweep_vs_linear(HqAxis::Roll, 1.0);
