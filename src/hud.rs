@@ -61,6 +61,66 @@ pub struct HudFrame {
     pub help: Vec<String>,
 }
 
+impl HudFrame {
+    /// The flight data of `state` (with `eval` its evaluation, wheels `wheel_height_m` above
+    /// the ground, `inputs` applied), with no MTE panel, alerts or help.
+    pub fn flight(
+        state: &crate::dynamics::State,
+        eval: &crate::dynamics::Evaluation,
+        wheel_height_m: f64,
+        inputs: &crate::dynamics::PilotInputs,
+    ) -> Self {
+        use crate::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
+        let (roll, pitch, yaw) = state.euler();
+        let v = state.velocity_ned();
+        Self {
+            time_s: state.time,
+            airspeed_kt: eval.air.airspeed / MPS_PER_KT,
+            ground_speed_kt: v.x.hypot(v.y) / MPS_PER_KT,
+            radar_altitude_ft: wheel_height_m / M_PER_FT,
+            vertical_speed_fpm: -v.z / MPS_PER_FPM,
+            heading_deg: yaw.to_degrees().rem_euclid(360.0),
+            pitch_deg: pitch.to_degrees(),
+            roll_deg: roll.to_degrees(),
+            main_rotor_power_kw: eval.main_rotor.power / 1e3,
+            controls_pct: inputs.to_array(),
+            mte: None,
+            alerts: Vec::new(),
+            help: Vec::new(),
+        }
+    }
+}
+
+impl MteStatus {
+    /// The MTE panel at sample `s` of a manoeuvre detected from `start_s` (none yet: the
+    /// timer is blank) to `end_s`: the timer (frozen at the end) and every plus/minus
+    /// criterion that applies now ([`crate::scoring::live_criteria`]).
+    pub fn live(
+        course: &crate::course::Course,
+        phase: &str,
+        start_s: Option<f64>,
+        end_s: Option<f64>,
+        s: &crate::scoring::Sample,
+    ) -> Self {
+        let criteria = start_s.map_or_else(Vec::new, |t0| {
+            crate::scoring::live_criteria(course, t0, end_s, s)
+                .into_iter()
+                .map(|(name, value, rating)| CriterionStatus {
+                    name,
+                    value,
+                    rating,
+                })
+                .collect()
+        });
+        Self {
+            title: course.title.clone(),
+            phase: phase.to_string(),
+            timer_s: start_s.map(|t0| s.time_s.min(end_s.unwrap_or(f64::INFINITY)) - t0),
+            criteria,
+        }
+    }
+}
+
 const TEXT: Rgba = [235, 245, 235, 255];
 const GREEN: Rgba = [80, 220, 100, 255];
 const YELLOW: Rgba = [240, 210, 60, 255];

@@ -12,7 +12,7 @@ use rotorsim::course::Course;
 use rotorsim::dynamics::{
     ContactWorld, Environment, Evaluation, Helicopter, PilotInputs, State, TrimRequest, trim,
 };
-use rotorsim::hud::{CriterionStatus, HudFrame, MteStatus};
+use rotorsim::hud::{HudFrame, MteStatus};
 use rotorsim::input::{InputMapping, InputShaper, Keys};
 use rotorsim::plot::Canvas;
 use rotorsim::record::Recorder;
@@ -20,7 +20,7 @@ use rotorsim::render::overlay::HudOverlay;
 use rotorsim::render::{
     AdapterChoice, CameraKind, Gpu, Offscreen, Renderer, SceneSnapshot, helicopter_pose,
 };
-use rotorsim::scoring::{Sample, Score, applies_at, instantaneous_rating, signal_value};
+use rotorsim::scoring::{LiveDetector, Sample};
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, EventLoop};
@@ -182,101 +182,6 @@ fn start_state(
     }
 }
 
-/// Live MTE progress: the clock starts when the aircraft leaves the start box (and restarts
-/// if it comes back), and stops when it is stabilised in the end box, as the scorer detects
-/// it afterwards (`scoring::detect`).
-#[derive(Debug, Default)]
-struct LiveMte {
-    start_s: Option<f64>,
-    end_s: Option<f64>,
-    stable_since: Option<f64>,
-}
-
-impl LiveMte {
-    fn update(&mut self, c: &Course, s: &Sample) {
-        let Some(d) = &c.detection else { return };
-        let origin = c.start.ground_ned_m;
-        let dh = (s.north_m - origin[0]).hypot(s.east_m - origin[1]);
-        let dz = (s.wheel_height_m - c.start.wheel_height_m).abs();
-        let in_start = dh <= d.start_box_m && dz <= d.start_box_m;
-        if self.end_s.is_some() {
-            return;
-        }
-        if in_start {
-            self.start_s = None;
-            self.stable_since = None;
-            return;
-        }
-        self.start_s.get_or_insert(s.time_s);
-        let de = (s.north_m - d.end_ground_ned_m[0]).hypot(s.east_m - d.end_ground_ned_m[1]);
-        let v = s.velocity_ned;
-        let stable = de <= d.end_box_m
-            && (s.wheel_height_m - d.end_wheel_height_m).abs() <= d.end_height_box_m
-            && v[0].hypot(v[1]) <= d.stabilized_speed_m_s
-            && v[2].abs() <= d.stabilized_speed_m_s;
-        if stable {
-            let since = *self.stable_since.get_or_insert(s.time_s);
-            if s.time_s - since >= d.stabilized_for_s {
-                self.end_s = Some(since);
-            }
-        } else {
-            self.stable_since = None;
-        }
-    }
-
-    fn status(&self, c: &Course, s: &Sample, phase: &str) -> MteStatus {
-        let final_s = c.detection.as_ref().map_or(0.0, |d| d.final_hover_s);
-        let mut criteria = Vec::new();
-        let timer_s = self.start_s.map(|t0| self.end_s.unwrap_or(s.time_s) - t0);
-        if let Some(t0) = self.start_s {
-            let score = Score {
-                course: c.name.clone(),
-                provenance: String::new(),
-                start_s: t0,
-                end_s: self.end_s,
-                criteria: Vec::new(),
-                overall: rotorsim::scoring::Rating::Desired,
-                notes: Vec::new(),
-            };
-            for tol in &c.tolerances {
-                let Some(sig) = tol.signal else { continue };
-                if !applies_at(tol, s.time_s, &score, final_s) {
-                    continue;
-                }
-                let v = signal_value(sig, s, tol.reference);
-                if let Some(rating) = instantaneous_rating(tol, v) {
-                    criteria.push(CriterionStatus {
-                        name: tol.quantity.replace('_', " "),
-                        value: format!("{:+.1} {}", v - tol.reference, tol.unit),
-                        rating,
-                    });
-                }
-            }
-        }
-        MteStatus {
-            title: c.title.clone(),
-            phase: phase.to_string(),
-            timer_s,
-            criteria,
-        }
-    }
-}
-
-fn sample_of(s: &State, cg: f64) -> Sample {
-    let (roll, pitch, yaw) = s.euler();
-    let v = s.velocity_ned();
-    Sample {
-        time_s: s.time,
-        north_m: s.position_ned.x,
-        east_m: s.position_ned.y,
-        wheel_height_m: s.altitude() - cg,
-        heading_rad: yaw,
-        pitch_rad: pitch,
-        roll_rad: roll,
-        velocity_ned: [v.x, v.y, v.z],
-    }
-}
-
 /// Everything the loop owns besides the window.
 struct Sim {
     heli: Helicopter,
@@ -301,7 +206,7 @@ struct Sim {
     alerts: Vec<(Instant, String)>,
     recorder: Option<Recorder<std::io::BufWriter<std::fs::File>>>,
     event: String,
-    live: LiveMte,
+    live: LiveDetector,
     scripted: Option<rotorsim::autopilot::Autopilot>,
     diverged: bool,
 }
@@ -318,7 +223,7 @@ impl Sim {
         self.inputs = self.start_inputs;
         self.shaper = InputShaper::new(self.shaper.mapping().clone(), &self.start_inputs);
         self.clock.reset();
-        self.live = LiveMte::default();
+        self.live = LiveDetector::default();
         self.diverged = false;
         self.alert("RESET TO START");
     }
@@ -355,13 +260,7 @@ impl Sim {
                     return Ok(());
                 }
             };
-            let phase = if self.live.end_s.is_some() {
-                "stabilised"
-            } else if self.live.start_s.is_some() {
-                "manoeuvre"
-            } else {
-                ""
-            };
+            let phase = self.phase();
             if let Some(r) = self.recorder.as_mut() {
                 r.write(
                     &self.state,
@@ -388,20 +287,34 @@ impl Sim {
             }
             self.eval = out.at_start;
             self.state = out.state;
-            if let Some(c) = &self.course {
-                self.live.update(c, &sample_of(&self.state, cg));
+            if let Some(d) = self.course.as_ref().and_then(|c| c.detection.as_ref()) {
+                let wheels = self.state.altitude() - cg;
+                self.live
+                    .update(d, &Sample::from_state(&self.state, wheels));
             }
         }
         Ok(())
     }
 
+    /// MTE phase for the recording and the HUD.
+    fn phase(&self) -> &'static str {
+        match (self.course.is_some(), self.live.start_s, self.live.end_s) {
+            (false, _, _) => "",
+            (true, _, Some(_)) => "stabilised",
+            (true, Some(_), None) => "manoeuvre",
+            (true, None, None) => "start",
+        }
+    }
+
     fn hud(&self, missing: &[bool; 4]) -> HudFrame {
-        use rotorsim::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
         let s = &self.state;
-        let cg = self.heli.params().gear.cg_above_wheels;
-        let (roll, pitch, yaw) = s.euler();
-        let v = s.velocity_ned();
-        let sample = sample_of(s, cg);
+        let wheels = s.altitude() - self.heli.params().gear.cg_above_wheels;
+        let mut hud = HudFrame::flight(s, &self.eval, wheels, &self.inputs);
+        let sample = Sample::from_state(s, wheels);
+        hud.mte = self
+            .course
+            .as_ref()
+            .map(|c| MteStatus::live(c, self.phase(), self.live.start_s, self.live.end_s, &sample));
         let mut alerts: Vec<String> = self
             .alerts
             .iter()
@@ -431,28 +344,11 @@ impl Sim {
         if self.brake && self.eval.gear.wheels.iter().any(|w| w.normal_force > 0.0) {
             alerts.push("BRAKES".into());
         }
-        HudFrame {
-            time_s: s.time,
-            airspeed_kt: self.eval.air.airspeed / MPS_PER_KT,
-            ground_speed_kt: v.x.hypot(v.y) / MPS_PER_KT,
-            radar_altitude_ft: sample.wheel_height_m / M_PER_FT,
-            vertical_speed_fpm: -v.z / MPS_PER_FPM,
-            heading_deg: yaw.to_degrees().rem_euclid(360.0),
-            pitch_deg: pitch.to_degrees(),
-            roll_deg: roll.to_degrees(),
-            main_rotor_power_kw: self.eval.main_rotor.power / 1e3,
-            controls_pct: self.inputs.to_array(),
-            mte: self
-                .course
-                .as_ref()
-                .map(|c| self.live.status(c, &sample, "")),
-            alerts,
-            help: if self.help {
-                BINDINGS.lines().map(str::to_string).collect()
-            } else {
-                Vec::new()
-            },
+        hud.alerts = alerts;
+        if self.help {
+            hud.help = BINDINGS.lines().map(str::to_string).collect();
         }
+        hud
     }
 
     fn scene(&self) -> SceneSnapshot {
@@ -473,10 +369,13 @@ struct Graphics {
     gpu: Gpu,
     renderer: Renderer,
     overlay: HudOverlay,
+    canvas: Canvas,
 }
 
 struct App {
     args: FlyArgs,
+    /// The input mapping (the shaper holds the same).
+    mapping: InputMapping,
     sim: Sim,
     joysticks: Joysticks,
     gfx: Option<Graphics>,
@@ -561,6 +460,7 @@ impl App {
             gpu,
             renderer,
             overlay,
+            canvas: Canvas::new(1, 1, [0, 0, 0, 0]),
         });
         Ok(())
     }
@@ -618,7 +518,7 @@ impl App {
         for m in msgs {
             self.sim.alert(m.to_uppercase());
         }
-        let mapping = self.sim.shaper.mapping().clone();
+        let mapping = &self.mapping;
         let b = &mapping.buttons;
         if Joysticks::was_pressed(b.reset.as_ref(), &pressed) {
             self.sim.reset();
@@ -630,7 +530,7 @@ impl App {
         if Joysticks::was_pressed(b.camera.as_ref(), &pressed) {
             self.sim.camera = next_camera(self.sim.camera);
         }
-        let readings = self.joysticks.readings(&mapping);
+        let readings = self.joysticks.readings(mapping);
         let k = self.sim.beep_keys;
         let held = |btn: Option<&rotorsim::input::ButtonMapping>, key: bool| {
             f64::from(u8::from(key || self.joysticks.held(btn)))
@@ -669,9 +569,14 @@ impl App {
         let view = frame
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
-        let mut canvas = Canvas::new(g.config.width, g.config.height, [0, 0, 0, 0]);
-        rotorsim::hud::draw(&mut canvas, &hud);
-        g.overlay.upload(&g.gpu.device, &g.gpu.queue, &canvas);
+        // One transparent HUD canvas, reused while the window keeps its size.
+        if g.canvas.width != g.config.width || g.canvas.height != g.config.height {
+            g.canvas = Canvas::new(g.config.width, g.config.height, [0, 0, 0, 0]);
+        } else {
+            g.canvas.pixels.fill(0);
+        }
+        rotorsim::hud::draw(&mut g.canvas, &hud);
+        g.overlay.upload(&g.gpu.device, &g.gpu.queue, &g.canvas);
         let mut enc = g
             .gpu
             .device
@@ -861,7 +766,7 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         alerts: Vec::new(),
         recorder,
         event: String::new(),
-        live: LiveMte::default(),
+        live: LiveDetector::default(),
         scripted,
         diverged: false,
     };
@@ -904,6 +809,7 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         }
     }
     let mut app = App {
+        mapping: sim.shaper.mapping().clone(),
         args: a,
         sim,
         joysticks,

@@ -58,7 +58,7 @@ pub fn run(a: &InputArgs) -> anyhow::Result<()> {
         let r = joy.readings(&mapping);
         let (u, missing) = shaper.update(r, false, [0.0; 2], last.elapsed().as_secs_f64());
         last = Instant::now();
-        for line in joy.describe(&mapping) {
+        for line in joy.describe() {
             println!("{line}");
         }
         let mapped: Vec<String> = CONTROLS

@@ -227,7 +227,7 @@ impl Joysticks {
     }
 
     /// Every axis and button of every connected device as text (for `rotorsim input`).
-    pub fn describe(&self, m: &InputMapping) -> Vec<String> {
+    pub fn describe(&self) -> Vec<String> {
         let Some(g) = self.gilrs.as_ref() else {
             return vec!["gilrs could not start: no joystick support on this machine".into()];
         };
@@ -263,7 +263,6 @@ impl Joysticks {
                 "no joystick connected (the keyboard flies; plug one in and run again)".into(),
             );
         }
-        let _ = m;
         out
     }
 }

@@ -7,13 +7,13 @@ use anyhow::Context;
 use clap::ValueEnum;
 use rotorsim::course::Course;
 use rotorsim::dynamics::{ContactWorld, Environment, Helicopter, State};
-use rotorsim::hud::{CriterionStatus, HudFrame, MteStatus, draw};
+use rotorsim::hud::{HudFrame, MteStatus, draw};
 use rotorsim::plot::Canvas;
 use rotorsim::record::{Recording, config_hash};
 use rotorsim::render::offscreen::Msaa;
 use rotorsim::render::sequence::{FrameWriter, Overlay};
 use rotorsim::render::{AdapterChoice, CameraKind, Gpu, Offscreen, SceneSnapshot, helicopter_pose};
-use rotorsim::scoring::{Sample, Score, applies_at, instantaneous_rating, signal_value};
+use rotorsim::scoring::{Sample, Score};
 
 use super::ModelArgs;
 use super::mte::read_recording;
@@ -154,68 +154,21 @@ fn hud_frame(
     eval: &rotorsim::dynamics::Evaluation,
     course: Option<&Course>,
     score: Option<&Score>,
-    t: f64,
     alerts: &[String],
 ) -> HudFrame {
-    use rotorsim::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
-    let (roll, pitch, yaw) = state.euler();
-    let v = state.velocity_ned();
-    let sample = Sample {
-        time_s: t,
-        north_m: state.position_ned.x,
-        east_m: state.position_ned.y,
-        wheel_height_m: row.wheel_height_m,
-        heading_rad: yaw,
-        pitch_rad: pitch,
-        roll_rad: roll,
-        velocity_ned: [v.x, v.y, v.z],
-    };
-    let mte = course.map(|c| {
-        let final_s = c.detection.as_ref().map_or(0.0, |d| d.final_hover_s);
-        let (timer_s, criteria) = match score {
-            Some(s) => {
-                let end = s.end_s.unwrap_or(f64::INFINITY);
-                let timer = (t >= s.start_s).then(|| t.min(end) - s.start_s);
-                let live = c
-                    .tolerances
-                    .iter()
-                    .filter(|tol| applies_at(tol, t, s, final_s))
-                    .filter_map(|tol| {
-                        let value = signal_value(tol.signal?, &sample, tol.reference);
-                        let rating = instantaneous_rating(tol, value)?;
-                        Some(CriterionStatus {
-                            name: tol.quantity.replace('_', " "),
-                            value: format!("{:+.1} {}", value - tol.reference, tol.unit),
-                            rating,
-                        })
-                    })
-                    .collect();
-                (timer, live)
-            }
-            None => (None, Vec::new()),
-        };
-        MteStatus {
-            title: c.title.clone(),
-            phase: row.phase.clone(),
-            timer_s,
-            criteria,
-        }
+    let mut hud = HudFrame::flight(state, eval, row.wheel_height_m, &row.inputs);
+    let sample = Sample::from_state(state, row.wheel_height_m);
+    hud.mte = course.map(|c| {
+        MteStatus::live(
+            c,
+            &row.phase,
+            score.map(|s| s.start_s).filter(|t0| sample.time_s >= *t0),
+            score.and_then(|s| s.end_s),
+            &sample,
+        )
     });
-    HudFrame {
-        time_s: t,
-        airspeed_kt: eval.air.airspeed / MPS_PER_KT,
-        ground_speed_kt: v.x.hypot(v.y) / MPS_PER_KT,
-        radar_altitude_ft: row.wheel_height_m / M_PER_FT,
-        vertical_speed_fpm: -v.z / MPS_PER_FPM,
-        heading_deg: yaw.to_degrees().rem_euclid(360.0),
-        pitch_deg: pitch.to_degrees(),
-        roll_deg: roll.to_degrees(),
-        main_rotor_power_kw: eval.main_rotor.power / 1e3,
-        controls_pct: row.inputs.to_array(),
-        mte,
-        alerts: alerts.to_vec(),
-        help: Vec::new(),
-    }
+    hud.alerts = alerts.to_vec();
+    hud
 }
 
 /// How long a hard landing or rotor strike stays on the HUD (s).
@@ -359,7 +312,6 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
                 &eval,
                 course.as_ref(),
                 score.as_ref(),
-                t,
                 &recent_alerts(&alert_events, t),
             ))
         });

@@ -20,7 +20,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 use super::loads::Loads;
 use super::params::{GearParams, WheelParams};
-use super::terrain::{Ground, SurfaceContact};
+use super::terrain::Ground;
 
 /// Sliding speed below which a slipping wheel sticks again (m/s).
 const STICK_SPEED: f64 = 0.05;
@@ -101,28 +101,41 @@ impl ContactEvents {
     }
 }
 
-/// Kinematics of one wheel at one state.
-struct WheelKin {
-    centre: Vector3<f64>,
-    velocity: Vector3<f64>,
-    contact: Option<SurfaceContact>,
+/// One wheel touching something at one state (world NED).
+struct WheelContact {
+    /// Penetration (m).
+    depth: f64,
+    /// Outward surface normal.
+    n: Vector3<f64>,
+    /// Contact point.
+    point: Vector3<f64>,
+    /// Wheel velocity along `n` (+ separating).
+    vn: f64,
+    /// Wheel velocity in the surface plane.
+    vt: Vector3<f64>,
+    /// The aircraft's heading projected on the surface: the free rolling direction.
+    e_roll: Vector3<f64>,
+    /// Whether the wheel rolls freely along `e_roll` (no brake, tail wheel unlocked).
+    rolls_free: bool,
+    /// Strut normal force (N).
+    normal: f64,
 }
 
-fn kinematics(
-    w: &WheelParams,
-    position: &Vector3<f64>,
-    attitude: &UnitQuaternion<f64>,
-    velocity_body: &Vector3<f64>,
-    rates_body: &Vector3<f64>,
-    ground: &dyn Ground,
-) -> WheelKin {
-    let centre = position + attitude * w.centre_body;
-    let velocity = attitude * (velocity_body + rates_body.cross(&w.centre_body));
-    let contact = ground.sphere_contact(&centre, w.radius);
-    WheelKin {
-        centre,
-        velocity,
-        contact,
+impl WheelContact {
+    /// `v` less its component along the rolling direction when the wheel rolls freely: the
+    /// directions the tyre resists.
+    fn constrained(&self, v: Vector3<f64>) -> Vector3<f64> {
+        if self.rolls_free {
+            v - self.e_roll * v.dot(&self.e_roll)
+        } else {
+            v
+        }
+    }
+
+    /// The part of `point − anchor` in the surface plane.
+    fn offset_from(&self, anchor: &Vector3<f64>) -> Vector3<f64> {
+        let d = self.point - anchor;
+        d - self.n * d.dot(&self.n)
     }
 }
 
@@ -133,11 +146,11 @@ fn strut_force(w: &WheelParams, depth: f64, vn: f64) -> f64 {
         .max(0.0)
 }
 
-/// Directions on the surface: (rolling, sideways), unit, world NED.
-fn surface_axes(n: &Vector3<f64>, attitude: &UnitQuaternion<f64>) -> (Vector3<f64>, Vector3<f64>) {
+/// The rolling direction on a surface of normal `n`: the heading projected on it (unit, NED).
+fn rolling_axis(n: &Vector3<f64>, attitude: &UnitQuaternion<f64>) -> Vector3<f64> {
     let fwd = attitude * Vector3::x();
     let roll = fwd - n * fwd.dot(n);
-    let roll = if roll.norm() > 1e-6 {
+    if roll.norm() > 1e-6 {
         roll.normalize()
     } else {
         // Nose straight down or up: any tangent will do.
@@ -147,8 +160,7 @@ fn surface_axes(n: &Vector3<f64>, attitude: &UnitQuaternion<f64>) -> (Vector3<f6
         } else {
             n.cross(&Vector3::x()).normalize()
         }
-    };
-    (roll, n.cross(&roll))
+    }
 }
 
 /// The landing gear.
@@ -190,6 +202,39 @@ impl LandingGear {
         }
     }
 
+    /// Wheel `i`'s contact at a state, if it touches anything.
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the rigid-body state, unpacked once by the caller"
+    )]
+    fn contact(
+        &self,
+        i: usize,
+        position: &Vector3<f64>,
+        attitude: &UnitQuaternion<f64>,
+        velocity_body: &Vector3<f64>,
+        rates_body: &Vector3<f64>,
+        ground: &dyn Ground,
+        brake: bool,
+    ) -> Option<WheelContact> {
+        let w = &self.params.wheels[i];
+        let centre = position + attitude * w.centre_body;
+        let velocity = attitude * (velocity_body + rates_body.cross(&w.centre_body));
+        let c = ground.sphere_contact(&centre, w.radius)?;
+        let n = c.normal_ned;
+        let vn = velocity.dot(&n);
+        Some(WheelContact {
+            depth: c.depth,
+            n,
+            point: centre - n * (w.radius - c.depth),
+            vn,
+            vt: velocity - n * vn,
+            e_roll: rolling_axis(&n, attitude),
+            rolls_free: !self.resists_rolling(i, brake),
+            normal: strut_force(w, c.depth, vn),
+        })
+    }
+
     /// Gear loads at a state (`memory`: the anchors from the start of the step).
     #[expect(
         clippy::too_many_arguments,
@@ -211,37 +256,35 @@ impl LandingGear {
             return out;
         }
         let body_from_world = attitude.inverse();
-        for (i, w) in p.wheels.iter().enumerate() {
-            let k = kinematics(w, position, attitude, velocity_body, rates_body, ground);
-            let Some(c) = k.contact else { continue };
-            let n = c.normal_ned;
-            let vn = k.velocity.dot(&n);
-            let normal = strut_force(w, c.depth, vn);
-            let point = k.centre - n * (w.radius - c.depth);
-            let vt = k.velocity - n * vn;
-            let (e_roll, _) = surface_axes(&n, attitude);
-            let rolls_free = !self.resists_rolling(i, brake);
+        for i in 0..p.wheels.len() {
+            let Some(c) = self.contact(
+                i,
+                position,
+                attitude,
+                velocity_body,
+                rates_body,
+                ground,
+                brake,
+            ) else {
+                continue;
+            };
+            let normal = c.normal;
             let mem = memory.wheels[i];
             let mut friction = match (mem.anchor_ned, mem.slipping) {
                 (Some(a), false) => {
-                    let d = point - Vector3::new(a[0], a[1], a[2]);
-                    let d = d - n * d.dot(&n);
-                    let mut f = -(d * p.tangential_stiffness + vt * p.tangential_damping);
-                    if rolls_free {
-                        f -= e_roll * f.dot(&e_roll);
-                    }
+                    let d = c.offset_from(&Vector3::new(a[0], a[1], a[2]));
+                    let f =
+                        c.constrained(-(d * p.tangential_stiffness + c.vt * p.tangential_damping));
                     let limit = p.friction_static * normal;
                     if f.norm() > limit {
-                        f *= limit / f.norm();
+                        f * (limit / f.norm())
+                    } else {
+                        f
                     }
-                    f
                 }
                 _ => {
                     // Sliding (or the first contact step, before an anchor exists).
-                    let mut v = vt;
-                    if rolls_free {
-                        v -= e_roll * v.dot(&e_roll);
-                    }
+                    let v = c.constrained(c.vt);
                     let s = v.norm();
                     if s > 0.0 {
                         -v / s * p.friction_dynamic * normal * (s / SMOOTH_SPEED).tanh()
@@ -250,13 +293,14 @@ impl LandingGear {
                     }
                 }
             };
-            if rolls_free {
-                let v_roll = vt.dot(&e_roll);
-                friction -= e_roll * p.rolling_resistance * normal * (v_roll / SMOOTH_SPEED).tanh();
+            if c.rolls_free {
+                let v_roll = c.vt.dot(&c.e_roll);
+                friction -=
+                    c.e_roll * p.rolling_resistance * normal * (v_roll / SMOOTH_SPEED).tanh();
             }
-            let force_world = n * normal + friction;
+            let force_world = c.n * normal + friction;
             let force_body = body_from_world * force_world;
-            let arm_body = body_from_world * (point - position);
+            let arm_body = body_from_world * (c.point - position);
             out.loads = out.loads + Loads::at_point(force_body, arm_body);
             out.wheels[i] = WheelOutput {
                 depth: c.depth,
@@ -289,21 +333,27 @@ impl LandingGear {
         let p = &self.params;
         let mut next = GearMemory::default();
         let mut events = ContactEvents::default();
-        let wheels = if self.may_touch(position, ground) {
-            &p.wheels[..]
+        let n_wheels = if self.may_touch(position, ground) {
+            p.wheels.len()
         } else {
-            &[]
+            0
         };
-        for (i, w) in wheels.iter().enumerate() {
-            let k = kinematics(w, position, attitude, velocity_body, rates_body, ground);
-            let Some(c) = k.contact else { continue };
-            let n = c.normal_ned;
-            let vn = k.velocity.dot(&n);
-            let point = k.centre - n * (w.radius - c.depth);
+        for i in 0..n_wheels {
+            let Some(c) = self.contact(
+                i,
+                position,
+                attitude,
+                velocity_body,
+                rates_body,
+                ground,
+                brake,
+            ) else {
+                continue;
+            };
             let prev = previous.wheels[i];
             let Some(a) = prev.anchor_ned else {
                 // Touchdown (a wheel placed on the ground at rest is not one).
-                let sink = (-vn).max(0.0);
+                let sink = (-c.vn).max(0.0);
                 if sink >= TOUCHDOWN_MIN_SINK {
                     events.touchdown_sink_rate = Some(
                         events
@@ -312,38 +362,29 @@ impl LandingGear {
                     );
                 }
                 next.wheels[i] = WheelMemory {
-                    anchor_ned: Some([point.x, point.y, point.z]),
+                    anchor_ned: Some([c.point.x, c.point.y, c.point.z]),
                     slipping: false,
                 };
                 continue;
             };
-            let normal = strut_force(w, c.depth, vn);
-            let vt = k.velocity - n * vn;
-            let (e_roll, _) = surface_axes(&n, attitude);
-            let rolls_free = !self.resists_rolling(i, brake);
             let mut anchor = Vector3::new(a[0], a[1], a[2]);
-            let mut d = point - anchor;
-            d -= n * d.dot(&n);
-            if rolls_free {
+            let mut d = c.offset_from(&anchor);
+            if c.rolls_free {
                 // The anchor rolls along with the wheel.
-                anchor += e_roll * d.dot(&e_roll);
-                d -= e_roll * d.dot(&e_roll);
-            }
-            let mut v_slide = vt;
-            if rolls_free {
-                v_slide -= e_roll * v_slide.dot(&e_roll);
+                anchor += c.e_roll * d.dot(&c.e_roll);
+                d = c.constrained(d);
             }
             let spring = d.norm() * p.tangential_stiffness;
             let slipping = if prev.slipping {
-                v_slide.norm() > STICK_SPEED
+                c.constrained(c.vt).norm() > STICK_SPEED
             } else {
-                spring > p.friction_static * normal
+                spring > p.friction_static * c.normal
             };
             if slipping {
                 // Elasto-plastic: the anchor is dragged so the spring carries μ_d N at most.
-                let max_d = p.friction_dynamic * normal / p.tangential_stiffness;
+                let max_d = p.friction_dynamic * c.normal / p.tangential_stiffness;
                 if d.norm() > max_d {
-                    anchor = point - d * (max_d / d.norm());
+                    anchor = c.point - d * (max_d / d.norm());
                 }
             }
             next.wheels[i] = WheelMemory {

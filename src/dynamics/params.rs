@@ -398,10 +398,6 @@ pub struct WheelParams {
 pub struct GearParams {
     /// Left main, right main, tail wheel.
     pub wheels: [WheelParams; 3],
-    /// Left and right main-wheel contact points on the static ground line.
-    pub main_wheels_body: [Vector3<f64>; 2],
-    /// Tail-wheel contact point on the static ground line.
-    pub tail_wheel_body: Vector3<f64>,
     /// Height of the CG above the wheel contact points (m), level attitude.
     pub cg_above_wheels: f64,
     /// Static friction coefficient μ_s.
@@ -895,8 +891,6 @@ impl HelicopterParams {
                     false,
                 ),
             ],
-            main_wheels_body,
-            tail_wheel_body,
             cg_above_wheels: (f.cg.waterline_in - g.ground_line_waterline_in) * M_PER_IN,
             friction_static: g.friction_static,
             friction_dynamic: g.friction_dynamic,

@@ -518,20 +518,7 @@ impl Recording {
     pub fn samples(&self) -> Vec<crate::scoring::Sample> {
         self.rows
             .iter()
-            .map(|r| {
-                let (roll, pitch, yaw) = r.state.euler();
-                let v = r.state.velocity_ned();
-                crate::scoring::Sample {
-                    time_s: r.state.time,
-                    north_m: r.state.position_ned.x,
-                    east_m: r.state.position_ned.y,
-                    wheel_height_m: r.wheel_height_m,
-                    heading_rad: yaw,
-                    pitch_rad: pitch,
-                    roll_rad: roll,
-                    velocity_ned: [v.x, v.y, v.z],
-                }
-            })
+            .map(|r| crate::scoring::Sample::from_state(&r.state, r.wheel_height_m))
             .collect()
     }
 }

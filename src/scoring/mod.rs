@@ -33,6 +33,24 @@ pub struct Sample {
     pub velocity_ned: [f64; 3],
 }
 
+impl Sample {
+    /// The sample of a dynamics state whose wheels are `wheel_height_m` above the ground.
+    pub fn from_state(state: &crate::dynamics::State, wheel_height_m: f64) -> Self {
+        let (roll, pitch, yaw) = state.euler();
+        let v = state.velocity_ned();
+        Self {
+            time_s: state.time,
+            north_m: state.position_ned.x,
+            east_m: state.position_ned.y,
+            wheel_height_m,
+            heading_rad: yaw,
+            pitch_rad: pitch,
+            roll_rad: roll,
+            velocity_ned: [v.x, v.y, v.z],
+        }
+    }
+}
+
 /// Desired / adequate / not adequate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -124,20 +142,26 @@ fn horizontal_speed(s: &Sample) -> f64 {
     s.velocity_ned[0].hypot(s.velocity_ned[1])
 }
 
+/// Whether `s` is outside the start box around the first sample `s0` ([`Detection`]).
+fn outside_start(d: &Detection, s0: &Sample, s: &Sample) -> bool {
+    (s.north_m - s0.north_m).abs() > d.start_box_m
+        || (s.east_m - s0.east_m).abs() > d.start_box_m
+        || (s.wheel_height_m - s0.wheel_height_m).abs() > d.start_box_m
+}
+
+/// Whether `s` is stabilised inside the end box ([`Detection`]).
+fn in_end(d: &Detection, s: &Sample) -> bool {
+    (s.north_m - d.end_ground_ned_m[0]).hypot(s.east_m - d.end_ground_ned_m[1]) <= d.end_box_m
+        && (s.wheel_height_m - d.end_wheel_height_m).abs() <= d.end_height_box_m
+        && horizontal_speed(s) < d.stabilized_speed_m_s
+        && s.velocity_ned[2].abs() < d.stabilized_speed_m_s
+}
+
 /// Start and end of the manoeuvre (indices), see [`Detection`].
 pub fn detect(d: &Detection, samples: &[Sample]) -> Result<(usize, Option<usize>), ScoreError> {
     let s0 = samples[0];
-    let outside_start = |s: &Sample| {
-        (s.north_m - s0.north_m).abs() > d.start_box_m
-            || (s.east_m - s0.east_m).abs() > d.start_box_m
-            || (s.wheel_height_m - s0.wheel_height_m).abs() > d.start_box_m
-    };
-    let in_end = |s: &Sample| {
-        (s.north_m - d.end_ground_ned_m[0]).hypot(s.east_m - d.end_ground_ned_m[1]) <= d.end_box_m
-            && (s.wheel_height_m - d.end_wheel_height_m).abs() <= d.end_height_box_m
-            && horizontal_speed(s) < d.stabilized_speed_m_s
-            && s.velocity_ned[2].abs() < d.stabilized_speed_m_s
-    };
+    let outside_start = |s: &Sample| outside_start(d, &s0, s);
+    let in_end = |s: &Sample| in_end(d, s);
     // End: first stretch of stabilised samples inside the end box lasting stabilized_for_s.
     let mut end = None;
     let mut run_start: Option<usize> = None;
@@ -193,14 +217,83 @@ fn rate(bound: Bound, worst: f64, desired: f64, adequate: f64) -> Rating {
     }
 }
 
-/// Whether tolerance `t` applies at `time_s` of a run scored as `score` (`final_hover_s`: the
-/// course's final-hover length).
-pub fn applies_at(t: &Tolerance, time_s: f64, score: &Score, final_hover_s: f64) -> bool {
-    let end = score.end_s.unwrap_or(f64::INFINITY);
+/// Whether tolerance `t` applies at `time_s` of a manoeuvre detected from `start_s` to `end_s`
+/// (`final_hover_s`: the course's final-hover length).
+pub fn applies_at(
+    t: &Tolerance,
+    time_s: f64,
+    start_s: f64,
+    end_s: Option<f64>,
+    final_hover_s: f64,
+) -> bool {
+    let end = end_s.unwrap_or(f64::INFINITY);
     match t.window {
-        Window::Maneuver => time_s >= score.start_s && time_s <= end,
+        Window::Maneuver => time_s >= start_s && time_s <= end,
         Window::FinalHover => time_s >= end && time_s <= end + final_hover_s,
-        Window::ManeuverAndFinalHover => time_s >= score.start_s && time_s <= end + final_hover_s,
+        Window::ManeuverAndFinalHover => time_s >= start_s && time_s <= end + final_hover_s,
+    }
+}
+
+/// Each plus/minus criterion of `course` that applies at `s` (manoeuvre from `start_s` to
+/// `end_s`) with its current deviation and instantaneous rating: the HUD's live status.
+pub fn live_criteria(
+    course: &Course,
+    start_s: f64,
+    end_s: Option<f64>,
+    s: &Sample,
+) -> Vec<(String, String, Rating)> {
+    let final_s = course.detection.as_ref().map_or(0.0, |d| d.final_hover_s);
+    course
+        .tolerances
+        .iter()
+        .filter(|t| applies_at(t, s.time_s, start_s, end_s, final_s))
+        .filter_map(|t| {
+            let v = signal_value(t.signal?, s, t.reference);
+            let rating = instantaneous_rating(t, v)?;
+            Some((
+                t.quantity.replace('_', " "),
+                format!("{:+.1} {}", v - t.reference, t.unit),
+                rating,
+            ))
+        })
+        .collect()
+}
+
+/// The manoeuvre's start and end found while it is flown, one sample at a time, with the same
+/// boxes and thresholds as [`detect`]: after the last sample, `start_s` and `end_s` equal
+/// the scorer's. The start is the latest exit from the start box (a hesitating pilot restarts
+/// the clock); the end, once found, freezes both.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LiveDetector {
+    first: Option<Sample>,
+    was_outside: bool,
+    run_start: Option<f64>,
+    /// Latest exit from the start box (s).
+    pub start_s: Option<f64>,
+    /// Start of the stabilised stretch in the end box (s), once it has lasted long enough.
+    pub end_s: Option<f64>,
+}
+
+impl LiveDetector {
+    /// Feeds the next sample (in time order).
+    pub fn update(&mut self, d: &Detection, s: &Sample) {
+        if self.end_s.is_some() {
+            return;
+        }
+        let s0 = *self.first.get_or_insert(*s);
+        let outside = outside_start(d, &s0, s);
+        if outside && !self.was_outside {
+            self.start_s = Some(s.time_s);
+        }
+        self.was_outside = outside;
+        if in_end(d, s) && outside {
+            let k = *self.run_start.get_or_insert(s.time_s);
+            if s.time_s - k >= d.stabilized_for_s {
+                self.end_s = Some(k);
+            }
+        } else {
+            self.run_start = None;
+        }
     }
 }
 

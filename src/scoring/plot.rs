@@ -73,7 +73,7 @@ fn panel(
     for w in samples.windows(2) {
         let worst = tol
             .iter()
-            .filter(|t| applies_at(t, w[0].time_s, score, final_s))
+            .filter(|t| applies_at(t, w[0].time_s, score.start_s, score.end_s, final_s))
             .map(|t| level(t, signal_value(sig, &w[0], t.reference)))
             .max()
             .unwrap_or(0);

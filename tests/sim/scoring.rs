@@ -186,3 +186,47 @@ fn bad_trajectories_are_errors() {
         assert!(score(&unscored, &still).is_err());
     }
 }
+
+#[test]
+fn the_live_detector_finds_the_scorers_start_and_end() {
+    // Clean, hesitating (inside the box), and out-of-the-box-and-back starts.
+    let runs = [
+        clean(10.0),
+        path(&[
+            (0.0, 0.0, 0.0, 22.86),
+            (2.0, 0.0, 0.0, 21.86),
+            (8.0, 0.0, 0.0, 21.86),
+            (9.0, 0.0, 0.0, 22.86),
+            (10.0, 0.0, 0.0, 22.86),
+            (15.0, 0.0, 0.0, 7.62),
+            (25.0, 0.0, 91.44, 7.62),
+            (30.0, 0.0, 91.44, 22.86),
+            (40.0, 0.0, 91.44, 22.86),
+        ]),
+        path(&[
+            (0.0, 0.0, 0.0, 22.86),
+            (2.0, 0.0, 2.0, 22.86),
+            (4.0, 0.0, 0.0, 22.86),
+            (6.0, 0.0, 0.0, 22.86),
+            (11.0, 0.0, 0.0, 7.62),
+            (21.0, 0.0, 91.44, 7.62),
+            (26.0, 0.0, 91.44, 22.86),
+            (36.0, 0.0, 91.44, 22.86),
+        ]),
+    ];
+    let c = course();
+    let d = c.detection.as_ref().expect("detection");
+    for (k, samples) in runs.iter().enumerate() {
+        let sc = score(&c, samples).expect("score");
+        let mut live = rotorsim::scoring::LiveDetector::default();
+        for s in samples {
+            live.update(d, s);
+        }
+        assert_eq!(live.start_s, Some(sc.start_s), "run {k}: start");
+        assert_eq!(live.end_s, sc.end_s, "run {k}: end");
+        assert!(
+            sc.end_s.is_some(),
+            "run {k} must finish for the comparison to mean anything"
+        );
+    }
+}
