@@ -1,53 +1,63 @@
 //! rotorsim: a real-time nonlinear UH-60A flight simulator for research.
 //!
-//! Architecture (pure modules build with `--no-default-features`):
-//! - [`dynamics`]: the thesis's 6-DoF model — main rotor, tail rotor, fuselage, empennage,
-//!   controls — with RK4 stepping ([`dynamics::Helicopter::step`]) and trim
-//!   ([`dynamics::trim`]), landing gear and obstacles through parry3d queries
-//!   ([`dynamics::ContactWorld`]). Pure and deterministic: no files, clocks, GPU or window.
-//! - [`airfield`]: the solid airfield (reference shapes, standing course markers) shared by
-//!   the renderer and the contact world.
-//! - [`analysis`]: linearisation about a trim, eigenvalues with mode names, and the ADS-33
-//!   handling-qualities pipeline (sweeps, composite-window FRF, bandwidth / phase delay,
-//!   attitude quickness, Level boundaries from `assets/ads33`, the linear cross-check).
-//! - [`plot`]: a pure-CPU raster plot kit (canvas, bitmap font, log axes) for report PNGs.
-//! - [`autopilot`]: the thesis's PID holds (velocity, heading, height) used by batch runs.
-//! - [`course`]: ADS-33 course data (geometry, tolerances, provenance) from `assets/courses`.
-//! - [`guidance`]: the scripted MTE pilot (route from the course file → autopilot targets).
-//! - [`clock`]: the piloted loop's fixed-step clock (accumulator, catch-up limit, pause,
-//!   time scale), pure: the window passes the wall time in.
-//! - [`input`]: joystick axis shaping from `assets/input` (dead zones, expo, calibration),
-//!   force/beep trim, the keyboard pilot and the hot-plug policy, with no device code.
-//! - [`hud`]: the heads-up display (flight data, controls, MTE status) drawn on a plot canvas.
-//! - [`record`]: flight recordings (CSV with a metadata header) and their strict reader.
+//! Architecture, by layer (everything but `render` and `pilot::joystick` builds with
+//! `--no-default-features`):
+//! - [`model`]: the thesis's 6-DoF model — main rotor, tail rotor, fuselage, empennage,
+//!   controls — with RK4 stepping ([`model::Helicopter::step`]), trim ([`model::trim`]) and,
+//!   in [`model::ground`], terrain, obstacles and landing gear through parry3d queries.
+//!   Pure and deterministic: no files, clocks, GPU or window.
+//! - [`world`]: the solid airfield ([`world::airfield`]) and the ADS-33 courses
+//!   ([`world::course`], data from `assets/courses`).
+//! - [`pilot`]: the PID holds ([`pilot::autopilot`]), the scripted MTE pilot
+//!   ([`pilot::guidance`]), test inputs ([`pilot::signals`]) and joystick/keyboard input
+//!   shaping ([`pilot::input`]).
+//! - [`session`]: **the executive**. [`session::Session`] owns the model, the scenario, the
+//!   state, the inputs, the fixed-step clock, the scripted pilot, the live MTE detector and
+//!   the step events; per-step outputs attach as [`session::Sink`]s (the recorder is one).
+//!   Every front end — `fly`, `autopilot`, `simulate`, `replay`'s verification, the benches
+//!   and any host — drives it.
+//! - [`record`]: flight recordings — the writer (a sink), the one reader
+//!   ([`record::Recording::read`]), metadata, ratings and bit-for-bit verification
+//!   ([`record::Recording::verify`]).
 //! - [`scoring`]: automatic ADS-33 MTE scoring (phase detection, desired/adequate), driven by
 //!   the course files only.
-//! - [`signals`]: open-loop test inputs (steps, doublets).
-//! - [`config`]: reading parameter files with errors that name the file and key.
-//! - [`units`]: unit conversions at the I/O boundaries.
+//! - [`analysis`]: linearisation, modes, and the ADS-33 handling-qualities pipeline (sweeps,
+//!   FRF, bandwidth / phase delay, quickness) ending in a serializable
+//!   [`analysis::report::HqReport`].
+//! - [`viz`]: CPU pictures — plot kit, HUD ([`viz::hud`]) and report figures
+//!   ([`viz::figures`]).
 //! - `render` (feature `render`): the wgpu renderer; one entry point
 //!   (`render::Renderer::render`) draws a `render::SceneSnapshot` into any texture view, used
-//!   by the off-screen PNG path and the window; `render::overlay` blends a [`hud`] canvas
-//!   over the window's frame.
+//!   by the off-screen PNG path and the window.
+//! - [`io`]: parameter files with errors naming the file and key, and unit conversions.
 //!
-//! The `rotorsim` binary (`src/main.rs`, `src/cli/`) is a thin clap front end over these; its
-//! `fly` and `input` subcommands (feature `window`: winit, gilrs) are the only code that opens
-//! a window or reads a device.
+//! The `rotorsim` binary (`src/main.rs`, `src/cli/`) parses arguments, calls these and
+//! writes files; `fly` adds only the winit window and the gilrs/keyboard adapters.
+//!
+//! A host in ten lines (see `tests/examples/host_loop.rs` for a fuller one):
+//!
+//! ```
+//! use rotorsim::model::Helicopter;
+//! use rotorsim::session::{Scenario, Session, StartCondition, StepCounter};
+//! let mut s = Session::new(Helicopter::uh60a(), Scenario::new(None), StartCondition::Hover)?;
+//! let counter = StepCounter::default();
+//! s.attach(Box::new(counter.clone()));
+//! for _ in 0..64 {
+//!     s.advance(1.0 / 64.0)?; // one 64 Hz host frame of wall time: 4 steps of 1/256 s
+//! }
+//! assert_eq!(counter.count(), 256);
+//! assert!(s.state().altitude() > 3.0);
+//! # Ok::<(), rotorsim::session::SessionError>(())
+//! ```
 
-pub mod airfield;
 pub mod analysis;
-pub mod autopilot;
-pub mod clock;
-pub mod config;
-pub mod course;
-pub mod dynamics;
-pub mod guidance;
-pub mod hud;
-pub mod input;
-pub mod plot;
+pub mod io;
+pub mod model;
+pub mod pilot;
 pub mod record;
 #[cfg(feature = "render")]
 pub mod render;
 pub mod scoring;
-pub mod signals;
-pub mod units;
+pub mod session;
+pub mod viz;
+pub mod world;

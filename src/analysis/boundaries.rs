@@ -10,7 +10,7 @@ pub const BANDWIDTH_TOML: &str = include_str!("../../assets/ads33/bandwidth_hove
 pub const QUICKNESS_TOML: &str = include_str!("../../assets/ads33/quickness_hover.toml");
 
 /// ADS-33 mission-task-element category of a chart.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum MteCategory {
     /// Target acquisition and tracking.

@@ -1,6 +1,6 @@
 //! Handling-qualities "virtual flight test" on the nonlinear model (pure: no files, clocks or
 //! GPU): automated frequency sweeps and attitude captures with the PID holds keeping the other
-//! axes near trim, and the analysis pipeline from a [`Recording`] to the ADS-33 metrics.
+//! axes near trim, and the analysis pipeline from a [`TimeHistory`] to the ADS-33 metrics.
 //!
 //! The swept axis input is trim + sweep + a weak "pilot" drift hold on that axis's attitude
 //! (crossover `drift_hold_rad_s`, below the sweep band), as a test pilot keeps the aircraft
@@ -14,15 +14,15 @@ use crate::analysis::LinearModel;
 use crate::analysis::bandwidth::{Bandwidth, BandwidthConfig, BandwidthError, bandwidth};
 use crate::analysis::boundaries::ChartAxis;
 use crate::analysis::frf::{Frf, FrfConfig, FrfError, IoRecord, estimate};
+use crate::analysis::history::TimeHistory;
 use crate::analysis::quickness::{QuicknessError, QuicknessPoint, quickness};
-use crate::analysis::record::Recording;
 use crate::analysis::sweep::SweepConfig;
-use crate::autopilot::{Autopilot, AutopilotGains, Targets};
-use crate::dynamics::{Environment, Helicopter, PilotInputs, State, StepError, TrimPoint};
-use crate::signals::Axis;
+use crate::model::{Environment, Helicopter, PilotInputs, State, StepError, TrimPoint};
+use crate::pilot::autopilot::{Autopilot, AutopilotGains, Targets};
+use crate::pilot::signals::Axis;
 
 /// The response axis under test.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum HqAxis {
     /// φ/δlat.
@@ -49,7 +49,7 @@ impl HqAxis {
     pub fn is_attitude(self) -> bool {
         self != HqAxis::Heave
     }
-    /// Index of the rate (p, q, r) in [`Recording::rates`], for attitude axes.
+    /// Index of the rate (p, q, r) in [`TimeHistory::rates`], for attitude axes.
     pub fn rate_index(self) -> Option<usize> {
         match self {
             HqAxis::Roll => Some(0),
@@ -86,14 +86,14 @@ impl HqAxis {
         }
     }
     /// The output signal of the FRF: the rate (rad/s) or the climb rate (m/s).
-    pub fn output(self, r: &Recording, k: usize) -> f64 {
+    pub fn output(self, r: &TimeHistory, k: usize) -> f64 {
         match self.rate_index() {
             Some(i) => r.rates[k][i],
             None => r.climb_rate[k],
         }
     }
     /// The attitude (rad) for quickness and the drift hold; climb rate for heave.
-    pub fn attitude(self, r: &Recording, k: usize) -> f64 {
+    pub fn attitude(self, r: &TimeHistory, k: usize) -> f64 {
         match self.rate_index() {
             Some(i) => r.euler[k][i],
             None => r.climb_rate[k],
@@ -205,12 +205,12 @@ fn fly_record(
     dt: f64,
     mut input: impl FnMut(f64, &State) -> f64,
     progress: &mut dyn FnMut(f64),
-) -> Result<Recording, StepError> {
+) -> Result<TimeHistory, StepError> {
     let targets = axis.off_axis_targets(trim);
     let mut ap = Autopilot::new(gains.clone(), trim.inputs);
     let mut s = trim.state;
     let n = (duration / dt).round() as usize;
-    let mut rec = Recording::default();
+    let mut rec = TimeHistory::default();
     let ci = axis.control().index();
     for k in 0..=n {
         let mut u = ap.update(&s, &targets, &trim.inputs, dt).to_array();
@@ -237,7 +237,7 @@ pub fn run_sweeps(
     gains: &AutopilotGains,
     test: &SweepTest,
     progress: &mut dyn FnMut(f64),
-) -> Result<Vec<Recording>, StepError> {
+) -> Result<Vec<TimeHistory>, StepError> {
     let axis = test.axis;
     let duration = test.sweep.record_s();
     let k = test.drift_hold_pct_per_rad;
@@ -329,7 +329,11 @@ pub enum HqError {
 /// Turns recordings into input/output records for `axis` (input: the swept control minus its
 /// first value; output: the rate or climb rate), block-averaged to about 16 samples per period
 /// of `w_max`.
-pub fn io_records(recs: &[Recording], axis: HqAxis, w_max: f64) -> Result<Vec<IoRecord>, HqError> {
+pub fn io_records(
+    recs: &[TimeHistory],
+    axis: HqAxis,
+    w_max: f64,
+) -> Result<Vec<IoRecord>, HqError> {
     let ci = axis.control().index();
     recs.iter()
         .enumerate()
@@ -356,7 +360,7 @@ pub fn io_records(recs: &[Recording], axis: HqAxis, w_max: f64) -> Result<Vec<Io
 /// Frequency response and metrics of `axis` from recordings. The input is the swept control
 /// with the sign of [`HqAxis::control_sign`] (aft stick positive for pitch).
 pub fn analyze_sweeps(
-    recs: &[Recording],
+    recs: &[TimeHistory],
     axis: HqAxis,
     frf_cfg: &FrfConfig,
     bw_cfg: &BandwidthConfig,
@@ -405,7 +409,7 @@ pub struct Capture {
     /// Pulse amplitude (%).
     pub amplitude_pct: f64,
     /// The recording (from 1 s before the pulse).
-    pub recording: Recording,
+    pub history: TimeHistory,
     /// The quickness point.
     pub point: QuicknessPoint,
 }
@@ -472,7 +476,7 @@ pub fn run_quickness(
         let point = quickness(&rates, &att)?;
         out.push(Capture {
             amplitude_pct: amp,
-            recording: rec,
+            history: rec,
             point,
         });
     }

@@ -6,9 +6,7 @@
 
 use nalgebra::{Complex, DMatrix, SMatrix, Vector3};
 
-use crate::dynamics::{
-    Environment, Helicopter, PilotInputs, State, TrimPoint, attitude_from_euler,
-};
+use crate::model::{Environment, Helicopter, PilotInputs, State, TrimPoint, attitude_from_euler};
 
 /// Number of linear states.
 pub const N_STATES: usize = 14;
@@ -80,7 +78,7 @@ fn state_from_x(trim: &TrimPoint, x: &[f64; N_STATES]) -> State {
     s.velocity_body = Vector3::new(x[0], x[1], x[2]);
     s.angular_velocity_body = Vector3::new(x[3], x[4], x[5]);
     s.world_from_body = attitude_from_euler(x[6], x[7], x[8]);
-    s.blade_pitch = crate::dynamics::BladePitch::from_array([x[9], x[10], x[11], x[12]]);
+    s.blade_pitch = crate::model::BladePitch::from_array([x[9], x[10], x[11], x[12]]);
     s.pitch_bias_pct = x[13];
     s
 }
@@ -267,4 +265,73 @@ fn classify(l: Complex<f64>, v: &[Complex<f64>]) -> String {
         _ => "yaw subsidence / spiral",
     };
     format!("{stable}{kind}")
+}
+
+impl LinearModel {
+    fn rows<const C: usize>(m: &SMatrix<f64, N_STATES, C>) -> Vec<Vec<f64>> {
+        (0..N_STATES)
+            .map(|i| (0..C).map(|j| m[(i, j)]).collect())
+            .collect()
+    }
+
+    /// The model as JSON: state and input names, A, B and the modes (`airspeed_kt`: the
+    /// trim it was linearised about).
+    pub fn to_json(&self, airspeed_kt: f64) -> serde_json::Value {
+        let modes: Vec<_> = self
+            .modes
+            .iter()
+            .map(|m| {
+                serde_json::json!({
+                    "name": m.name, "real_per_s": m.eigenvalue.re, "imag_rad_s": m.eigenvalue.im,
+                    "natural_frequency_rad_s": m.natural_frequency(), "damping_ratio": m.damping_ratio(),
+                })
+            })
+            .collect();
+        serde_json::json!({
+            "airspeed_kt": airspeed_kt, "states": STATE_NAMES, "inputs": INPUT_NAMES,
+            "a": Self::rows(&self.a), "b": Self::rows(&self.b), "eigenvalues": modes,
+        })
+    }
+
+    /// The model as text: A, B (per % of travel) and the modes with ωn and ζ.
+    pub fn to_table(&self, airspeed_kt: f64) -> String {
+        use std::fmt::Write;
+        let mut t = String::new();
+        let _ = writeln!(
+            t,
+            "Linear model about level trim at {airspeed_kt} kt (states: {})",
+            STATE_NAMES.join(", ")
+        );
+        let _ = writeln!(t, "\nA =");
+        for (name, r) in STATE_NAMES.iter().zip(Self::rows(&self.a)) {
+            let cells: String = r.iter().map(|v| format!("{v:>10.4}")).collect();
+            let _ = writeln!(t, "{name:>12} {cells}");
+        }
+        let _ = writeln!(
+            t,
+            "\nB (per % of travel; inputs: {}) =",
+            INPUT_NAMES.join(", ")
+        );
+        for (name, r) in STATE_NAMES.iter().zip(Self::rows(&self.b)) {
+            let cells: String = r.iter().map(|v| format!("{v:>12.5}")).collect();
+            let _ = writeln!(t, "{name:>12} {cells}");
+        }
+        let _ = writeln!(
+            t,
+            "\n{:>12} {:>12} {:>10} {:>8}  mode",
+            "real (1/s)", "imag (rad/s)", "wn (rad/s)", "zeta"
+        );
+        for m in &self.modes {
+            let _ = writeln!(
+                t,
+                "{:>12.4} {:>12.4} {:>10.4} {:>8.3}  {}",
+                m.eigenvalue.re,
+                m.eigenvalue.im,
+                m.natural_frequency(),
+                m.damping_ratio(),
+                m.name
+            );
+        }
+        t
+    }
 }

@@ -1,16 +1,19 @@
 //! Offline analysis on top of the dynamics (pure): linearisation and modes, and the ADS-33
 //! handling-qualities pipeline — sweeps ([`sweep`]), frequency response ([`frf`]), metrics
 //! ([`bandwidth`], [`quickness`]), Level boundaries from data ([`boundaries`]), the linear
-//! cross-check ([`bode`]), recordings ([`record`]) and the virtual flight test ([`hq`]).
+//! cross-check ([`bode`]), time histories ([`history`]), the virtual flight test ([`hq`]) and
+//! its report ([`report`]), and trim tables ([`trim_table`]).
 
 pub mod bandwidth;
 pub mod bode;
 pub mod boundaries;
 pub mod frf;
+pub mod history;
 pub mod hq;
 mod linearize;
 pub mod quickness;
-pub mod record;
+pub mod report;
 pub mod sweep;
+pub mod trim_table;
 
 pub use linearize::{INPUT_NAMES, LinearModel, Mode, N_INPUTS, N_STATES, STATE_NAMES, linearize};

@@ -4,10 +4,10 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use rotorsim::dynamics::PilotInputs;
-use rotorsim::input::{CONTROLS, InputMapping, InputShaper};
+use rotorsim::model::PilotInputs;
+use rotorsim::pilot::input::{CONTROLS, InputMapping, InputShaper};
 
-use super::joystick::{Joysticks, validate_names};
+use rotorsim::pilot::joystick::{Joysticks, validate_names};
 
 /// Arguments of `rotorsim input`.
 #[derive(Debug, clap::Args)]

@@ -5,8 +5,6 @@ mod analyze;
 mod fly;
 #[cfg(feature = "window")]
 mod input_cmd;
-#[cfg(feature = "window")]
-mod joystick;
 mod linearize;
 mod mte;
 #[cfg(feature = "render")]
@@ -18,7 +16,11 @@ mod trim;
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
+use rotorsim::io::config::ConfigSource;
+pub use rotorsim::io::table::{Format, Progress, print_table};
+use rotorsim::model::Helicopter;
+use rotorsim::record::Meta;
 
 /// rotorsim: nonlinear UH-60A flight simulator for flight-dynamics research.
 #[derive(Debug, Parser)]
@@ -60,17 +62,6 @@ pub enum Command {
     Input(input_cmd::InputArgs),
 }
 
-/// Output format for tables.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Format {
-    /// Aligned text columns.
-    Table,
-    /// Comma-separated values with a header line.
-    Csv,
-    /// JSON.
-    Json,
-}
-
 /// Options shared by the model-driven subcommands.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ModelArgs {
@@ -83,9 +74,14 @@ pub struct ModelArgs {
 }
 
 impl ModelArgs {
+    /// The parameter file (the bundled UH-60A when none is given).
+    pub fn config_source(&self) -> anyhow::Result<ConfigSource> {
+        Ok(ConfigSource::load(self.config.as_deref())?)
+    }
+
     /// Builds the model.
-    pub fn helicopter(&self) -> anyhow::Result<rotorsim::dynamics::Helicopter> {
-        let mut p = rotorsim::config::load_helicopter(self.config.as_deref())?;
+    pub fn helicopter(&self) -> anyhow::Result<Helicopter> {
+        let mut p = self.config_source()?.params()?;
         if let Some(m) = self.weight_kg {
             anyhow::ensure!(
                 m.is_finite() && m > 1000.0 && m < 12000.0,
@@ -93,46 +89,22 @@ impl ModelArgs {
             );
             p = p.with_mass(m);
         }
-        Ok(rotorsim::dynamics::Helicopter::new(p))
+        Ok(Helicopter::new(p))
     }
 
-    /// The parameter file's name and text (the bundled UH-60A when none is given).
-    pub fn config_source(&self) -> anyhow::Result<(String, String)> {
-        use anyhow::Context;
-        Ok(match &self.config {
-            Some(p) => (
-                p.display().to_string(),
-                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?,
-            ),
-            None => (
-                "assets/helicopters/uh60a.toml (bundled)".to_string(),
-                rotorsim::dynamics::UH60A_TOML.to_string(),
-            ),
-        })
-    }
-
-    /// Recording metadata for a run of this model (format and program versions, config
-    /// hash), with the step, course, start condition and writing program.
+    /// Recording metadata for a run of this model ([`Meta::for_run`]) with `--weight-kg`.
     pub fn recording_meta(
         &self,
         dt_s: f64,
         course: &str,
-        start: String,
+        start: &str,
         source: &str,
-    ) -> anyhow::Result<rotorsim::record::Meta> {
-        let (name, text) = self.config_source()?;
-        Ok(rotorsim::record::Meta {
-            format_version: rotorsim::record::FORMAT_VERSION,
-            rotorsim_version: env!("CARGO_PKG_VERSION").into(),
-            model_config_hash: rotorsim::record::config_hash(&text),
-            model_config: name,
-            dt_s,
-            course: course.into(),
-            start,
-            seed: 0,
-            source: source.into(),
-            extra: Vec::new(),
-        })
+    ) -> anyhow::Result<Meta> {
+        let mut meta = Meta::for_run(&self.config_source()?, dt_s, course, start, source);
+        if let Some(w) = self.weight_kg {
+            meta.extra.push(("weight_kg".to_string(), w.to_string()));
+        }
+        Ok(meta)
     }
 }
 

@@ -1,16 +1,12 @@
 //! `rotorsim autopilot`, `score` and `rate`: fly, score and rate ADS-33 MTE runs.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use clap::ValueEnum;
-use rotorsim::autopilot::{Autopilot, AutopilotGains};
-use rotorsim::course::Course;
-use rotorsim::dynamics::Environment;
-use rotorsim::guidance::{RoutePilot, start_hover};
-use rotorsim::record::{Recorder, Recording};
+use rotorsim::record::{RatingScale, Recorder, Recording, append_rating};
 use rotorsim::scoring::{Score, score};
+use rotorsim::session::{DEFAULT_DT, Scenario, ScriptedPilot, Session, StartCondition};
+use rotorsim::world::course::Course;
 
 use super::{Format, ModelArgs};
 
@@ -33,21 +29,9 @@ pub struct AutopilotArgs {
     pub model: ModelArgs,
 }
 
-/// Loads a course by built-in name or file path.
-pub fn course(name: &str) -> anyhow::Result<Course> {
-    if name.ends_with(".toml") || Path::new(name).exists() {
-        Ok(Course::load(Path::new(name))?)
-    } else {
-        Ok(Course::builtin(name)?)
-    }
-}
-
-/// Integration step of recorded runs (s).
-pub const DT: f64 = 1.0 / 256.0;
-
 /// Runs `autopilot`.
 pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
-    let course = course(&a.course)?;
+    let course = Course::by_name_or_file(&a.course)?;
     anyhow::ensure!(
         !course.route.is_empty(),
         "course '{}' has no [[route]]: the scripted pilot cannot fly it",
@@ -62,70 +46,34 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         "--max-duration-s must be > 0"
     );
     let heli = a.model.helicopter()?;
-    // Flown in the solid airfield: ground contact, the mask and poles, ground effect over them.
-    let world = rotorsim::airfield::contact_world(Some(&course));
-    let env = Environment {
-        ground: &world,
-        ..Environment::default()
-    };
-    let t = start_hover(&heli, &course, &env)?;
-    let mut meta = a.model.recording_meta(
-        DT,
+    let meta = a.model.recording_meta(
+        DEFAULT_DT,
         &course.name,
-        format!(
+        &format!(
             "trimmed hover over the course start, {} m wheel height",
             course.start.wheel_height_m
         ),
         "autopilot",
     )?;
-    meta.extra = a
-        .model
-        .weight_kg
-        .map(|w| vec![("weight_kg".to_string(), w.to_string())])
-        .unwrap_or_default();
     let file = std::fs::File::create(&a.out).with_context(|| {
         format!(
             "cannot create {} (check the directory exists and is writable)",
             a.out.display()
         )
     })?;
-    let mut rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
-    let mut pilot = RoutePilot::new(&course, a.start_hover_s, heli.params().gear.cg_above_wheels);
-    let mut ap = Autopilot::new(AutopilotGains::uh60a(), t.inputs);
-    // Keep recording long enough for the scorer to find a stabilised end and a full final hover.
-    let hold_after = course
-        .detection
-        .as_ref()
-        .map_or(5.0, |d| d.stabilized_for_s + d.final_hover_s)
-        + 15.0;
-    let mut finished_at = None;
-    let mut state = t.state;
-    let mut event = String::new();
-    while state.time < a.max_duration_s {
-        let targets = pilot.targets(&state);
-        let u = ap.update(&state, &targets, &t.inputs, DT);
-        let step = heli.step(&state, &u, &env, DT)?;
-        rec.write(
-            &state,
-            &u,
-            &step.at_start,
-            &env,
-            pilot.phase(state.time),
-            &event,
-        )?;
-        event = step.events.describe();
-        state = step.state;
-        if pilot.finished() {
-            let f = *finished_at.get_or_insert(state.time);
-            if state.time - f >= hold_after {
-                break;
-            }
-        }
-    }
-    rec.finish()?.flush()?;
+    let rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
+    // Flown in the solid airfield: ground contact, the mask and poles, ground effect over them.
+    let scenario = Scenario::new(Some(course.clone()));
+    let mut session = Session::new(heli, scenario, StartCondition::Hover)?;
+    let reference = session.start().reference;
+    let pilot = ScriptedPilot::route(&course, a.start_hover_s, session.model(), reference);
+    session = session.with_pilot(pilot);
+    session.attach(Box::new(rec));
+    let finished_at = session.fly_route(a.max_duration_s)?;
+    session.finish()?;
     println!(
         "recorded {:.2} s of '{}' -> {}",
-        state.time,
+        session.time(),
         course.name,
         a.out.display()
     );
@@ -139,11 +87,9 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Reads a recording file with errors naming it.
+/// Reads a recording file; notes a cut-off last line.
 pub fn read_recording(path: &Path) -> anyhow::Result<Recording> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let r = rotorsim::record::parse(&text, &path.display().to_string())?;
+    let r = Recording::read(path)?;
     if r.truncated {
         eprintln!(
             "note: {} ends with an incomplete line (recording cut off); it was ignored",
@@ -178,13 +124,13 @@ pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
         "{}: no course recorded; pass --course",
         a.run.display()
     );
-    let c = course(&name)?;
+    let c = Course::by_name_or_file(&name)?;
     let samples = r.samples();
     let s = score(&c, &samples).with_context(|| format!("scoring {}", a.run.display()))?;
     if let Some(dir) = &a.plot {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let path = dir.join("score.png");
-        let png = rotorsim::scoring::score_figure(&c, &samples, &s).to_png()?;
+        let png = rotorsim::viz::figures::score_figure(&c, &samples, &s).to_png()?;
         std::fs::write(&path, png)
             .with_context(|| format!("cannot write {} (check it is writable)", path.display()))?;
         eprintln!("plot -> {}", path.display());
@@ -192,62 +138,17 @@ pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
     print_score(&s, &r, a.format)
 }
 
-fn ratings(r: &Recording) -> Vec<&str> {
-    r.meta
-        .extra
-        .iter()
-        .filter(|(k, _)| k == "rating")
-        .map(|(_, v)| v.as_str())
-        .collect()
-}
-
 fn print_score(s: &Score, r: &Recording, format: Format) -> anyhow::Result<()> {
+    let ratings = r.ratings();
     match format {
         Format::Json => {
             let mut v = serde_json::to_value(s)?;
-            v["pilot_ratings"] = serde_json::json!(ratings(r));
+            v["pilot_ratings"] = serde_json::json!(ratings);
             println!("{}", serde_json::to_string_pretty(&v)?);
         }
-        Format::Table | Format::Csv => {
-            println!("course: {}  (values: {})", s.course, s.provenance);
-            match s.end_s {
-                Some(e) => println!(
-                    "manoeuvre: start {:.2} s, end {:.2} s ({:.2} s)",
-                    s.start_s,
-                    e,
-                    e - s.start_s
-                ),
-                None => println!("manoeuvre: start {:.2} s, end not reached", s.start_s),
-            }
-            println!(
-                "{:<24} {:>10} {:>10} {:>12} {:>8}  result",
-                "criterion", "desired", "adequate", "worst", "at (s)"
-            );
-            for c in &s.criteria {
-                println!(
-                    "{:<24} {:>10.2} {:>10.2} {:>12.2} {:>8.2}  {}   [{}]",
-                    c.name, c.limit_desired, c.limit_adequate, c.worst, c.at_s, c.result, c.unit
-                );
-            }
-            for n in &s.notes {
-                println!("note: {n}");
-            }
-            for rt in ratings(r) {
-                println!("pilot rating: {rt}");
-            }
-            println!("overall: {}", s.overall);
-        }
+        Format::Table | Format::Csv => print!("{}", s.to_table(&ratings)),
     }
     Ok(())
-}
-
-/// Pilot rating scales.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Scale {
-    /// The IAI pilot rating scale used in the thesis for simulators without motion (1–10).
-    Iai,
-    /// Cooper–Harper handling-qualities rating (1–10).
-    CooperHarper,
 }
 
 /// Arguments of `rotorsim rate`.
@@ -257,7 +158,7 @@ pub struct RateArgs {
     pub run: PathBuf,
     /// Rating scale.
     #[arg(long, value_enum)]
-    pub scale: Scale,
+    pub scale: RatingScale,
     /// Rating value (integer 1..=10).
     #[arg(long)]
     pub value: u8,
@@ -268,29 +169,12 @@ pub struct RateArgs {
 
 /// Runs `rate`: appends, never rewrites, so no recorded data can be lost.
 pub fn run_rate(a: &RateArgs) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        (1..=10).contains(&a.value),
-        "--value must be an integer from 1 to 10, got {}",
+    append_rating(&a.run, a.scale, a.value, &a.comment)?;
+    println!(
+        "rated {}: {} {}",
+        a.run.display(),
+        a.scale.as_str(),
         a.value
     );
-    let text = std::fs::read_to_string(&a.run)
-        .with_context(|| format!("cannot read {}", a.run.display()))?;
-    rotorsim::record::parse(&text, &a.run.display().to_string())?;
-    let scale = match a.scale {
-        Scale::Iai => "iai",
-        Scale::CooperHarper => "cooper-harper",
-    };
-    let comment = a.comment.replace(['\n', '\r'], " ");
-    let mut f = std::fs::OpenOptions::new()
-        .append(true)
-        .open(&a.run)
-        .with_context(|| format!("cannot open {} for appending", a.run.display()))?;
-    let sep = if text.ends_with('\n') { "" } else { "\n" };
-    writeln!(
-        f,
-        "{sep}# rating = scale={scale} value={} comment={comment}",
-        a.value
-    )?;
-    println!("rated {}: {scale} {}", a.run.display(), a.value);
     Ok(())
 }

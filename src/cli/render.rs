@@ -1,16 +1,13 @@
 //! `rotorsim render`: one off-screen frame of the helicopter in trim over a course.
 
 use std::path::PathBuf;
-use std::str::FromStr;
 
 use anyhow::Context;
-use rotorsim::course::Course;
-use rotorsim::dynamics::Environment;
-use rotorsim::guidance::trim_at_point;
-use rotorsim::render::{
-    AdapterChoice, CameraKind, Gpu, SceneSnapshot, helicopter_pose, render_to_image, save_png,
-};
-use rotorsim::units::MPS_PER_KT;
+use rotorsim::io::units::MPS_PER_KT;
+use rotorsim::model::Environment;
+use rotorsim::pilot::guidance::trim_at_point;
+use rotorsim::render::{AdapterChoice, CameraKind, Gpu, render_to_image, save_png, scene_of};
+use rotorsim::world::course::Course;
 
 use super::ModelArgs;
 
@@ -22,7 +19,7 @@ pub struct RenderArgs {
     pub course: String,
     /// Camera: chase, cockpit or ground.
     #[arg(long, default_value = "chase")]
-    pub camera: String,
+    pub camera: CameraKind,
     /// Image width (pixels).
     #[arg(long, default_value_t = 1280)]
     pub width: u32,
@@ -37,7 +34,7 @@ pub struct RenderArgs {
     pub forces: bool,
     /// GPU adapter: auto (real GPU, else software), gpu, software. Overrides ROTORSIM_ADAPTER.
     #[arg(long)]
-    pub adapter: Option<String>,
+    pub adapter: Option<AdapterChoice>,
     /// Output PNG.
     #[arg(long)]
     pub out: PathBuf,
@@ -51,15 +48,12 @@ pub fn run(a: &RenderArgs) -> anyhow::Result<()> {
         "none" => None,
         name => Some(Course::builtin(name)?),
     };
-    let camera = CameraKind::from_str(&a.camera)?;
+    let camera = a.camera;
     anyhow::ensure!(
         a.speed.is_finite() && (0.0..=150.0).contains(&a.speed),
         "--speed must be within 0..150 kt"
     );
-    let adapter = match &a.adapter {
-        Some(s) => AdapterChoice::from_str(s)?,
-        None => AdapterChoice::Auto.resolve_env()?,
-    };
+    let adapter = AdapterChoice::or_env(a.adapter)?;
     let heli = a.model.helicopter()?;
     let env = Environment::default();
     let (ground, wheel_h, heading) = match &course {
@@ -71,11 +65,8 @@ pub fn run(a: &RenderArgs) -> anyhow::Result<()> {
         None => ([0.0, 0.0], 15.0, 0.0),
     };
     let t = trim_at_point(&heli, a.speed * MPS_PER_KT, ground, wheel_h, heading, &env)?;
-    let state = t.state;
-    let mut scene = SceneSnapshot::new(helicopter_pose(&heli, &state, &t.evaluation));
-    scene.course = course;
-    scene.camera = camera;
-    scene.show_forces = a.forces;
+    let (c, f) = (course.as_ref(), a.forces);
+    let scene = scene_of(&heli, &t.state, &t.evaluation, c, camera, f, 0.0);
     let gpu = Gpu::new(adapter)?;
     gpu.check_size(a.width, a.height)?;
     let img = render_to_image(&gpu, &scene, a.width, a.height).context("rendering")?;

@@ -12,7 +12,14 @@ use std::io::Write;
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-use crate::dynamics::{BladePitch, Environment, Evaluation, Helicopter, Loads, PilotInputs, State};
+use crate::io::config::ConfigSource;
+use crate::io::units::W_PER_KW;
+use crate::model::{BladePitch, Environment, Evaluation, Helicopter, Loads, PilotInputs, State};
+use crate::session::{Events, Sink, SinkError, StepData};
+
+mod verify;
+
+pub use verify::{Divergence, FIELD_NAMES, Verified, state_bits};
 
 /// Recording format version written and accepted.
 pub const FORMAT_VERSION: u32 = 2;
@@ -128,6 +135,31 @@ pub struct Meta {
     pub extra: Vec<(String, String)>,
 }
 
+impl Meta {
+    /// The metadata of a run of the model in `config`: format and program versions, the
+    /// config's hash, the step, course, start condition and writing program.
+    pub fn for_run(
+        config: &ConfigSource,
+        dt_s: f64,
+        course: &str,
+        start: &str,
+        source: &str,
+    ) -> Self {
+        Meta {
+            format_version: FORMAT_VERSION,
+            rotorsim_version: env!("CARGO_PKG_VERSION").into(),
+            model_config_hash: config_hash(&config.text),
+            model_config: config.name.clone(),
+            dt_s,
+            course: course.into(),
+            start: start.into(),
+            seed: 0,
+            source: source.into(),
+            extra: Vec::new(),
+        }
+    }
+}
+
 /// FNV-1a 64-bit hash, as `fnv1a64:<16 hex digits>` (stable across platforms and versions).
 pub fn config_hash(text: &str) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -157,8 +189,8 @@ pub struct Row {
     pub flapping: [f64; 3],
     /// MTE phase name, or empty.
     pub phase: String,
-    /// Event (hard landing, rotor strike), or empty.
-    pub event: String,
+    /// What the step into this state reported (touchdown, hard landing, rotor strike).
+    pub events: Events,
 }
 
 /// A recording read back.
@@ -183,6 +215,14 @@ pub enum RecordError {
         /// 1-based line number.
         line: usize,
         /// What is wrong and what to do.
+        reason: String,
+    },
+    /// The file cannot be read or written.
+    #[error("{file}: {reason}")]
+    Io {
+        /// File name.
+        file: String,
+        /// What failed and what to do.
         reason: String,
     },
     /// The file has no data.
@@ -240,7 +280,7 @@ impl<W: Write> Recorder<W> {
     /// Writes one row: `state` at its time, the `inputs` and environment (wind, brakes)
     /// applied from it, and `eval` (the model evaluated at `state`, e.g.
     /// `StepOutput::at_start`); `event`: what the step into this state reported
-    /// ([`ContactEvents::describe`](crate::dynamics::ContactEvents::describe)), or empty.
+    /// ([`Events`]), empty when nothing happened.
     pub fn write(
         &mut self,
         state: &State,
@@ -248,7 +288,7 @@ impl<W: Write> Recorder<W> {
         eval: &Evaluation,
         env: &Environment<'_>,
         phase: &str,
-        event: &str,
+        events: &Events,
     ) -> std::io::Result<()> {
         let wind_ned = &env.wind_ned;
         let q = state.world_from_body.quaternion();
@@ -291,8 +331,8 @@ impl<W: Write> Recorder<W> {
             eval.main_rotor.beta0,
             eval.main_rotor.beta1c,
             eval.main_rotor.beta1s,
-            eval.main_rotor.power / 1e3,
-            eval.tail_rotor.power / 1e3,
+            eval.main_rotor.power / W_PER_KW,
+            eval.tail_rotor.power / W_PER_KW,
         ];
         let l = &eval.loads;
         for c in [
@@ -310,7 +350,7 @@ impl<W: Write> Recorder<W> {
         let clean = |s: &str| s.replace([',', '\n', '\r'], " ");
         let mut line: Vec<String> = v.into_iter().map(num).collect();
         line.push(clean(phase));
-        line.push(clean(event));
+        line.push(events.to_string());
         writeln!(self.out, "{}", line.join(","))?;
         self.rows_since_flush += 1;
         if self.rows_since_flush >= FLUSH_EVERY {
@@ -491,7 +531,11 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             wheel_height_m: v[32],
             flapping: [v[33], v[34], v[35]],
             phase: fields[NUMERIC].to_string(),
-            event: fields[NUMERIC + 1].to_string(),
+            events: fields[NUMERIC + 1]
+                .parse()
+                .map_err(|e: crate::session::EventParseError| {
+                    err(line_no, format!("column 'event': {e}"))
+                })?,
         });
     }
     if header.is_none() {
@@ -513,7 +557,138 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
     })
 }
 
+impl<W: Write> Sink for Recorder<W> {
+    fn name(&self) -> &str {
+        "recorder"
+    }
+
+    fn on_step(&mut self, d: &StepData<'_>) -> Result<(), SinkError> {
+        self.write(d.state, d.inputs, d.eval, d.env, d.phase, d.events)
+            .map_err(|e| format!("writing the recording failed: {e}").into())
+    }
+
+    fn finish(&mut self) -> Result<(), SinkError> {
+        self.out
+            .flush()
+            .map_err(|e| format!("flushing the recording failed: {e}").into())
+    }
+}
+
+/// Pilot rating scales.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum RatingScale {
+    /// The IAI pilot rating scale used in the thesis for simulators without motion (1–10).
+    Iai,
+    /// Cooper–Harper handling-qualities rating (1–10).
+    CooperHarper,
+}
+
+impl RatingScale {
+    /// The name written in the `# rating = scale=...` line.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            RatingScale::Iai => "iai",
+            RatingScale::CooperHarper => "cooper-harper",
+        }
+    }
+
+    /// The prompt's name of the scale.
+    pub fn title(self) -> &'static str {
+        match self {
+            RatingScale::Iai => "IAI pilot rating (1-10)",
+            RatingScale::CooperHarper => "Cooper-Harper rating (1-10)",
+        }
+    }
+}
+
+/// Appends a pilot rating (`# rating = scale=… value=… comment=…`) to the recording at
+/// `path`; appends, never rewrites, after checking the file is a readable recording.
+pub fn append_rating(
+    path: &std::path::Path,
+    scale: RatingScale,
+    value: u8,
+    comment: &str,
+) -> Result<(), RecordError> {
+    let file = path.display().to_string();
+    let io = |what: &str, e: std::io::Error| RecordError::Io {
+        file: file.clone(),
+        reason: format!("{what}: {e}"),
+    };
+    if !(1..=10).contains(&value) {
+        return Err(RecordError::File {
+            file,
+            reason: format!("a rating must be an integer from 1 to 10, got {value}"),
+        });
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| io("cannot read it", e))?;
+    parse(&text, &file)?;
+    let comment = comment.replace(['\n', '\r'], " ");
+    let mut f = std::fs::OpenOptions::new()
+        .append(true)
+        .open(path)
+        .map_err(|e| io("cannot open it for appending", e))?;
+    let sep = if text.ends_with('\n') { "" } else { "\n" };
+    writeln!(
+        f,
+        "{sep}# rating = scale={} value={value} comment={comment}",
+        scale.as_str()
+    )
+    .map_err(|e| io("cannot append the rating", e))
+}
+
+/// Asks for a rating on `scale` (re-asking until a whole number 1–10 or an empty line) and a
+/// one-line comment, reading `input` and prompting on `prompt`; `None` when skipped.
+pub fn prompt_rating(
+    scale: RatingScale,
+    input: &mut dyn std::io::BufRead,
+    prompt: &mut dyn Write,
+) -> std::io::Result<Option<(u8, String)>> {
+    let mut line = String::new();
+    let value = loop {
+        write!(prompt, "{}, Enter to skip: ", scale.title())?;
+        line.clear();
+        if input.read_line(&mut line)? == 0 || line.trim().is_empty() {
+            return Ok(None);
+        }
+        match line.trim().parse::<u8>() {
+            Ok(v) if (1..=10).contains(&v) => break v,
+            _ => writeln!(
+                prompt,
+                "'{}' is not a whole number from 1 to 10",
+                line.trim()
+            )?,
+        }
+    };
+    write!(prompt, "comment (one line): ")?;
+    line.clear();
+    input.read_line(&mut line)?;
+    Ok(Some((
+        value,
+        line.trim_end_matches(['\n', '\r']).to_string(),
+    )))
+}
+
 impl Recording {
+    /// Reads and parses the recording at `path` (the only reader of recordings).
+    pub fn read(path: &std::path::Path) -> Result<Recording, RecordError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| RecordError::Io {
+            file: file.clone(),
+            reason: format!("cannot read it: {e}"),
+        })?;
+        parse(&text, &file)
+    }
+
+    /// The `# rating = ...` lines, in file order.
+    pub fn ratings(&self) -> Vec<&str> {
+        self.meta
+            .extra
+            .iter()
+            .filter(|(k, _)| k == "rating")
+            .map(|(_, v)| v.as_str())
+            .collect()
+    }
+
     /// The trajectory for the scorer.
     pub fn samples(&self) -> Vec<crate::scoring::Sample> {
         self.rows

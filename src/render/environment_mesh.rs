@@ -1,11 +1,11 @@
 //! Static world geometry in NED: the seeded reference shapes around the field and the course markers.
 
-use crate::airfield::ShapeKind;
-use crate::course::{Course, Marker, MarkerColor};
 use crate::render::mesh::{MeshBuilder, srgb};
+use crate::world::airfield::ShapeKind;
+use crate::world::course::{Course, Marker, MarkerColor};
 use glam::DVec3;
 
-pub use crate::airfield::{REFERENCE_COUNT, REFERENCE_SEED};
+pub use crate::world::airfield::{REFERENCE_COUNT, REFERENCE_SEED};
 
 /// Linear colour of a course marker colour.
 pub fn marker_color(c: MarkerColor) -> [f32; 4] {
@@ -21,7 +21,7 @@ pub fn marker_color(c: MarkerColor) -> [f32; 4] {
     }
 }
 
-/// The thesis-style reference environment ([`crate::airfield::reference_shapes`]) as meshes.
+/// The thesis-style reference environment ([`crate::world::airfield::reference_shapes`]) as meshes.
 pub fn reference_shapes(seed: u64, out: &mut MeshBuilder) {
     let palette = [
         srgb(0.55, 0.22, 0.15, 1.0),
@@ -31,7 +31,7 @@ pub fn reference_shapes(seed: u64, out: &mut MeshBuilder) {
         srgb(0.85, 0.85, 0.82, 1.0),
         srgb(0.14, 0.28, 0.10, 1.0),
     ];
-    for r in crate::airfield::reference_shapes(seed) {
+    for r in crate::world::airfield::reference_shapes(seed) {
         let color = palette[r.palette % palette.len()];
         let size = r.size_m;
         let base = DVec3::new(r.ground_ned_m[0], r.ground_ned_m[1], 0.0);

@@ -28,6 +28,9 @@ pub enum RenderError {
     /// An unknown adapter name (CLI or ROTORSIM_ADAPTER).
     #[error("unknown adapter '{0}'; valid names: auto, gpu, software")]
     UnknownAdapter(String),
+    /// The window or its drawing surface could not be made.
+    #[error("{0}")]
+    Window(String),
     /// An unknown camera name.
     #[error("unknown camera '{0}'; valid names: chase, cockpit, ground")]
     UnknownCamera(String),

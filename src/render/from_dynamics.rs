@@ -1,7 +1,7 @@
 //! Conversion of a dynamics state and its evaluation into the renderer's [`HelicopterPose`]
 //! (the only place where the renderer meets the flight model's types).
 
-use crate::dynamics::{Evaluation, Helicopter, State};
+use crate::model::{Evaluation, Helicopter, State};
 use crate::render::{Component, ForceArrow, HelicopterPose, RotorState};
 
 /// Pose, flapping and per-component force arrows for `state` (body axes, NED world).
@@ -53,4 +53,23 @@ pub fn helicopter_pose(heli: &Helicopter, state: &State, eval: &Evaluation) -> H
         },
         forces,
     }
+}
+
+/// The scene of `state` (with its evaluation `eval`) over `course`, seen from `camera`, at
+/// `time_s` (the sky's and rotor's clock), with or without the force arrows.
+pub fn scene_of(
+    heli: &Helicopter,
+    state: &State,
+    eval: &Evaluation,
+    course: Option<&crate::world::course::Course>,
+    camera: crate::render::CameraKind,
+    show_forces: bool,
+    time_s: f64,
+) -> crate::render::SceneSnapshot {
+    let mut scene = crate::render::SceneSnapshot::new(helicopter_pose(heli, state, eval));
+    scene.course = course.cloned();
+    scene.camera = camera;
+    scene.show_forces = show_forces;
+    scene.time_s = time_s;
+    scene
 }

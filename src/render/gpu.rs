@@ -49,6 +49,11 @@ impl AdapterChoice {
             (choice, _) => Ok(choice),
         }
     }
+
+    /// The CLI's `--adapter`: the choice given, else `ROTORSIM_ADAPTER`, else auto.
+    pub fn or_env(choice: Option<AdapterChoice>) -> Result<AdapterChoice, RenderError> {
+        choice.map_or_else(|| AdapterChoice::Auto.resolve_env(), Ok)
+    }
 }
 
 /// The wgpu instance, adapter, device and queue.

@@ -29,10 +29,12 @@ pub mod rotor_mesh;
 pub mod scene;
 pub mod sequence;
 pub mod shaders;
+#[cfg(feature = "window")]
+pub mod window;
 
 pub use camera::Camera;
 pub use error::RenderError;
-pub use from_dynamics::helicopter_pose;
+pub use from_dynamics::{helicopter_pose, scene_of};
 pub use gpu::{AdapterChoice, Gpu};
 pub use offscreen::{Msaa, Offscreen, render_to_image, save_png};
 pub use renderer::Renderer;

@@ -22,7 +22,7 @@ pub const OFFSCREEN_SAMPLES: u32 = 4;
 /// of the 4-sample targets. With 2 cores only `Off` reaches 30 frames/s end to end
 /// (render, readback, PNG, file) through [`crate::render::sequence`]; use `X4` for stills
 /// and golden images, or on a real GPU where it is nearly free.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Msaa {
     /// One sample per pixel: aliased edges, fastest.
     Off,

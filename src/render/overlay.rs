@@ -1,9 +1,9 @@
-//! The HUD overlay pass: a CPU-drawn [`Canvas`] (the [`crate::hud`] on a transparent
+//! The HUD overlay pass: a CPU-drawn [`Canvas`] (the [`crate::viz::hud`] on a transparent
 //! background) uploaded as a texture each frame and alpha-blended over the scene, encoded
 //! after [`Renderer::encode`](crate::render::Renderer::encode) into the same target.
 
-use crate::plot::Canvas;
 use crate::render::shaders::full_source;
+use crate::viz::plot::Canvas;
 
 /// The overlay pipeline and its texture.
 #[derive(Debug)]

@@ -1,6 +1,5 @@
 //! `Renderer`: pipelines, per-frame buffers and the pass composition behind the single entry point.
 
-use crate::course::Course;
 use crate::render::RenderError;
 use crate::render::airframe_mesh::{self, MAIN_ROTOR_RADIUS_M, WHEEL_BOTTOM_BELOW_CG_M};
 use crate::render::camera::Camera;
@@ -12,6 +11,7 @@ use crate::render::mesh::{MeshBuilder, Vertex};
 use crate::render::rotor_mesh;
 use crate::render::scene::{CameraKind, SceneSnapshot};
 use crate::render::shaders;
+use crate::world::course::Course;
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
 

@@ -1,7 +1,7 @@
 //! `SceneSnapshot`: the plain data one frame is drawn from (no wgpu types; f64 as the dynamics uses).
 
-use crate::course::Course;
 use crate::render::RenderError;
+use crate::world::course::Course;
 use std::fmt;
 use std::str::FromStr;
 

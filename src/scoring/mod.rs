@@ -6,11 +6,7 @@
 
 use serde::Serialize;
 
-mod plot;
-
-pub use plot::score_figure;
-
-use crate::course::{Bound, Course, Detection, Signal, Tolerance, Window};
+use crate::world::course::{Bound, Course, Detection, Signal, Tolerance, Window};
 
 /// One sample of the flown trajectory (SI, world NED).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,7 +31,7 @@ pub struct Sample {
 
 impl Sample {
     /// The sample of a dynamics state whose wheels are `wheel_height_m` above the ground.
-    pub fn from_state(state: &crate::dynamics::State, wheel_height_m: f64) -> Self {
+    pub fn from_state(state: &crate::model::State, wheel_height_m: f64) -> Self {
         let (roll, pitch, yaw) = state.euler();
         let v = state.velocity_ned();
         Self {
@@ -198,7 +194,7 @@ pub fn signal_value(sig: Signal, s: &Sample, reference: f64) -> f64 {
         Signal::HeadingDeg => reference + wrap_deg(s.heading_rad.to_degrees() - reference),
         Signal::PitchDeg => s.pitch_rad.to_degrees(),
         Signal::RollDeg => s.roll_rad.to_degrees(),
-        Signal::GroundSpeedKt => horizontal_speed(s) / crate::units::MPS_PER_KT,
+        Signal::GroundSpeedKt => horizontal_speed(s) / crate::io::units::MPS_PER_KT,
         Signal::ManeuverTimeS => s.time_s,
     }
 }
@@ -302,6 +298,46 @@ impl LiveDetector {
 pub fn instantaneous_rating(t: &Tolerance, v: f64) -> Option<Rating> {
     (t.bound == Bound::PlusMinus)
         .then(|| rate(t.bound, (v - t.reference).abs(), t.desired, t.adequate))
+}
+
+impl Score {
+    /// The score as a text table: course, manoeuvre times, one line per criterion (limits,
+    /// worst value, when, result, unit), notes, the pilot `ratings` and the overall result.
+    pub fn to_table(&self, ratings: &[&str]) -> String {
+        use std::fmt::Write;
+        let mut t = String::new();
+        let _ = writeln!(t, "course: {}  (values: {})", self.course, self.provenance);
+        let _ = match self.end_s {
+            Some(e) => writeln!(
+                t,
+                "manoeuvre: start {:.2} s, end {:.2} s ({:.2} s)",
+                self.start_s,
+                e,
+                e - self.start_s
+            ),
+            None => writeln!(t, "manoeuvre: start {:.2} s, end not reached", self.start_s),
+        };
+        let _ = writeln!(
+            t,
+            "{:<24} {:>10} {:>10} {:>12} {:>8}  result",
+            "criterion", "desired", "adequate", "worst", "at (s)"
+        );
+        for c in &self.criteria {
+            let _ = writeln!(
+                t,
+                "{:<24} {:>10.2} {:>10.2} {:>12.2} {:>8.2}  {}   [{}]",
+                c.name, c.limit_desired, c.limit_adequate, c.worst, c.at_s, c.result, c.unit
+            );
+        }
+        for n in &self.notes {
+            let _ = writeln!(t, "note: {n}");
+        }
+        for rt in ratings {
+            let _ = writeln!(t, "pilot rating: {rt}");
+        }
+        let _ = writeln!(t, "overall: {}", self.overall);
+        t
+    }
 }
 
 /// Scores `samples` (in time order) against `course`.

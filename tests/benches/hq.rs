@@ -8,8 +8,8 @@ use rotorsim::analysis::frf::FrfConfig;
 use rotorsim::analysis::hq::{HqAxis, SweepTest, analyze_sweeps, drift_hold_gain, run_sweeps};
 use rotorsim::analysis::linearize;
 use rotorsim::analysis::sweep::SweepConfig;
-use rotorsim::autopilot::AutopilotGains;
-use rotorsim::dynamics::{Environment, Helicopter, TrimRequest, trim};
+use rotorsim::model::{Environment, Helicopter, TrimRequest, trim};
+use rotorsim::pilot::autopilot::AutopilotGains;
 use std::time::Duration;
 
 fn main() {
@@ -30,7 +30,7 @@ fn main() {
             ..SweepConfig::default()
         },
         records: 3,
-        dt: 1.0 / 256.0,
+        dt: rotorsim::session::DEFAULT_DT,
         drift_hold_pct_per_rad: drift_hold_gain(&lin, HqAxis::Roll, 0.3),
     };
     let gains = AutopilotGains::uh60a();

@@ -12,11 +12,11 @@
 //! lavapipe with 2 cores.
 
 use criterion::{Criterion, Throughput};
-use rotorsim::course::Course;
 use rotorsim::render::{
     AdapterChoice, CameraKind, Gpu, HelicopterPose, Msaa, Offscreen, SceneSnapshot,
     render_sequence, save_png,
 };
+use rotorsim::world::course::Course;
 use std::path::PathBuf;
 use std::time::Duration;
 

@@ -2,13 +2,14 @@
 //! Run with `cargo bench --bench step`; README quotes the medians.
 
 use criterion::Criterion;
-use rotorsim::autopilot::{Autopilot, AutopilotGains, Targets};
-use rotorsim::dynamics::{Environment, Helicopter, TrimRequest, trim};
-use rotorsim::units::MPS_PER_KT;
+use rotorsim::io::units::MPS_PER_KT;
+use rotorsim::model::{Environment, Helicopter, TrimRequest, trim};
+use rotorsim::pilot::autopilot::{Autopilot, AutopilotGains, Targets};
+use rotorsim::session::{Scenario, Session, StartCondition};
 use std::hint::black_box;
 use std::time::Duration;
 
-const DT: f64 = 1.0 / 256.0;
+const DT: f64 = rotorsim::session::DEFAULT_DT;
 
 fn benches(c: &mut Criterion) {
     let heli = Helicopter::uh60a();
@@ -24,8 +25,8 @@ fn benches(c: &mut Criterion) {
     }
     // The same steps in the solid airfield of a course (160 reference shapes + the markers),
     // and on the ground (wheels in contact), as `fly` and `autopilot` run them.
-    let course = rotorsim::course::Course::builtin("vertical-remask").expect("course");
-    let world = rotorsim::airfield::contact_world(Some(&course));
+    let course = rotorsim::world::course::Course::builtin("vertical-remask").expect("course");
+    let world = rotorsim::world::airfield::contact_world(Some(&course));
     let env_world = Environment {
         ground: &world,
         ..Environment::default()
@@ -62,6 +63,18 @@ fn benches(c: &mut Criterion) {
         height: Some(t.state.altitude()),
         ..Default::default()
     };
+    // The same hover step through the executive (pilot, sinks, events, live detector): the
+    // session's own cost is the difference to rk4_step_0kt.
+    let mut session =
+        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
+    c.bench_function("session_step_0kt", |b| {
+        b.iter(|| {
+            if session.time() > 10.0 {
+                session.reset();
+            }
+            black_box(session.step().expect("step"))
+        })
+    });
     let mut g = c.benchmark_group("simulate");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     g.bench_function("hover_hold_300s", |b| {

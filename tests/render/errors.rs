@@ -2,10 +2,10 @@
 
 use crate::common::gpu;
 use crate::scenes;
-use rotorsim::course::Course;
 use rotorsim::render::{
     AdapterChoice, CameraKind, Offscreen, RenderError, render_to_image, save_png,
 };
+use rotorsim::world::course::Course;
 
 #[test]
 fn unknown_camera_lists_valid_names() {

@@ -1,12 +1,12 @@
 //! Test scenes: hover over the vertical-remask course, forces on, a run down the accel-decel course.
 
-use rotorsim::course::Course;
 use rotorsim::render::airframe_mesh::{
     FIN_BODY_M, HUB_BODY_M, STABILATOR_BODY_M, TAIL_HUB_BODY_M, WHEEL_BOTTOM_BELOW_CG_M,
 };
 use rotorsim::render::{
     CameraKind, Component, ForceArrow, HelicopterPose, RotorState, SceneSnapshot,
 };
+use rotorsim::world::course::Course;
 
 /// CG z (NED, m) for a wheel height (m).
 pub fn cg_z_for_wheel_height(wheel_height_m: f64) -> f64 {

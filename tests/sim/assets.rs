@@ -1,9 +1,9 @@
 //! Every bundled asset parses, and bad parameter files give errors that name the file, the
 //! key and the reason.
 
-use rotorsim::autopilot::{AutopilotGains, UH60A_GAINS_TOML};
-use rotorsim::config::{ConfigError, load_helicopter, parse_toml};
-use rotorsim::dynamics::{HelicopterParams, ParamsError, UH60A_TOML};
+use rotorsim::io::config::{ConfigError, load_helicopter, parse_toml};
+use rotorsim::model::{HelicopterParams, ParamsError, UH60A_TOML};
+use rotorsim::pilot::autopilot::{AutopilotGains, UH60A_GAINS_TOML};
 
 #[test]
 fn bundled_files_load() {

@@ -87,7 +87,7 @@ fn a_bad_config_file_names_its_key() {
     let path = dir.join("bad.toml");
     std::fs::write(
         &path,
-        rotorsim::dynamics::UH60A_TOML.replace("chord_m = 0.527", "chord_m = \"wide\""),
+        rotorsim::model::UH60A_TOML.replace("chord_m = 0.527", "chord_m = \"wide\""),
     )
     .expect("write");
     let (ok, _, err) = rotorsim(&[
@@ -135,7 +135,7 @@ fn simulate_writes_one_row_per_step_and_reports_speed() {
     // It is a recording: it parses, and it names the integration step.
     let r = rotorsim::record::parse(&text, "sim.csv").expect("recording");
     assert_eq!(r.rows.len(), 512);
-    assert_eq!(r.meta.dt_s, 1.0 / 256.0);
+    assert_eq!(r.meta.dt_s, rotorsim::session::DEFAULT_DT);
 }
 
 #[test]

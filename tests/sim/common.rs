@@ -1,13 +1,11 @@
 //! Shared helpers for the sim tests.
 
-use rotorsim::autopilot::{Autopilot, AutopilotGains, Targets};
-use rotorsim::dynamics::{
-    Environment, Helicopter, PilotInputs, State, TrimPoint, TrimRequest, trim,
-};
-use rotorsim::units::MPS_PER_KT;
+use rotorsim::io::units::MPS_PER_KT;
+use rotorsim::model::{Environment, Helicopter, PilotInputs, State, TrimPoint, TrimRequest, trim};
+use rotorsim::pilot::autopilot::{Autopilot, AutopilotGains, Targets};
 
 /// Default integration step (s).
-pub const DT: f64 = 1.0 / 256.0;
+pub const DT: f64 = rotorsim::session::DEFAULT_DT;
 
 /// The bundled UH-60A.
 pub fn heli() -> Helicopter {

@@ -1,7 +1,7 @@
 //! Determinism: the same inputs give bit-identical states, and restarting from a saved state
 //! mid-flight continues with the same bits (no hidden state, no clocks, no hash iteration).
 
-use rotorsim::dynamics::{Environment, PilotInputs};
+use rotorsim::model::{Environment, PilotInputs};
 
 use crate::common::{DT, fly, heli, trim_at};
 
@@ -12,7 +12,7 @@ fn inputs_at(t: f64, trim: PilotInputs) -> PilotInputs {
     u
 }
 
-fn bits(s: &rotorsim::dynamics::State) -> Vec<u64> {
+fn bits(s: &rotorsim::model::State) -> Vec<u64> {
     s.to_vector()
         .iter()
         .chain([s.lambda0_main, s.lambda0_tail, s.time].iter())

@@ -8,11 +8,11 @@
 //! are the parameter file's (`[gear]`).
 
 use nalgebra::Vector3;
-use rotorsim::autopilot::Targets;
-use rotorsim::dynamics::{
+use rotorsim::model::{
     ContactEvents, ContactWorld, Environment, Helicopter, Obstacle, PilotInputs, State,
     TrimRequest, trim,
 };
+use rotorsim::pilot::autopilot::Targets;
 
 use crate::common::{DT, autopilot, heli};
 
@@ -145,13 +145,10 @@ fn a_10_m_s_drop_never_goes_through_the_ground_and_is_a_hard_landing() {
         .find(|e| e.touchdown_sink_rate.is_some())
         .expect("a touchdown");
     assert!(e.hard_landing, "{e:?}");
-    assert!(
-        e.describe().starts_with("hard_landing:"),
-        "{}",
-        e.describe()
-    );
+    let cell = rotorsim::session::Events::from(e).to_string();
+    assert!(cell.starts_with("hard_landing:"), "{cell}");
     let axle = lowest_axle(&h, &env, &states);
-    eprintln!("10 m/s drop: lowest axle {axle:.3} m, {}", e.describe());
+    eprintln!("10 m/s drop: lowest axle {axle:.3} m, {cell}");
     assert!(axle > 0.0, "a wheel axle went {axle} m below the ground");
     let lowest_cg = states
         .iter()

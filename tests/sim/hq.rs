@@ -239,7 +239,7 @@ fn heavy_noise_is_flagged_as_low_coherence() {
 fn quickness_of_a_first_order_rate_system_matches_its_closed_form() {
     let (k, tr, a) = (0.05, 0.4, 10.0);
     for width in [0.3f64, 0.6, 1.0, 2.0] {
-        let dt: f64 = 1.0 / 256.0;
+        let dt: f64 = rotorsim::session::DEFAULT_DT;
         let n = ((width + 4.0) / dt).round() as usize;
         let (mut p, mut phi) = (Vec::new(), Vec::new());
         for j in 0..=n {
@@ -280,8 +280,8 @@ mod nonlinear {
     use rotorsim::analysis::hq::{HqAxis, SweepTest, analyze_sweeps, drift_hold_gain, run_sweeps};
     use rotorsim::analysis::linearize;
     use rotorsim::analysis::sweep::SweepConfig;
-    use rotorsim::autopilot::AutopilotGains;
-    use rotorsim::dynamics::Environment;
+    use rotorsim::model::Environment;
+    use rotorsim::pilot::autopilot::AutopilotGains;
 
     use crate::common::{DT, heli, trim_at};
 

@@ -5,7 +5,7 @@
 //! round-off accumulated over ~10³ steps, not by the physics.
 
 use nalgebra::{UnitQuaternion, Vector3};
-use rotorsim::dynamics::{Environment, G0, PilotInputs, State, attitude_from_euler};
+use rotorsim::model::{Environment, G0, PilotInputs, State, attitude_from_euler};
 
 use crate::common::{DT, fly, heli, trim_at};
 

@@ -6,7 +6,7 @@
 
 use nalgebra::SVector;
 use rotorsim::analysis::{N_INPUTS, N_STATES, linearize};
-use rotorsim::dynamics::Environment;
+use rotorsim::model::Environment;
 
 use crate::common::{DT, fly, heli, trim_at};
 

@@ -14,5 +14,6 @@ mod main_rotor;
 mod record;
 mod robustness;
 mod scoring;
+mod session;
 mod stability;
 mod trim;

@@ -10,7 +10,7 @@
 //! flapping magnitude at µ = 0.15.
 
 use nalgebra::Vector3;
-use rotorsim::dynamics::{HelicopterParams, MainRotor, MainRotorInputs};
+use rotorsim::model::{HelicopterParams, MainRotor, MainRotorInputs};
 
 struct Case {
     mu: f64,

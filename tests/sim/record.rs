@@ -2,18 +2,19 @@
 //! truncated, wrong-version and NaN-holding files; a file cut off mid-line keeps every
 //! complete line.
 
-use rotorsim::dynamics::{Environment, PilotInputs};
+use rotorsim::model::{Environment, PilotInputs};
 use rotorsim::record::{COLUMNS, Meta, Recorder, config_hash, parse};
+use rotorsim::session::Events;
 
 use crate::common::{DT, heli, trim_at};
 
-fn recording(steps: usize) -> (String, Vec<rotorsim::dynamics::State>) {
+fn recording(steps: usize) -> (String, Vec<rotorsim::model::State>) {
     let h = heli();
     let env = Environment::default();
     let t = trim_at(&h, 30.0);
     let meta = Meta {
         rotorsim_version: "test".into(),
-        model_config_hash: config_hash(rotorsim::dynamics::UH60A_TOML),
+        model_config_hash: config_hash(rotorsim::model::UH60A_TOML),
         dt_s: DT,
         course: "none".into(),
         source: "test".into(),
@@ -26,7 +27,7 @@ fn recording(steps: usize) -> (String, Vec<rotorsim::dynamics::State>) {
         let mut u: PilotInputs = t.inputs;
         u.lat_cyclic_pct += (k as f64 * 0.05).sin();
         let out = h.step(&s, &u, &env, DT).expect("step");
-        rec.write(&s, &u, &out.at_start, &env, "cruise", "")
+        rec.write(&s, &u, &out.at_start, &env, "cruise", &Events::NONE)
             .expect("row");
         states.push(s);
         s = out.state;
@@ -53,7 +54,7 @@ fn round_trip_is_exact() {
     assert_eq!(r.meta.dt_s, DT);
     assert_eq!(
         r.meta.model_config_hash,
-        config_hash(rotorsim::dynamics::UH60A_TOML)
+        config_hash(rotorsim::model::UH60A_TOML)
     );
     assert_eq!(r.rows[5].phase, "cruise");
     // pandas/MATLAB friendly: one header line of the documented columns after '#' lines.

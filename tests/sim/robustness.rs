@@ -4,8 +4,8 @@
 //! rejected with an error.
 
 use nalgebra::Vector3;
-use rotorsim::dynamics::{Environment, PilotInputs, StepError, TrimRequest, trim};
-use rotorsim::units::MPS_PER_KT;
+use rotorsim::io::units::MPS_PER_KT;
+use rotorsim::model::{Environment, PilotInputs, StepError, TrimRequest, trim};
 
 use crate::common::{DT, heli};
 
@@ -37,7 +37,6 @@ fn ten_thousand_seconds_of_random_inputs_stay_finite() {
     let seconds_each = 2048.0;
     let mut total = 0.0;
     let mut rng = Rng(0x5EED);
-    let mut min_altitude = f64::INFINITY;
     let mut max_rate: f64 = 0.0;
     for (kt, climb) in starts {
         let mut req = TrimRequest::level(kt * MPS_PER_KT);
@@ -77,7 +76,6 @@ fn ten_thousand_seconds_of_random_inputs_stay_finite() {
                 .unwrap_or_else(|e| panic!("t = {:.3} s from {kt} kt: {e}", s.time));
             s = out.state;
             assert!(s.is_finite(), "non-finite state");
-            min_altitude = min_altitude.min(s.altitude());
             max_rate = max_rate.max(s.angular_velocity_body.norm());
             // Re-seat at trim a run that reaches the ground (it crashed: the gear tests cover
             // contact), climbs past the 5.8 km service ceiling or exceeds 150 m/s.
@@ -92,7 +90,6 @@ fn ten_thousand_seconds_of_random_inputs_stay_finite() {
         max_rate > 1.0,
         "inputs were not aggressive enough (max rate {max_rate} rad/s)"
     );
-    let _ = min_altitude;
 }
 
 #[test]

@@ -3,8 +3,8 @@
 //! Limits come from the bundled course file (ADS-33E-PRF §3.11.10, recalled values); the
 //! margins below (±0.05 of the limit) test the comparison, not the physics.
 
-use rotorsim::course::Course;
 use rotorsim::scoring::{Rating, Sample, score};
+use rotorsim::world::course::Course;
 
 const DT: f64 = 0.05;
 
@@ -181,10 +181,11 @@ fn bad_trajectories_are_errors() {
             .to_string()
             .contains("never started")
     );
-    let unscored = Course::builtin("accel-decel").expect("course");
-    if unscored.detection.is_none() {
-        assert!(score(&unscored, &still).is_err());
-    }
+    // A course without a [detection] block cannot be scored: a clear error, not a guess.
+    let mut unscored = course();
+    unscored.detection = None;
+    let e = score(&unscored, &clean(10.0)).expect_err("no detection");
+    assert!(e.to_string().contains("no [detection]"), "{e}");
 }
 
 #[test]

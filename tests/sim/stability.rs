@@ -3,7 +3,7 @@
 //! gust. Bounds are those of the issue (|u|, |v|, |w| < 0.5 m/s, heading within 2°, 60 s).
 
 use nalgebra::Vector3;
-use rotorsim::dynamics::{Environment, FlatGround};
+use rotorsim::model::{Environment, FlatGround};
 
 use crate::common::{DT, autopilot, fly, heli, hover_targets, trim_at};
 
@@ -12,9 +12,9 @@ fn open_loop_bare_airframe_hover_diverges_within_tens_of_seconds() {
     // The thesis's model has neither SCAS nor the TM-85890 pitch-bias actuator: the bare
     // airframe. (With the PBA on, its attitude and rate feedback changes the hover modes; see
     // `rotorsim linearize --speed 0`.)
-    let mut p = rotorsim::dynamics::HelicopterParams::uh60a();
+    let mut p = rotorsim::model::HelicopterParams::uh60a();
     p.controls.pitch_bias_actuator = false;
-    let h = rotorsim::dynamics::Helicopter::new(p);
+    let h = rotorsim::model::Helicopter::new(p);
     let env = Environment::default();
     let t = trim_at(&h, 0.0);
     // A 1 % lateral doublet (0.5 s each way) excites the hover oscillation.

@@ -7,8 +7,8 @@
 //! quasi-steady model cannot be expected to do better than that against a blade-element model;
 //! tighter bands would test the tuning, not the physics.
 
-use rotorsim::dynamics::{Environment, TrimRequest, trim, trim_sequence};
-use rotorsim::units::MPS_PER_KT;
+use rotorsim::io::units::MPS_PER_KT;
+use rotorsim::model::{Environment, TrimRequest, trim, trim_sequence};
 
 use crate::common::{heli, trim_at};
 
@@ -157,8 +157,8 @@ fn trim_converges_in_climb_descent_sideslip_and_turn() {
 #[test]
 fn unreachable_trim_is_an_error_with_a_report() {
     // 20 t is far beyond the power/collective available: the collective would leave its travel.
-    let h = rotorsim::dynamics::Helicopter::new(
-        rotorsim::dynamics::HelicopterParams::uh60a().with_mass(20_000.0),
+    let h = rotorsim::model::Helicopter::new(
+        rotorsim::model::HelicopterParams::uh60a().with_mass(20_000.0),
     );
     let err =
         trim(&h, &TrimRequest::level(0.0), &Environment::default()).expect_err("must not trim");

@@ -8,15 +8,16 @@ mod atmosphere;
 mod controls;
 mod empennage;
 mod fuselage;
-mod gear;
+pub mod ground;
 mod helicopter;
 mod loads;
 mod main_rotor;
 mod params;
 mod state;
 mod tail_rotor;
-mod terrain;
 mod trim;
+
+use ground::{gear, terrain};
 
 pub use atmosphere::{Air, G0, RHO0, isa};
 pub use controls::{BladePitch, FlightControls, InputError, PilotInputs, StickInches};

@@ -385,17 +385,17 @@ const BUILTIN: [(&str, &str, &str); 3] = [
     (
         "vertical-remask",
         "assets/courses/vertical_remask.toml",
-        include_str!("../assets/courses/vertical_remask.toml"),
+        include_str!("../../assets/courses/vertical_remask.toml"),
     ),
     (
         "accel-decel",
         "assets/courses/accel_decel.toml",
-        include_str!("../assets/courses/accel_decel.toml"),
+        include_str!("../../assets/courses/accel_decel.toml"),
     ),
     (
         "hover",
         "assets/courses/hover.toml",
-        include_str!("../assets/courses/hover.toml"),
+        include_str!("../../assets/courses/hover.toml"),
     ),
 ];
 
@@ -420,6 +420,20 @@ impl Course {
 
     /// Load a course file from disk.
     pub fn load(path: &Path) -> Result<Course, CourseError> {
+        Self::load_file(path)
+    }
+
+    /// A built-in course by name, or a course file (a name ending in `.toml` or an existing
+    /// path).
+    pub fn by_name_or_file(name: &str) -> Result<Course, CourseError> {
+        if name.ends_with(".toml") || Path::new(name).exists() {
+            Self::load_file(Path::new(name))
+        } else {
+            Self::builtin(name)
+        }
+    }
+
+    fn load_file(path: &Path) -> Result<Course, CourseError> {
         let text = std::fs::read_to_string(path).map_err(|source| CourseError::Read {
             path: path.display().to_string(),
             source,

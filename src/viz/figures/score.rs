@@ -1,10 +1,10 @@
 //! Score plots (pure): ground track, wheel height, heading and ground speed against time, with
 //! the course's desired/adequate bands and the out-of-tolerance stretches shaded.
 
-use crate::course::{Bound, Course, Signal, Tolerance};
-use crate::plot::font::draw_text;
-use crate::plot::{Axes, Canvas, Rgba, colors};
 use crate::scoring::{Rating, Sample, Score, applies_at, instantaneous_rating, signal_value};
+use crate::viz::plot::font::draw_text;
+use crate::viz::plot::{Axes, Canvas, Rgba, colors};
+use crate::world::course::{Bound, Course, Signal, Tolerance};
 
 const DESIRED: Rgba = [225, 175, 20, 255];
 const ADEQUATE: Rgba = [200, 40, 40, 255];

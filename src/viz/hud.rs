@@ -1,9 +1,9 @@
 //! The heads-up display burned into replay frames (pure CPU, drawn on a [`Canvas`]): flight
 //! data, control positions and, during an MTE, the timer and each criterion's live status.
 
-use crate::plot::font::{draw_text, text_width};
-use crate::plot::{Canvas, Rgba};
 use crate::scoring::Rating;
+use crate::viz::plot::font::{draw_text, text_width};
+use crate::viz::plot::{Canvas, Rgba};
 
 /// One criterion's live status.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,12 +65,12 @@ impl HudFrame {
     /// The flight data of `state` (with `eval` its evaluation, wheels `wheel_height_m` above
     /// the ground, `inputs` applied), with no MTE panel, alerts or help.
     pub fn flight(
-        state: &crate::dynamics::State,
-        eval: &crate::dynamics::Evaluation,
+        state: &crate::model::State,
+        eval: &crate::model::Evaluation,
         wheel_height_m: f64,
-        inputs: &crate::dynamics::PilotInputs,
+        inputs: &crate::model::PilotInputs,
     ) -> Self {
-        use crate::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
+        use crate::io::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
         let (roll, pitch, yaw) = state.euler();
         let v = state.velocity_ned();
         Self {
@@ -82,7 +82,7 @@ impl HudFrame {
             heading_deg: yaw.to_degrees().rem_euclid(360.0),
             pitch_deg: pitch.to_degrees(),
             roll_deg: roll.to_degrees(),
-            main_rotor_power_kw: eval.main_rotor.power / 1e3,
+            main_rotor_power_kw: eval.main_rotor.power / crate::io::units::W_PER_KW,
             controls_pct: inputs.to_array(),
             mte: None,
             alerts: Vec::new(),
@@ -91,12 +91,78 @@ impl HudFrame {
     }
 }
 
+/// How long an event's alert (hard landing, rotor strike) stays on the HUD (s): the same
+/// in `fly` (wall time) and `replay` (simulated time).
+pub const ALERT_S: f64 = 4.0;
+
+impl HudFrame {
+    /// The flight data and, on a course, the live MTE panel of a session's outputs.
+    pub fn from_outputs(o: &crate::session::Outputs<'_>) -> Self {
+        let mut hud = Self::flight(o.state, &o.eval, o.wheel_height_m, &o.inputs);
+        let sample = crate::scoring::Sample::from_state(o.state, o.wheel_height_m);
+        hud.mte = o
+            .course
+            .map(|c| MteStatus::live(c, o.phase, o.mte_start_s, o.mte_end_s, &sample));
+        hud
+    }
+}
+
+impl HudFrame {
+    /// A replayed frame: the flight data of `state` (recorded `row`, evaluation `eval`) and,
+    /// with a scored course, the MTE timer from the score's start and the live status of each
+    /// plus/minus criterion that applies then.
+    pub fn replayed(
+        row: &crate::record::Row,
+        state: &crate::model::State,
+        eval: &crate::model::Evaluation,
+        course: Option<&crate::world::course::Course>,
+        score: Option<&crate::scoring::Score>,
+    ) -> Self {
+        let mut hud = Self::flight(state, eval, row.wheel_height_m, &row.inputs);
+        let sample = crate::scoring::Sample::from_state(state, row.wheel_height_m);
+        hud.mte = course.map(|c| {
+            MteStatus::live(
+                c,
+                &row.phase,
+                score.map(|s| s.start_s).filter(|t0| sample.time_s >= *t0),
+                score.and_then(|s| s.end_s),
+                &sample,
+            )
+        });
+        hud
+    }
+}
+
+/// The alerts of `events` (time, text) raised in the last [`ALERT_S`] before `t`.
+pub fn recent_alerts(events: &[(f64, String)], t: f64) -> Vec<String> {
+    events
+        .iter()
+        .filter(|(at, _)| *at <= t + 1e-9 && t - at < ALERT_S)
+        .map(|(_, a)| a.clone())
+        .collect()
+}
+
+/// Draws `hud` over an image (a read-back frame), in place.
+pub fn burn_in(img: &mut image::RgbaImage, hud: &HudFrame) {
+    let (w, h) = img.dimensions();
+    let mut c = Canvas {
+        width: w,
+        height: h,
+        pixels: std::mem::take(img).into_raw(),
+    };
+    draw(&mut c, hud);
+    // `draw` keeps the canvas size, so the buffer always fits.
+    if let Some(out) = image::RgbaImage::from_raw(w, h, c.pixels) {
+        *img = out;
+    }
+}
+
 impl MteStatus {
     /// The MTE panel at sample `s` of a manoeuvre detected from `start_s` (none yet: the
     /// timer is blank) to `end_s`: the timer (frozen at the end) and every plus/minus
     /// criterion that applies now ([`crate::scoring::live_criteria`]).
     pub fn live(
-        course: &crate::course::Course,
+        course: &crate::world::course::Course,
         phase: &str,
         start_s: Option<f64>,
         end_s: Option<f64>,

@@ -8,13 +8,13 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use crate::dynamics::PilotInputs;
+use crate::model::PilotInputs;
 
 /// The four controls, in [`PilotInputs`] order.
 pub const CONTROLS: [&str; 4] = ["collective", "lon_cyclic", "lat_cyclic", "pedal"];
 
 /// The bundled default mapping.
-pub const DEFAULT_MAPPING_TOML: &str = include_str!("../assets/input/default.toml");
+pub const DEFAULT_MAPPING_TOML: &str = include_str!("../../assets/input/default.toml");
 
 /// What a control does when its device is unplugged in flight.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
@@ -212,6 +212,22 @@ pub enum MappingError {
 }
 
 impl InputMapping {
+    /// The HUD alerts for the controls whose device is `missing` (in [`CONTROLS`] order):
+    /// what the control does now (holds or centres).
+    pub fn disconnect_alerts(&self, missing: &[bool; 4]) -> Vec<String> {
+        let what = match self.on_disconnect {
+            OnDisconnect::Hold => "HOLDING",
+            OnDisconnect::Centre => "CENTRED",
+        };
+        (0..4)
+            .filter(|&i| missing[i])
+            .map(|i| {
+                let name = CONTROLS[i].to_uppercase().replace('_', " ");
+                format!("{name} DEVICE DISCONNECTED - {what}")
+            })
+            .collect()
+    }
+
     /// Parses and validates; `file` names it in errors.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, MappingError> {
         let m: InputMapping = toml::from_str(text).map_err(|e| MappingError::Parse {

@@ -2,8 +2,8 @@
 //! the course markers that stand up (poles, boards, walls, gates, cones), shared by the
 //! renderer (what is drawn) and the ground-contact world (what the wheels and the rotor hit).
 
-use crate::course::{Course, Marker};
-use crate::dynamics::{ContactWorld, Obstacle};
+use crate::model::{ContactWorld, Obstacle};
+use crate::world::course::{Course, Marker};
 
 /// Seed of the reference-shape placement (the same field every run).
 pub const REFERENCE_SEED: u64 = 0x5EED_60A0;
@@ -217,7 +217,7 @@ pub fn contact_world(course: Option<&Course>) -> ContactWorld {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::Ground;
+    use crate::model::Ground;
     use nalgebra::Vector3;
 
     #[test]

@@ -18,9 +18,9 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
-use super::loads::Loads;
-use super::params::{GearParams, WheelParams};
 use super::terrain::Ground;
+use crate::model::loads::Loads;
+use crate::model::params::{GearParams, WheelParams};
 
 /// Sliding speed below which a slipping wheel sticks again (m/s).
 const STICK_SPEED: f64 = 0.05;
@@ -71,7 +71,8 @@ pub struct GearOutput {
     pub wheels: [WheelOutput; 3],
 }
 
-/// What happened in one step.
+/// What happened in one step (the session turns it into typed
+/// [`Events`](crate::session::Events)).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactEvents {
     /// Largest sink rate of a wheel that touched down in this step (m/s), if any did.
@@ -80,25 +81,6 @@ pub struct ContactEvents {
     pub hard_landing: bool,
     /// The rotor disc began touching an obstacle or the ground in this step.
     pub rotor_strike: bool,
-}
-
-impl ContactEvents {
-    /// The recording's `event` cell: `hard_landing:4.87` (sink rate m/s), `rotor_strike`,
-    /// `touchdown:1.20`, joined by `;`; empty when nothing happened.
-    pub fn describe(&self) -> String {
-        let mut parts = Vec::new();
-        if let Some(v) = self.touchdown_sink_rate {
-            parts.push(if self.hard_landing {
-                format!("hard_landing:{v:.2}")
-            } else {
-                format!("touchdown:{v:.2}")
-            });
-        }
-        if self.rotor_strike {
-            parts.push("rotor_strike".to_string());
-        }
-        parts.join(";")
-    }
 }
 
 /// One wheel touching something at one state (world NED).

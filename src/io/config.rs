@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::dynamics::{HelicopterParams, ParamsError};
+use crate::model::{HelicopterParams, ParamsError};
 
 /// A configuration file that could not be read or is invalid.
 #[derive(Debug, thiserror::Error)]
@@ -56,4 +56,39 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(
         path: source_name.to_string(),
         message: e.to_string(),
     })
+}
+
+/// A helicopter parameter file's name and text, as recorded with a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConfigSource {
+    /// The file's path, or the bundled file's name.
+    pub name: String,
+    /// Its text.
+    pub text: String,
+}
+
+impl ConfigSource {
+    /// The file at `path`, or the bundled UH-60A when none is given.
+    pub fn load(path: Option<&Path>) -> Result<Self, ConfigError> {
+        Ok(match path {
+            Some(p) => Self {
+                name: p.display().to_string(),
+                text: read_text(p)?,
+            },
+            None => Self::bundled(),
+        })
+    }
+
+    /// The bundled UH-60A (`assets/helicopters/uh60a.toml`).
+    pub fn bundled() -> Self {
+        Self {
+            name: "assets/helicopters/uh60a.toml (bundled)".to_string(),
+            text: crate::model::UH60A_TOML.to_string(),
+        }
+    }
+
+    /// The parameters it holds.
+    pub fn params(&self) -> Result<HelicopterParams, ConfigError> {
+        Ok(HelicopterParams::from_toml_str(&self.text, &self.name)?)
+    }
 }

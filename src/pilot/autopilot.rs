@@ -11,7 +11,7 @@
 
 use serde::Deserialize;
 
-use crate::dynamics::{PilotInputs, State};
+use crate::model::{PilotInputs, State};
 
 /// PID gains; unused terms are zero. Signs are physical (see the gain file).
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
@@ -59,7 +59,7 @@ pub struct AutopilotGains {
 }
 
 /// The bundled gains.
-pub const UH60A_GAINS_TOML: &str = include_str!("../assets/autopilot/uh60a.toml");
+pub const UH60A_GAINS_TOML: &str = include_str!("../../assets/autopilot/uh60a.toml");
 
 impl AutopilotGains {
     /// The bundled UH-60A gains.

@@ -77,7 +77,7 @@ impl Empennage {
     /// The lateral-acceleration term (at most 0.0433·30·0.13 = 0.17°) is left out: it would
     /// make the loads depend on the accelerations they produce (an algebraic loop).
     pub fn scheduled_incidence(&self, veq: f64, q: f64, collective_pct: f64) -> f64 {
-        let veq_kt = veq / crate::units::MPS_PER_KT;
+        let veq_kt = veq / crate::io::units::MPS_PER_KT;
         let q_deg = q.to_degrees();
         let c = collective_pct;
         let deg = 42.0 + 0.16 * q_deg

@@ -1,20 +1,24 @@
 //! Open-loop test inputs added to one control axis (pure): steps and doublets.
 
-/// A control axis.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// A control axis (the CLI's `--axis coll|lon|lat|ped`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Axis {
     /// Collective lever.
+    #[value(name = "coll", alias = "collective")]
     Collective,
     /// Longitudinal cyclic.
+    #[value(name = "lon", alias = "longitudinal")]
     Longitudinal,
     /// Lateral cyclic.
+    #[value(name = "lat", alias = "lateral")]
     Lateral,
     /// Pedals.
+    #[value(name = "ped", alias = "pedal")]
     Pedal,
 }
 
 impl Axis {
-    /// Index in [`crate::dynamics::PilotInputs::to_array`].
+    /// Index in [`crate::model::PilotInputs::to_array`].
     pub fn index(self) -> usize {
         match self {
             Axis::Collective => 0,
@@ -26,7 +30,7 @@ impl Axis {
 }
 
 /// Shape of a test input.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Shape {
     /// No input.
     None,

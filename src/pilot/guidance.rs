@@ -1,15 +1,15 @@
 //! The scripted MTE pilot (pure): flies a course's route with the PID holds.
 //!
 //! A guidance layer turns the current leg of [`Course::route`] into references for
-//! [`Autopilot`](crate::autopilot::Autopilot): a horizontal velocity towards the leg's target
+//! [`Autopilot`](crate::pilot::autopilot::Autopilot): a horizontal velocity towards the leg's target
 //! with a braking profile (v ≤ √(2 a d), a = `BRAKE_M_S2`, and ≤ `POSITION_GAIN`·d near the
 //! point), resolved into the heading frame; a climb rate with the same shape; the course
 //! heading. A leg ends when the aircraft is within the waypoint's capture distance; after the
 //! last leg it holds the final point.
 
-use crate::autopilot::Targets;
-use crate::course::{Course, Waypoint};
-use crate::dynamics::State;
+use crate::model::State;
+use crate::pilot::autopilot::Targets;
+use crate::world::course::{Course, Waypoint};
 
 /// Deceleration used for the braking profile (m/s²).
 const BRAKE_M_S2: f64 = 1.6;
@@ -126,10 +126,10 @@ impl RoutePilot {
 
 /// The trimmed hover at the course's start point and heading (wheel height from the course).
 pub fn start_hover(
-    heli: &crate::dynamics::Helicopter,
+    heli: &crate::model::Helicopter,
     course: &Course,
-    env: &crate::dynamics::Environment<'_>,
-) -> Result<crate::dynamics::TrimPoint, crate::dynamics::TrimError> {
+    env: &crate::model::Environment<'_>,
+) -> Result<crate::model::TrimPoint, crate::model::TrimError> {
     let s = &course.start;
     trim_at_point(
         heli,
@@ -144,17 +144,17 @@ pub fn start_hover(
 /// A level trim at `airspeed` (m/s), placed over `ground_ned_m` at `wheel_height_m`, flying
 /// along `heading_rad`.
 pub fn trim_at_point(
-    heli: &crate::dynamics::Helicopter,
+    heli: &crate::model::Helicopter,
     airspeed: f64,
     ground_ned_m: [f64; 2],
     wheel_height_m: f64,
     heading_rad: f64,
-    env: &crate::dynamics::Environment<'_>,
-) -> Result<crate::dynamics::TrimPoint, crate::dynamics::TrimError> {
+    env: &crate::model::Environment<'_>,
+) -> Result<crate::model::TrimPoint, crate::model::TrimError> {
     use nalgebra::{UnitQuaternion, Vector3};
-    let mut req = crate::dynamics::TrimRequest::level(airspeed);
+    let mut req = crate::model::TrimRequest::level(airspeed);
     req.altitude = wheel_height_m + heli.params().gear.cg_above_wheels;
-    let mut t = crate::dynamics::trim(heli, &req, env)?;
+    let mut t = crate::model::trim(heli, &req, env)?;
     // The trim flies north; turn it onto the heading and put it over the point.
     t.state.world_from_body =
         UnitQuaternion::from_axis_angle(&Vector3::z_axis(), heading_rad) * t.state.world_from_body;

@@ -186,7 +186,7 @@ pub fn trim_from(
     let mut x = X::from([a[0], a[1], a[2], a[3], pitch_guess, roll_guess]);
     let mut lambda = (0.05, 0.05);
     let fail = |x: &X, it: u32, res: f64, reason: &str| TrimError {
-        airspeed_kt: req.airspeed / crate::units::MPS_PER_KT,
+        airspeed_kt: req.airspeed / crate::io::units::MPS_PER_KT,
         climb_rate: req.climb_rate,
         reason: reason.to_string(),
         iterations: it,

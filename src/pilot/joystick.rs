@@ -2,8 +2,8 @@
 //! values and buttons, and tracks plugging and unplugging. No device (or no gilrs backend)
 //! is not an error: the keyboard flies.
 
+use crate::pilot::input::{AxisReading, ButtonMapping, InputMapping};
 use gilrs::{Axis, Button, EventType, Gamepad, Gilrs};
-use rotorsim::input::{AxisReading, ButtonMapping, InputMapping};
 
 /// gilrs axis names accepted in mapping files.
 const AXES: [(&str, Axis); 8] = [
@@ -43,7 +43,7 @@ const BUTTONS: [(&str, Button); 20] = [
 
 /// Checks that every axis and button name in `m` is one gilrs knows (or `code:N`).
 pub fn validate_names(m: &InputMapping, file: &str) -> anyhow::Result<()> {
-    for (name, a) in rotorsim::input::CONTROLS.iter().zip(m.axes.as_array()) {
+    for (name, a) in crate::pilot::input::CONTROLS.iter().zip(m.axes.as_array()) {
         if let Some(a) = a
             && code_of(&a.axis).is_none()
             && !AXES.iter().any(|(n, _)| *n == a.axis)
@@ -135,6 +135,32 @@ impl Joysticks {
                 )),
             ),
         }
+    }
+
+    /// The start-up alerts: each device found (or none: the keyboard flies), and each
+    /// mapped axis whose device is not connected. Empty without a gilrs backend (that case
+    /// has its own message from [`Joysticks::open`]).
+    pub fn startup_messages(&self, mapping: &InputMapping) -> Vec<String> {
+        if self.gilrs.is_none() {
+            return Vec::new();
+        }
+        let names = self.names();
+        let mut out: Vec<String> = names.iter().map(|n| format!("JOYSTICK: {n}")).collect();
+        if names.is_empty() {
+            out.push("NO JOYSTICK - KEYBOARD (H FOR KEYS)".into());
+        }
+        for (i, ax) in mapping.axes.as_array().iter().enumerate() {
+            let Some(ax) = ax else { continue };
+            let dev = ax.device.to_lowercase();
+            if !dev.is_empty() && !names.iter().any(|n| n.to_lowercase().contains(&dev)) {
+                out.push(format!(
+                    "{}: DEVICE '{}' NOT FOUND - KEYBOARD",
+                    crate::pilot::input::CONTROLS[i].to_uppercase(),
+                    ax.device
+                ));
+            }
+        }
+        out
     }
 
     /// Names of the connected devices.

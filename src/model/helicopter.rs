@@ -213,6 +213,12 @@ impl Helicopter {
         &self.controls
     }
 
+    /// Height of the wheels above flat ground at `state` (m): the CG's altitude less the
+    /// gear's CG-above-wheels offset.
+    pub fn wheel_height(&self, state: &State) -> f64 {
+        state.altitude() - self.params.gear.cg_above_wheels
+    }
+
     /// The landing gear.
     pub fn gear(&self) -> &LandingGear {
         &self.gear
@@ -409,10 +415,10 @@ impl Helicopter {
     /// non-finite inputs, a bad `dt` or a diverged state are errors, never NaN states.
     ///
     /// ```
-    /// use rotorsim::dynamics::{Environment, Helicopter, TrimRequest, trim};
+    /// use rotorsim::model::{Environment, Helicopter, TrimRequest, trim};
     /// let heli = Helicopter::uh60a();
     /// let t = trim(&heli, &TrimRequest::level(0.0), &Environment::default()).unwrap();
-    /// let out = heli.step(&t.state, &t.inputs, &Environment::default(), 1.0 / 256.0).unwrap();
+    /// let out = heli.step(&t.state, &t.inputs, &Environment::default(), rotorsim::session::DEFAULT_DT).unwrap();
     /// assert!((out.state.velocity_body - t.state.velocity_body).norm() < 1e-3);
     /// ```
     pub fn step(

@@ -592,7 +592,7 @@ impl HelicopterParams {
             delta0: t.profile_drag_delta0,
             downwash_factor: t.downwash_factor,
             fin_blockage_factor: t.fin_blockage_factor,
-            blockage_fade_speed: t.blockage_fade_speed_kt * crate::units::MPS_PER_KT,
+            blockage_fade_speed: t.blockage_fade_speed_kt * crate::io::units::MPS_PER_KT,
         };
 
         let fu = &f.fuselage;

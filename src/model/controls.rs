@@ -217,7 +217,7 @@ impl FlightControls {
         if !self.p.pitch_bias_actuator {
             return 0.0;
         }
-        let v_kt = airspeed / crate::units::MPS_PER_KT;
+        let v_kt = airspeed / crate::io::units::MPS_PER_KT;
         let pct = -0.375 * pitch.to_degrees().clamp(-20.0, 20.0)
             - 0.13125 * q.to_degrees().clamp(-34.5, 34.5)
             + 0.0525 * (v_kt - 80.0).clamp(0.0, 100.0)

@@ -1,0 +1,419 @@
+//! The handling-qualities report as a value: [`HqReport::run`] flies (or reads) the test
+//! inputs and computes the frequency response, bandwidth / phase delay, Level and attitude
+//! quickness; it serializes to `results.json`, renders [`HqReport::to_markdown`], and holds
+//! the figures' data ([`HqReport::figures`]). The CLI only writes the files.
+
+use serde::Serialize;
+
+use crate::analysis::bandwidth::{Bandwidth, BandwidthConfig, ResponseType};
+use crate::analysis::bode::linear_response;
+use crate::analysis::boundaries::{
+    BANDWIDTH_TOML, BandwidthBoundaries, MteCategory, QUICKNESS_TOML, QuicknessBoundaries,
+};
+use crate::analysis::frf::{Frf, FrfConfig};
+use crate::analysis::history::TimeHistory;
+use crate::analysis::hq::{
+    HqAxis, QuicknessTest, SweepTest, analyze_sweeps, drift_hold_gain, run_quickness, run_sweeps,
+};
+use crate::analysis::linearize;
+use crate::analysis::sweep::SweepConfig;
+use crate::model::{Environment, Helicopter, TrimRequest, trim};
+use crate::pilot::autopilot::AutopilotGains;
+use crate::viz::plot::Canvas;
+
+/// Which tests a report runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum HqTests {
+    /// Frequency sweeps: bandwidth and phase delay.
+    Sweep,
+    /// Attitude quickness (roll, pitch).
+    Quickness,
+    /// Both.
+    All,
+}
+
+/// What to analyse.
+#[derive(Debug, Clone)]
+pub struct HqRequest {
+    /// Axis.
+    pub axis: HqAxis,
+    /// True airspeed of the level trim (kt).
+    pub airspeed_kt: f64,
+    /// Tests.
+    pub tests: HqTests,
+    /// Analyse this time history instead of flying sweeps.
+    pub input: Option<TimeHistory>,
+    /// Sweep: band and shape.
+    pub sweep: SweepConfig,
+    /// Sweep records.
+    pub records: usize,
+    /// MTE category for the Level.
+    pub mte: MteCategory,
+    /// Least-squares phase delay instead of the two-point one.
+    pub least_squares: bool,
+    /// Attitude-command response type (ωBW = ωBW,phase).
+    pub attitude_command: bool,
+    /// Integration step (s).
+    pub dt: f64,
+}
+
+/// One frequency-response point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FrfRow {
+    /// ω (rad/s).
+    pub omega_rad_s: f64,
+    /// Sweep estimate gain (dB).
+    pub gain_db: f64,
+    /// Sweep estimate phase (deg), on the metrics' branch.
+    pub phase_deg: f64,
+    /// Coherence γ².
+    pub coherence: f64,
+    /// Linear model gain (dB).
+    pub linear_gain_db: f64,
+    /// Linear model phase (deg).
+    pub linear_phase_deg: f64,
+}
+
+/// One quickness capture.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct QuicknessRow {
+    /// Pulse (% of travel).
+    pub pulse_pct: f64,
+    /// Δmin (deg).
+    pub delta_min_deg: f64,
+    /// Δpk (deg).
+    pub delta_pk_deg: f64,
+    /// Peak rate (deg/s).
+    pub peak_rate_deg_s: f64,
+    /// Quickness (1/s).
+    pub quickness_per_s: f64,
+    /// Level-1 boundary at Δmin (1/s).
+    pub level_1_boundary_per_s: Option<f64>,
+}
+
+/// The report.
+#[derive(Debug, Clone, Serialize)]
+pub struct HqReport {
+    /// Axis.
+    pub axis: HqAxis,
+    /// Trim airspeed (kt).
+    pub airspeed_kt: f64,
+    /// MTE category.
+    pub mte: MteCategory,
+    /// Where the bandwidth boundaries come from.
+    pub bandwidth_provenance: String,
+    /// Where the quickness boundaries come from.
+    pub quickness_provenance: String,
+    /// Frequency response (sweep tests).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequency_response: Option<Vec<FrfRow>>,
+    /// Bandwidth metrics (attitude axes).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub metrics: Option<Bandwidth>,
+    /// Level on the chart (provisional boundaries).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub level: Option<u8>,
+    /// Why the metrics could not be found.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// Quickness captures.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub quickness: Option<Vec<QuicknessRow>>,
+    /// The sweep time histories used.
+    #[serde(skip)]
+    pub sweeps: Vec<TimeHistory>,
+    /// The capture time histories used.
+    #[serde(skip)]
+    pub captures: Vec<TimeHistory>,
+    #[serde(skip)]
+    least_squares: bool,
+    #[serde(skip)]
+    chart: Option<crate::analysis::boundaries::BandwidthChart>,
+    #[serde(skip)]
+    quickness_boundary: Option<Vec<[f64; 2]>>,
+}
+
+/// Puts an attitude phase on the branch the metrics use: the first point in (−270°, 90°].
+fn anchor(mut p: Vec<f64>) -> Vec<f64> {
+    let shift = p.first().map_or(0.0, |&p0| {
+        let mut s = 0.0;
+        while p0 + s > 90.0 {
+            s -= 360.0;
+        }
+        while p0 + s <= -270.0 {
+            s += 360.0;
+        }
+        s
+    });
+    p.iter_mut().for_each(|v| *v += shift);
+    p
+}
+
+impl HqReport {
+    /// Trims `heli` at the request's airspeed, flies (or reads) the tests and computes the
+    /// report. `progress(label, fraction)` is called as the flights go.
+    pub fn run(
+        heli: &Helicopter,
+        req: &HqRequest,
+        progress: &mut dyn FnMut(&str, f64),
+    ) -> anyhow::Result<Self> {
+        let axis = req.axis;
+        let bw_bounds =
+            BandwidthBoundaries::parse(BANDWIDTH_TOML, "assets/ads33/bandwidth_hover.toml")?;
+        let q_bounds =
+            QuicknessBoundaries::parse(QUICKNESS_TOML, "assets/ads33/quickness_hover.toml")?;
+        let env = Environment::default();
+        let mps = req.airspeed_kt * crate::io::units::MPS_PER_KT;
+        let t = trim(heli, &TrimRequest::level(mps), &env)?;
+        let lin = linearize(heli, &t, &env);
+        let gains = AutopilotGains::uh60a();
+        let mut rep = HqReport {
+            axis,
+            airspeed_kt: req.airspeed_kt,
+            mte: req.mte,
+            bandwidth_provenance: bw_bounds.provenance.clone(),
+            quickness_provenance: q_bounds.provenance.clone(),
+            frequency_response: None,
+            metrics: None,
+            level: None,
+            error: None,
+            quickness: None,
+            sweeps: Vec::new(),
+            captures: Vec::new(),
+            least_squares: req.least_squares,
+            chart: None,
+            quickness_boundary: None,
+        };
+        if matches!(req.tests, HqTests::Sweep | HqTests::All) {
+            let recs = match &req.input {
+                Some(h) => vec![h.clone()],
+                None => {
+                    req.sweep.validate()?;
+                    let test = SweepTest {
+                        axis,
+                        sweep: req.sweep,
+                        records: req.records,
+                        dt: req.dt,
+                        drift_hold_pct_per_rad: drift_hold_gain(&lin, axis, 0.3),
+                    };
+                    run_sweeps(heli, &t, &env, &gains, &test, &mut |f| {
+                        progress("sweeps", f)
+                    })?
+                }
+            };
+            let (w_min, w_max) = (req.sweep.w_min_rad_s, req.sweep.w_max_rad_s);
+            let cfg = FrfConfig::for_band(w_min, w_max);
+            let bw_cfg = BandwidthConfig {
+                response_type: if req.attitude_command {
+                    ResponseType::Attitude
+                } else {
+                    ResponseType::Rate
+                },
+                least_squares: req.least_squares,
+                ..BandwidthConfig::default()
+            };
+            let an = analyze_sweeps(&recs, axis, &cfg, &bw_cfg)?;
+            let lr: Vec<_> = linear_response(
+                &lin,
+                axis.linear_row(),
+                axis.control().index(),
+                &an.frf.omega,
+            )
+            .iter()
+            .zip(&an.frf.omega)
+            .map(|(h, w)| {
+                let h = h * axis.control_sign();
+                if axis.is_attitude() {
+                    h / nalgebra::Complex::new(0.0, *w)
+                } else {
+                    h
+                }
+            })
+            .collect();
+            let (gain, phase) = (an.frf.gain_db(), anchor(an.frf.phase_deg()));
+            let lin_frf = Frf {
+                omega: an.frf.omega.clone(),
+                h: lr.clone(),
+                coherence: vec![1.0; lr.len()],
+            };
+            let (lgain, lphase) = (lin_frf.gain_db(), anchor(lin_frf.phase_deg()));
+            rep.frequency_response = Some(
+                (0..an.frf.omega.len())
+                    .map(|k| FrfRow {
+                        omega_rad_s: an.frf.omega[k],
+                        gain_db: gain[k],
+                        phase_deg: phase[k],
+                        coherence: an.frf.coherence[k],
+                        linear_gain_db: lgain[k],
+                        linear_phase_deg: lphase[k],
+                    })
+                    .collect(),
+            );
+            match &an.bandwidth {
+                Some(Ok(m)) => {
+                    let chart = axis.chart_axis().and_then(|c| bw_bounds.chart(c, req.mte));
+                    rep.level = chart.map(|c| c.level(m.bandwidth_rad_s, m.phase_delay_s));
+                    rep.chart = chart.cloned();
+                    rep.metrics = Some(*m);
+                }
+                Some(Err(e)) => rep.error = Some(e.to_string()),
+                None => {}
+            }
+            rep.sweeps = recs;
+        }
+        if matches!(req.tests, HqTests::Quickness | HqTests::All)
+            && matches!(axis, HqAxis::Roll | HqAxis::Pitch)
+        {
+            let amps = if axis == HqAxis::Roll {
+                vec![3.0, 6.0, 10.0, 15.0, 20.0, 25.0]
+            } else {
+                vec![2.0, 4.0, 6.0, 9.0, 12.0]
+            };
+            let qt = QuicknessTest {
+                axis,
+                amplitudes_pct: amps,
+                pulse_s: 1.0,
+                capture_s: 5.0,
+                hold: true,
+                hold_gain_pct_per_rad: drift_hold_gain(&lin, axis, 2.0),
+                dt: req.dt,
+            };
+            let caps = run_quickness(heli, &t, &env, &gains, &qt, &mut |f| {
+                progress("captures", f)
+            })?;
+            let chart = axis.chart_axis().and_then(|c| q_bounds.chart(c, req.mte));
+            rep.quickness = Some(
+                caps.iter()
+                    .map(|c| {
+                        let p = c.point;
+                        QuicknessRow {
+                            pulse_pct: c.amplitude_pct,
+                            delta_min_deg: p.delta_min.to_degrees(),
+                            delta_pk_deg: p.delta_pk.to_degrees(),
+                            peak_rate_deg_s: p.peak_rate.to_degrees(),
+                            quickness_per_s: p.quickness,
+                            level_1_boundary_per_s: chart
+                                .map(|ch| ch.level_1_at(p.delta_min.to_degrees())),
+                        }
+                    })
+                    .collect(),
+            );
+            rep.quickness_boundary = chart.map(|c| c.level_1.clone());
+            rep.captures = caps.into_iter().map(|c| c.history).collect();
+        }
+        Ok(rep)
+    }
+
+    /// The figures, as (file name, picture): `bode.png`, `bandwidth_chart.png`,
+    /// `quickness.png` where the report has their data.
+    pub fn figures(&self) -> Vec<(&'static str, Canvas)> {
+        use crate::viz::figures;
+        let mut out = Vec::new();
+        if let Some(f) = &self.frequency_response
+            && !f.is_empty()
+        {
+            let col = |g: fn(&FrfRow) -> f64| f.iter().map(g).collect::<Vec<f64>>();
+            out.push((
+                "bode.png",
+                figures::bode(
+                    &col(|r| r.omega_rad_s),
+                    &col(|r| r.gain_db),
+                    &col(|r| r.phase_deg),
+                    &col(|r| r.coherence),
+                    &col(|r| r.linear_gain_db),
+                    &col(|r| r.linear_phase_deg),
+                    self.metrics.as_ref(),
+                ),
+            ));
+        }
+        if let (Some(c), Some(m)) = (&self.chart, &self.metrics) {
+            out.push((
+                "bandwidth_chart.png",
+                figures::bandwidth_chart(c, m.bandwidth_rad_s, m.phase_delay_s),
+            ));
+        }
+        if let (Some(b), Some(q)) = (&self.quickness_boundary, &self.quickness) {
+            let pts: Vec<(f64, f64)> = q
+                .iter()
+                .map(|r| (r.delta_min_deg, r.quickness_per_s))
+                .collect();
+            out.push(("quickness.png", figures::quickness(b, &pts)));
+        }
+        out
+    }
+
+    /// The Markdown report (figures referenced by their file names).
+    pub fn to_markdown(&self) -> String {
+        let axis = self.axis;
+        let mut md = format!(
+            "# Handling-qualities report: {} ({}), {} kt\n\n> **Boundaries are provisional.** {}; {}.\n\n",
+            format!("{axis:?}").to_lowercase(),
+            axis.response_name(),
+            self.airspeed_kt,
+            self.bandwidth_provenance,
+            self.quickness_provenance
+        );
+        if self.frequency_response.is_some() {
+            md += "## Frequency response\n\n![Bode](bode.png)\n\nBlue: nonlinear sweep estimate (composite Hann windows); green: exact Bode of the linearised model (bare airframe, all loops open); red lines: ωBW, ω180, 2ω180.\n\n";
+            match (&self.metrics, &self.error) {
+                (Some(m), _) => {
+                    md += &format!(
+                        "| metric | value |\n|---|---|\n| ω180 | {:.3} rad/s |\n| ωBW,phase | {:.3} rad/s |\n| ωBW,gain | {} |\n| ωBW ({:?} response: {}) | {:.3} rad/s |\n| τp ({}) | {:.4} s |\n| min γ² in band | {:.3} ({}) |\n| PIO-prone (ωBW,gain < ωBW,phase) | {} |\n| Level ({:?}) | {} (provisional boundaries) |\n\n",
+                        m.w180_rad_s,
+                        m.bandwidth_phase_rad_s,
+                        m.bandwidth_gain_rad_s
+                            .map_or("not reached".into(), |g| format!("{g:.3} rad/s")),
+                        m.response_type,
+                        if m.response_type == ResponseType::Rate {
+                            "min of gain and phase"
+                        } else {
+                            "phase"
+                        },
+                        m.bandwidth_rad_s,
+                        if self.least_squares {
+                            "least squares"
+                        } else {
+                            "two-point"
+                        },
+                        m.phase_delay_s,
+                        m.min_coherence_in_band,
+                        if m.coherence_ok {
+                            "≥ 0.6"
+                        } else {
+                            "BELOW 0.6: do not trust"
+                        },
+                        m.pio_prone,
+                        self.mte,
+                        self.level.map_or("no chart".into(), |l| l.to_string()),
+                    );
+                    if self.chart.is_some() {
+                        md += "![Bandwidth chart](bandwidth_chart.png)\n\n";
+                    }
+                }
+                (None, Some(e)) => md += &format!("Metrics not available: {e}\n\n"),
+                (None, None) => {
+                    md += "Heave: ḣ/δcoll frequency response only (ADS-33 heave uses a time-domain fit, not done here).\n\n"
+                }
+            }
+        }
+        if let Some(q) = &self.quickness {
+            md += "## Attitude quickness\n\nPulse of 1 s on the control, then the new attitude is held. \n\n| pulse % | Δmin deg | peak rate deg/s | Q 1/s | Level-1 boundary 1/s |\n|---|---|---|---|---|\n";
+            for r in q {
+                md += &format!(
+                    "| {} | {:.1} | {:.1} | {:.2} | {} |\n",
+                    r.pulse_pct,
+                    r.delta_min_deg,
+                    r.peak_rate_deg_s,
+                    r.quickness_per_s,
+                    r.level_1_boundary_per_s
+                        .map_or("-".into(), |v| format!("{v:.2}"))
+                );
+            }
+            if self.quickness_boundary.is_some() {
+                md += "\n![Quickness](quickness.png)\n\n";
+            }
+        }
+        md += "Records used: `records/*.csv` (time, inputs, rates, attitude, climb; for other tools).\n";
+        md
+    }
+}

@@ -1,0 +1,109 @@
+//! Trims as a table: one row per airspeed in the units people read, for `rotorsim trim`,
+//! the validation report and scripts.
+
+use crate::io::units::W_PER_KW;
+use crate::model::TrimPoint;
+
+/// One trim as a table row, in the units people read (kt, %, deg, kW).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct TrimRow {
+    /// True airspeed (kt).
+    pub airspeed_kt: f64,
+    /// Collective (% of travel).
+    pub collective_pct: f64,
+    /// Longitudinal cyclic (% of travel).
+    pub lon_cyclic_pct: f64,
+    /// Lateral cyclic (% of travel).
+    pub lat_cyclic_pct: f64,
+    /// Pedals (% of travel).
+    pub pedal_pct: f64,
+    /// Main-rotor collective pitch at 75 % radius (deg).
+    pub theta0_75_deg: f64,
+    /// Longitudinal cyclic pitch θ1s (deg).
+    pub theta1s_deg: f64,
+    /// Lateral cyclic pitch θ1c (deg).
+    pub theta1c_deg: f64,
+    /// Tail-rotor collective pitch (deg).
+    pub theta_tr_deg: f64,
+    /// Pitch attitude (deg).
+    pub pitch_deg: f64,
+    /// Roll attitude (deg).
+    pub roll_deg: f64,
+    /// Main-rotor power (kW).
+    pub main_rotor_power_kw: f64,
+    /// Tail-rotor power (kW).
+    pub tail_rotor_power_kw: f64,
+    /// Newton iterations.
+    pub iterations: u32,
+    /// Whether it converged.
+    pub converged: bool,
+}
+
+/// The columns of [`TrimRow::cells`], in order.
+pub const COLUMNS: [&str; 15] = [
+    "airspeed_kt",
+    "collective_pct",
+    "lon_cyclic_pct",
+    "lat_cyclic_pct",
+    "pedal_pct",
+    "theta0_75_deg",
+    "theta1s_deg",
+    "theta1c_deg",
+    "theta_tr_deg",
+    "pitch_deg",
+    "roll_deg",
+    "main_rotor_power_kw",
+    "tail_rotor_power_kw",
+    "iterations",
+    "converged",
+];
+
+impl TrimRow {
+    /// The row of trim `t` at `kt` knots (`twist`: the blade twist, rad, for θ0.75).
+    pub fn new(kt: f64, twist: f64, t: &TrimPoint) -> Self {
+        let (roll, pitch, _) = t.state.euler();
+        let b = t.state.blade_pitch;
+        TrimRow {
+            airspeed_kt: kt,
+            collective_pct: t.inputs.collective_pct,
+            lon_cyclic_pct: t.inputs.lon_cyclic_pct,
+            lat_cyclic_pct: t.inputs.lat_cyclic_pct,
+            pedal_pct: t.inputs.pedal_pct,
+            theta0_75_deg: (b.theta0 + 0.75 * twist).to_degrees(),
+            theta1s_deg: b.theta1s.to_degrees(),
+            theta1c_deg: b.theta1c.to_degrees(),
+            theta_tr_deg: b.theta0t.to_degrees(),
+            pitch_deg: pitch.to_degrees(),
+            roll_deg: roll.to_degrees(),
+            main_rotor_power_kw: t.evaluation.main_rotor.power / W_PER_KW,
+            tail_rotor_power_kw: t.evaluation.tail_rotor.power / W_PER_KW,
+            iterations: t.iterations,
+            converged: true,
+        }
+    }
+}
+
+impl TrimRow {
+    /// The cells as text (3 decimals; power to 0.1 kW).
+    pub fn cells(&self) -> Vec<String> {
+        let r = self;
+        let f = |x: f64| format!("{x:.3}");
+        vec![
+            f(r.airspeed_kt),
+            f(r.collective_pct),
+            f(r.lon_cyclic_pct),
+            f(r.lat_cyclic_pct),
+            f(r.pedal_pct),
+            f(r.theta0_75_deg),
+            f(r.theta1s_deg),
+            f(r.theta1c_deg),
+            f(r.theta_tr_deg),
+            f(r.pitch_deg),
+            f(r.roll_deg),
+            format!("{:.1}", r.main_rotor_power_kw),
+            format!("{:.1}", r.tail_rotor_power_kw),
+            r.iterations.to_string(),
+            r.converged.to_string(),
+        ]
+    }
+}

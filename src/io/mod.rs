@@ -1,0 +1,7 @@
+//! I/O boundaries: reading parameter files with errors that name the file and key
+//! ([`config`]), terminal tables and progress ([`table`]), and the unit conversions used
+//! there ([`units`]).
+
+pub mod config;
+pub mod table;
+pub mod units;

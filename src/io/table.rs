@@ -1,0 +1,94 @@
+//! Terminal output at the I/O boundary: tables as text, CSV or JSON ([`print_table`]) and
+//! progress reports ([`Progress`]) that stay one line per 10 % off a terminal.
+
+/// Output format for tables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Aligned text columns.
+    Table,
+    /// Comma-separated values with a header line.
+    Csv,
+    /// JSON.
+    Json,
+}
+
+/// Progress on stderr: a bar redrawn in place on a terminal; off a terminal (a CI log) one
+/// line per 10 %, never a carriage return.
+pub struct Progress {
+    /// The label.
+    pub label: String,
+    tty: bool,
+    last: i64,
+}
+
+impl Progress {
+    /// A progress report labelled `label`.
+    pub fn new(label: &str) -> Self {
+        use std::io::IsTerminal;
+        let tty = std::io::stderr().is_terminal();
+        Self {
+            label: label.into(),
+            tty,
+            last: -1,
+        }
+    }
+
+    /// Reports `fraction` (0..1) done; `what` is appended (e.g. `12/40 frames`).
+    pub fn update(&mut self, fraction: f64, what: &str) {
+        let pct = (fraction.clamp(0.0, 1.0) * 100.0).floor() as i64;
+        let step = if self.tty { 1 } else { 10 };
+        if pct / step == self.last / step && self.last >= 0 {
+            return;
+        }
+        self.last = pct;
+        let n = (pct / 4) as usize;
+        let bar = format!(
+            "{} [{}{}] {pct:>3}% {what}",
+            self.label,
+            "#".repeat(n),
+            ".".repeat(25 - n)
+        );
+        if self.tty {
+            eprint!("\r{bar}");
+            if pct >= 100 {
+                eprintln!();
+            }
+        } else {
+            eprintln!("{bar}");
+        }
+    }
+}
+
+/// Prints `rows` as JSON, CSV (`columns` then `cells`) or aligned text columns.
+pub fn print_table<T: serde::Serialize>(
+    format: Format,
+    columns: &[&str],
+    cells: &[Vec<String>],
+    rows: &T,
+) -> anyhow::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match format {
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(rows)?)?,
+        Format::Csv => {
+            writeln!(out, "{}", columns.join(","))?;
+            for r in cells {
+                writeln!(out, "{}", r.join(","))?;
+            }
+        }
+        Format::Table => {
+            let widths: Vec<usize> = columns.iter().map(|c| c.len().max(8) + 1).collect();
+            let line = |cells: &mut dyn Iterator<Item = &str>| {
+                cells
+                    .zip(&widths)
+                    .map(|(c, w)| format!("{c:>w$}"))
+                    .collect::<String>()
+            };
+            writeln!(out, "{}", line(&mut columns.iter().copied()))?;
+            for r in cells {
+                writeln!(out, "{}", line(&mut r.iter().map(String::as_str)))?;
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,220 @@
+//! The executive: the scripted vertical remask flown through a `Session` with the recorder
+//! as a sink, read back by the one reader, scored, and verified bit for bit — the
+//! autopilot → record → score → verify pipeline in the pure core. Also the session's own
+//! contract: bounded real-time catch-up, reset, a model stop reported once, a failing sink
+//! stopping the run with its name.
+//!
+//! References: the score must match `rotorsim autopilot`'s (adequate on the bundled remask,
+//! README); verification is exact (bits), so there is no tolerance to choose.
+
+use std::io::Write;
+use std::sync::{Arc, Mutex};
+
+use rotorsim::model::{Helicopter, PilotInputs};
+use rotorsim::record::{Divergence, Meta, Recorder, parse};
+use rotorsim::scoring::{Rating, score};
+use rotorsim::session::{
+    DEFAULT_DT, MAX_CATCH_UP_S, Scenario, ScriptedPilot, Session, SessionError, Sink, SinkError,
+    StartCondition, StepCounter, StepData,
+};
+use rotorsim::world::course::Course;
+
+/// A writer into a shared buffer.
+#[derive(Clone, Default)]
+struct Shared(Arc<Mutex<Vec<u8>>>);
+
+impl Write for Shared {
+    fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+        self.0
+            .lock()
+            .map_err(|_| std::io::Error::other("poisoned"))?
+            .extend_from_slice(b);
+        Ok(b.len())
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+fn remask_session(heli: &Helicopter) -> Session {
+    let course = Course::builtin("vertical-remask").expect("course");
+    let s = Session::new(
+        heli.clone(),
+        Scenario::new(Some(course.clone())),
+        StartCondition::Hover,
+    )
+    .expect("trim");
+    let pilot = ScriptedPilot::route(&course, 3.0, heli, s.start().reference);
+    s.with_pilot(pilot)
+}
+
+#[test]
+fn autopilot_record_score_verify_pipeline() {
+    let heli = Helicopter::uh60a();
+    let course = Course::builtin("vertical-remask").expect("course");
+    let mut session = remask_session(&heli);
+    let buf = Shared::default();
+    let meta = Meta {
+        format_version: rotorsim::record::FORMAT_VERSION,
+        dt_s: DEFAULT_DT,
+        course: course.name.clone(),
+        ..Default::default()
+    };
+    session.attach(Box::new(
+        Recorder::new(buf.clone(), &meta, &heli).expect("header"),
+    ));
+    let mut finished = None;
+    while session.time() < 60.0 {
+        session.step().expect("step");
+        if session.route_finished() {
+            let f = *finished.get_or_insert(session.time());
+            if session.time() - f > 25.0 {
+                break;
+            }
+        }
+    }
+    assert!(
+        finished.is_some(),
+        "the scripted pilot did not finish the route"
+    );
+    session.finish().expect("finish");
+    let text = String::from_utf8(buf.0.lock().expect("buffer").clone()).expect("utf8");
+    let rec = parse(&text, "remask.csv").expect("parse");
+    assert!(!rec.truncated);
+    let sc = score(&course, &rec.samples()).expect("score");
+    assert!(
+        matches!(sc.overall, Rating::Desired | Rating::Adequate),
+        "remask scored {}",
+        sc.overall
+    );
+    let v = rec.verify(&heli).expect("re-simulates bit for bit");
+    assert_eq!(v.states.len(), rec.rows.len());
+
+    // One recorded value changed in its last bit: verification names the field and time.
+    let mut bad = rec.clone();
+    let k = bad.rows.len() / 2;
+    bad.rows[k].state.velocity_body.y =
+        f64::from_bits(bad.rows[k].state.velocity_body.y.to_bits() ^ 1);
+    match bad.verify(&heli) {
+        Err(Divergence::Field { field, time_s, .. }) => {
+            assert_eq!(field, "v_m_s");
+            assert_eq!(time_s, bad.rows[k].state.time);
+        }
+        other => panic!("expected a divergence in v_m_s, got {other:?}"),
+    }
+    // A different model diverges too.
+    let heavy = Helicopter::new(heli.params().clone().with_mass(7000.0));
+    assert!(rec.verify(&heavy).is_err());
+}
+
+#[test]
+fn advance_runs_the_owed_steps_with_a_bounded_catch_up() {
+    let mut s = Session::new(
+        Helicopter::uh60a(),
+        Scenario::new(None),
+        StartCondition::Hover,
+    )
+    .expect("trim");
+    let counter = StepCounter::default();
+    s.attach(Box::new(counter.clone()));
+    let r = s.advance(1.0 / 64.0).expect("advance");
+    assert_eq!(r.steps, 4);
+    // A 2 s stall catches up at most MAX_CATCH_UP_S of simulated time.
+    let r = s.advance(2.0).expect("advance");
+    assert_eq!(r.steps as f64, (MAX_CATCH_UP_S / DEFAULT_DT).floor());
+    assert_eq!(counter.count(), 4 + r.steps as u64);
+    assert!((s.clock().dropped_s() - (2.0 - MAX_CATCH_UP_S)).abs() < 1e-12);
+    // Paused: no steps.
+    s.clock_mut().set_paused(true);
+    assert_eq!(s.advance(1.0).expect("advance").steps, 0);
+    // Reset: back to the start state, bit for bit.
+    s.reset();
+    assert_eq!(s.state().to_vector(), s.start().state.to_vector());
+    assert_eq!(s.time(), s.start().state.time);
+}
+
+#[test]
+fn a_model_stop_is_reported_once_and_cleared_by_reset() {
+    let mut s = Session::new(
+        Helicopter::uh60a(),
+        Scenario::new(None),
+        StartCondition::Hover,
+    )
+    .expect("trim");
+    let mut u: PilotInputs = s.start().inputs;
+    u.collective_pct = f64::NAN;
+    s.set_inputs(u);
+    let r = s.advance(0.1).expect("advance");
+    assert!(r.stopped.is_some(), "a NaN input must stop the model");
+    assert_eq!(r.steps, 0);
+    let r = s.advance(0.1).expect("advance");
+    assert!(
+        r.stopped.is_none() && r.steps == 0,
+        "reported once, then held"
+    );
+    assert!(s.stopped().is_some());
+    assert!(matches!(s.step(), Err(SessionError::Model(_))));
+    s.reset();
+    s.set_inputs(s.start().inputs);
+    assert!(s.stopped().is_none());
+    assert!(s.step().is_ok());
+}
+
+struct Failing;
+
+impl Sink for Failing {
+    fn name(&self) -> &str {
+        "failing sink"
+    }
+    fn on_step(&mut self, d: &StepData<'_>) -> Result<(), SinkError> {
+        if d.state.time > 0.05 {
+            Err("disk full".into())
+        } else {
+            Ok(())
+        }
+    }
+}
+
+#[test]
+fn a_failing_sink_stops_the_run_with_its_name() {
+    let mut s = Session::new(
+        Helicopter::uh60a(),
+        Scenario::new(None),
+        StartCondition::Hover,
+    )
+    .expect("trim");
+    s.attach(Box::new(Failing));
+    let e = (0..100)
+        .find_map(|_| s.step().err())
+        .expect("the sink fails within 100 steps");
+    let msg = e.to_string();
+    assert!(
+        msg.contains("failing sink") && msg.contains("disk full"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn start_conditions_parse_and_resolve() {
+    for (text, ok) in [
+        ("ground", true),
+        ("hover", true),
+        ("60", true),
+        ("151", false),
+        ("nan", false),
+        ("fast", false),
+    ] {
+        assert_eq!(text.parse::<StartCondition>().is_ok(), ok, "{text}");
+    }
+    let heli = Helicopter::uh60a();
+    let g =
+        Session::new(heli.clone(), Scenario::new(None), StartCondition::Ground).expect("ground");
+    assert!(heli.wheel_height(g.state()).abs() < 0.5, "on the wheels");
+    assert_eq!(g.start().inputs.collective_pct, 0.0);
+    let lvl = Session::new(heli, Scenario::new(None), "60".parse().expect("60")).expect("level");
+    let v = lvl.state().velocity_body.x;
+    assert!(
+        (v - 60.0 * rotorsim::io::units::MPS_PER_KT).abs() < 0.5,
+        "{v}"
+    );
+}
