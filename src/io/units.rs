@@ -1,7 +1,7 @@
 //! Unit conversions used at the I/O boundaries. Inside, everything is SI and radians.
 
 /// Metres per second per knot.
-pub const MPS_PER_KT: f64 = 0.514_444;
+pub const MPS_PER_KT: f64 = 1852.0 / 3600.0;
 /// Metres per foot.
 pub const M_PER_FT: f64 = 0.3048;
 /// Watts per kilowatt.
