@@ -191,7 +191,9 @@ impl MainRotor {
 
         // Quasi-steady flapping in wind axes (harmonic balance of the centre-spring flap
         // equation β'' + λβ² β = γ/2 ∫ r̄ (ū_T² θ + ū_T ū_P) dr̄ + 2(p̄ cos ψ − q̄ sin ψ)).
-        let g2 = 0.5 * p.lock_number;
+        // γ = ρ a c R⁴ / Iβ: the file gives it at sea-level ISA (uh60a.md [S1]); it scales with
+        // the air density (the thesis flew sea level only, so its γ was a constant).
+        let g2 = 0.5 * p.lock_number * inp.density / super::RHO0;
         let lb2 = p.flap_frequency_ratio_sq;
         let kb = lb2 - 1.0;
         let m0 = lz / 3.0

@@ -205,7 +205,7 @@ pub struct MainRotorParams {
     pub lift_slope: f64,
     /// Linear twist θtw (rad), root to tip.
     pub twist: f64,
-    /// Lock number γ.
+    /// Lock number γ at sea-level ISA density (scaled with ρ/ρ0 in flight).
     pub lock_number: f64,
     /// Flap frequency ratio squared λβ².
     pub flap_frequency_ratio_sq: f64,
@@ -246,7 +246,7 @@ pub struct TailRotorParams {
     pub k3: f64,
     /// Cant angle Γ (rad): thrust points right and Γ up.
     pub cant: f64,
-    /// Lock number.
+    /// Lock number at sea-level ISA density (scaled with ρ/ρ0 in flight).
     pub lock_number: f64,
     /// Profile drag δ0T.
     pub delta0: f64,

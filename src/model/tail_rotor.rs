@@ -79,7 +79,8 @@ impl TailRotor {
         let mu = v_in_plane.norm() / omega_r;
         let mu2 = mu * mu;
         // δ3: θ* = θ0T − k3 β0T(θ*), β0T = γT/8 [θ*(1+µ²) + θtw(4/5 + 2µ²/3) + 4/3 (µz − λ)].
-        let g8 = p.lock_number / 8.0;
+        // γT at sea-level ISA in the file; it scales with the air density (as the main rotor's).
+        let g8 = p.lock_number * inp.density / super::RHO0 / 8.0;
         let den = 1.0 + p.k3 * g8 * (1.0 + mu2);
         let th_a =
             (inp.theta0 - p.k3 * g8 * (p.twist * (0.8 + 2.0 * mu2 / 3.0) + 4.0 / 3.0 * mu_z)) / den;
