@@ -23,7 +23,8 @@
 //!   the course files only.
 //! - [`analysis`]: linearisation, modes, and the ADS-33 handling-qualities pipeline (sweeps,
 //!   FRF, bandwidth / phase delay, quickness) ending in a serializable
-//!   [`analysis::report::HqReport`].
+//!   [`analysis::report::HqReport`], and the model against UH-60A flight test
+//!   ([`analysis::validation`], `rotorsim validate`).
 //! - [`viz`]: CPU pictures — plot kit, HUD ([`viz::hud`]) and report figures
 //!   ([`viz::figures`]).
 //! - `render` (feature `render`): the wgpu renderer; one entry point

@@ -2,7 +2,7 @@
 //! handling-qualities pipeline — sweeps ([`sweep`]), frequency response ([`frf`]), metrics
 //! ([`bandwidth`], [`quickness`]), Level boundaries from data ([`boundaries`]), the linear
 //! cross-check ([`bode`]), time histories ([`history`]), the virtual flight test ([`hq`]) and
-//! its report ([`report`]), and trim tables ([`trim_table`]).
+//! its report ([`report`]), trim tables ([`trim_table`]) and the model against flight test ([`validation`]).
 
 pub mod bandwidth;
 pub mod bode;
@@ -15,5 +15,6 @@ pub mod quickness;
 pub mod report;
 pub mod sweep;
 pub mod trim_table;
+pub mod validation;
 
 pub use linearize::{INPUT_NAMES, LinearModel, Mode, N_INPUTS, N_STATES, STATE_NAMES, linearize};

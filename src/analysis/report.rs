@@ -55,6 +55,8 @@ pub struct HqRequest {
     pub attitude_command: bool,
     /// Integration step (s).
     pub dt: f64,
+    /// ISA elevation of the airfield origin (m; the trim flies 300 m above it).
+    pub field_elevation_m: f64,
 }
 
 /// One frequency-response point.
@@ -162,7 +164,10 @@ impl HqReport {
             BandwidthBoundaries::parse(BANDWIDTH_TOML, "assets/ads33/bandwidth_hover.toml")?;
         let q_bounds =
             QuicknessBoundaries::parse(QUICKNESS_TOML, "assets/ads33/quickness_hover.toml")?;
-        let env = Environment::default();
+        let env = Environment {
+            field_elevation: req.field_elevation_m,
+            ..Environment::default()
+        };
         let mps = req.airspeed_kt * crate::io::units::MPS_PER_KT;
         let t = trim(heli, &TrimRequest::level(mps), &env)?;
         let lin = linearize(heli, &t, &env);
@@ -340,6 +345,39 @@ impl HqReport {
             out.push(("quickness.png", figures::quickness(b, &pts)));
         }
         out
+    }
+
+    /// The headline numbers as text lines: metrics, Level, quickness, provenance.
+    pub fn to_table(&self) -> String {
+        use std::fmt::Write;
+        let mut t = String::new();
+        if let Some(m) = &self.metrics {
+            let g = m
+                .bandwidth_gain_rad_s
+                .map_or("null".into(), |g| g.to_string());
+            for (k, v) in [
+                ("w180_rad_s", m.w180_rad_s.to_string()),
+                ("bandwidth_phase_rad_s", m.bandwidth_phase_rad_s.to_string()),
+                ("bandwidth_gain_rad_s", g),
+                ("bandwidth_rad_s", m.bandwidth_rad_s.to_string()),
+                ("phase_delay_s", m.phase_delay_s.to_string()),
+                ("min_coherence_in_band", m.min_coherence_in_band.to_string()),
+            ] {
+                let _ = writeln!(t, "{k:>24}  {v}");
+            }
+        }
+        if let Some(l) = self.level {
+            let _ = writeln!(t, "{:>24}  {l}", "level");
+        }
+        for r in self.quickness.iter().flatten() {
+            let _ = writeln!(
+                t,
+                "quickness: dmin {:.1} deg  peak {:.1} deg/s  Q {:.2} /s",
+                r.delta_min_deg, r.peak_rate_deg_s, r.quickness_per_s
+            );
+        }
+        let _ = writeln!(t, "provisional boundaries: {}", self.bandwidth_provenance);
+        t
     }
 
     /// The Markdown report (figures referenced by their file names).

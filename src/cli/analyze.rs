@@ -12,6 +12,7 @@ use rotorsim::analysis::history::TimeHistory;
 use rotorsim::analysis::hq::HqAxis;
 use rotorsim::analysis::report::{HqReport, HqRequest, HqTests};
 use rotorsim::analysis::sweep::SweepConfig;
+use rotorsim::model::TrimRequest;
 use rotorsim::record::Recording;
 use rotorsim::session::DEFAULT_DT;
 
@@ -110,17 +111,11 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         least_squares: a.least_squares,
         attitude_command: a.attitude_command,
         dt: DEFAULT_DT,
+        field_elevation_m: a
+            .model
+            .field_elevation_m(TrimRequest::level(0.0).altitude)?,
     };
-    let mut bars: Vec<Progress> = Vec::new();
-    let mut progress = |label: &str, f: f64| {
-        if bars.last().is_none_or(|b| b.label != label) {
-            bars.push(Progress::new(label));
-        }
-        if let Some(b) = bars.last_mut() {
-            b.update(f, "");
-        }
-    };
-    let rep = HqReport::run(&a.model.helicopter()?, &req, &mut progress)?;
+    let rep = HqReport::run(&a.model.helicopter()?, &req, &mut Progress::labelled())?;
     for (i, r) in rep.sweeps.iter().enumerate() {
         write(
             &a.out.join(format!("records/sweep_{i}.csv")),
@@ -143,41 +138,8 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
     match a.format {
         OutFormat::Json => writeln!(so, "{json}")?,
         OutFormat::Table => {
-            if let Some(m) = &rep.metrics {
-                writeln!(so, "{:>24}  {}", "w180_rad_s", m.w180_rad_s)?;
-                writeln!(
-                    so,
-                    "{:>24}  {}",
-                    "bandwidth_phase_rad_s", m.bandwidth_phase_rad_s
-                )?;
-                let g = m
-                    .bandwidth_gain_rad_s
-                    .map_or("null".into(), |g| g.to_string());
-                writeln!(so, "{:>24}  {g}", "bandwidth_gain_rad_s")?;
-                writeln!(so, "{:>24}  {}", "bandwidth_rad_s", m.bandwidth_rad_s)?;
-                writeln!(so, "{:>24}  {}", "phase_delay_s", m.phase_delay_s)?;
-                writeln!(
-                    so,
-                    "{:>24}  {}",
-                    "min_coherence_in_band", m.min_coherence_in_band
-                )?;
-            }
-            if let Some(l) = rep.level {
-                writeln!(so, "{:>24}  {l}", "level")?;
-            }
-            for r in rep.quickness.iter().flatten() {
-                writeln!(
-                    so,
-                    "quickness: dmin {:.1} deg  peak {:.1} deg/s  Q {:.2} /s",
-                    r.delta_min_deg, r.peak_rate_deg_s, r.quickness_per_s
-                )?;
-            }
-            writeln!(
-                so,
-                "provisional boundaries: {}\nreport: {}",
-                rep.bandwidth_provenance,
-                a.out.join("report.md").display()
-            )?;
+            write!(so, "{}", rep.to_table())?;
+            writeln!(so, "report: {}", a.out.join("report.md").display())?;
         }
     }
     Ok(())

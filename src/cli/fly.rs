@@ -358,18 +358,14 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         name => Some(Course::builtin(name)?),
     };
     let course_name = course.as_ref().map_or("none".into(), |c| c.name.clone());
-    let mut session = Session::new(heli, Scenario::new(course), a.start.clone())?;
+    let mut scenario = Scenario::new(course);
+    scenario.field_elevation_m = a.model.field_elevation_m(0.0)?;
+    let field = scenario.field_elevation_m;
+    let mut session = Session::new(heli, scenario, a.start.clone())?;
     if a.frames.is_some() {
         // Scripted pilot: lift off to and hold a 3 m hover over the start point.
-        let s = session.start().state;
         let cg = session.model().params().gear.cg_above_wheels;
-        let t = Targets {
-            forward_speed: Some(0.0),
-            lateral_speed: Some(0.0),
-            heading: Some(s.euler().2),
-            height: Some(s.altitude().max(cg + 3.0)),
-            ..Default::default()
-        };
+        let t = Targets::hover_over(&session.start().state, cg + 3.0);
         let reference = session.start().reference;
         session = session.with_pilot(ScriptedPilot::hold(t, reference));
     }
@@ -381,6 +377,7 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
             &course_name,
             &format!("fly --start {}", a.start),
             "fly",
+            field,
         )?;
         let file = std::fs::File::create(p).with_context(|| {
             format!(

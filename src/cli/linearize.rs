@@ -26,7 +26,12 @@ pub fn run(a: &LinearizeArgs) -> anyhow::Result<()> {
         "--speed must be within 0..150 kt"
     );
     let heli = a.model.helicopter()?;
-    let env = Environment::default();
+    let env = Environment {
+        field_elevation: a
+            .model
+            .field_elevation_m(TrimRequest::level(0.0).altitude)?,
+        ..Environment::default()
+    };
     let t = trim(&heli, &TrimRequest::level(a.speed * MPS_PER_KT), &env)?;
     let lin = linearize(&heli, &t, &env);
     match a.format {

@@ -13,11 +13,12 @@ mod render;
 mod replay;
 mod simulate;
 mod trim;
+mod validate;
 
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
-use rotorsim::io::config::ConfigSource;
+use rotorsim::io::config::{Conditions, ConfigSource};
 pub use rotorsim::io::table::{Format, Progress, print_table};
 use rotorsim::model::Helicopter;
 use rotorsim::record::Meta;
@@ -49,6 +50,8 @@ pub enum Command {
     /// Re-simulate a recording, verify it bit for bit, and render it to numbered PNG frames.
     #[cfg(feature = "render")]
     Replay(replay::ReplayArgs),
+    /// The model against UH-60A flight test: hover frequency responses, trims, climbs.
+    Validate(validate::ValidateArgs),
     /// ADS-33 handling-qualities analysis: sweeps, bandwidth / phase delay, quickness, report.
     Analyze(analyze::AnalyzeArgs),
     /// Render the helicopter in trim over a course to a PNG, off-screen (GPU or software adapter).
@@ -62,15 +65,15 @@ pub enum Command {
     Input(input_cmd::InputArgs),
 }
 
-/// Options shared by the model-driven subcommands.
+/// Options shared by the model-driven subcommands: the model and the flight condition.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ModelArgs {
     /// Helicopter parameter file (TOML); default: the bundled UH-60A (assets/helicopters/uh60a.toml).
     #[arg(long)]
     pub config: Option<PathBuf>,
-    /// Gross mass in kg (inertias scale with it); default: the file's (7438.9 kg = 16,400 lb).
-    #[arg(long)]
-    pub weight_kg: Option<f64>,
+    /// Weight, CG and density altitude.
+    #[command(flatten)]
+    pub conditions: Conditions,
 }
 
 impl ModelArgs {
@@ -79,32 +82,36 @@ impl ModelArgs {
         Ok(ConfigSource::load(self.config.as_deref())?)
     }
 
-    /// Builds the model.
+    /// Builds the model at the condition's weight and CG.
     pub fn helicopter(&self) -> anyhow::Result<Helicopter> {
-        let mut p = self.config_source()?.params()?;
-        if let Some(m) = self.weight_kg {
-            anyhow::ensure!(
-                m.is_finite() && m > 1000.0 && m < 12000.0,
-                "--weight-kg must be within 1000..12000 kg, got {m}"
-            );
-            p = p.with_mass(m);
-        }
-        Ok(Helicopter::new(p))
+        Ok(self.conditions.helicopter(&self.config_source()?)?)
     }
 
-    /// Recording metadata for a run of this model ([`Meta::for_run`]) with `--weight-kg`.
+    /// The ISA field elevation (m) for the density altitude at `height_m` above the field.
+    pub fn field_elevation_m(&self, height_m: f64) -> anyhow::Result<f64> {
+        Ok(self.conditions.field_elevation_m(height_m)?)
+    }
+
+    /// Recording metadata for a run of this model ([`Meta::for_run`]) with the condition.
     pub fn recording_meta(
         &self,
         dt_s: f64,
         course: &str,
         start: &str,
         source: &str,
+        field_elevation_m: f64,
     ) -> anyhow::Result<Meta> {
         let mut meta = Meta::for_run(&self.config_source()?, dt_s, course, start, source);
-        if let Some(w) = self.weight_kg {
-            meta.extra.push(("weight_kg".to_string(), w.to_string()));
-        }
+        self.conditions.record(&mut meta, field_elevation_m);
         Ok(meta)
+    }
+
+    /// Fills the options not given from a recording's metadata (replay rebuilds the run).
+    pub fn or_recorded(&self, meta: &Meta) -> Self {
+        Self {
+            config: self.config.clone(),
+            conditions: self.conditions.or(&Conditions::from_meta(meta)),
+        }
     }
 }
 
@@ -120,6 +127,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         #[cfg(feature = "render")]
         Command::Replay(a) => replay::run(&a),
         Command::Analyze(a) => analyze::run(&a),
+        Command::Validate(a) => validate::run(&a),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
         #[cfg(feature = "window")]

@@ -46,6 +46,7 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         "--max-duration-s must be > 0"
     );
     let heli = a.model.helicopter()?;
+    let field = a.model.field_elevation_m(course.start.wheel_height_m)?;
     let meta = a.model.recording_meta(
         DEFAULT_DT,
         &course.name,
@@ -54,6 +55,7 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
             course.start.wheel_height_m
         ),
         "autopilot",
+        field,
     )?;
     let file = std::fs::File::create(&a.out).with_context(|| {
         format!(
@@ -63,7 +65,8 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     })?;
     let rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
     // Flown in the solid airfield: ground contact, the mask and poles, ground effect over them.
-    let scenario = Scenario::new(Some(course.clone()));
+    let mut scenario = Scenario::new(Some(course.clone()));
+    scenario.field_elevation_m = field;
     let mut session = Session::new(heli, scenario, StartCondition::Hover)?;
     let reference = session.start().reference;
     let pilot = ScriptedPilot::route(&course, a.start_hover_s, session.model(), reference);

@@ -67,11 +67,12 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
     );
     let camera = a.camera;
     let rec = read_recording(&a.run)?;
-    let heli = a.model.helicopter()?;
+    let model = a.model.or_recorded(&rec.meta);
+    let heli = model.helicopter()?;
     let states = if a.from_states {
         rec.rows.iter().map(|r| r.state).collect()
     } else {
-        let hash = config_hash(&a.model.config_source()?.text);
+        let hash = config_hash(&model.config_source()?.text);
         anyhow::ensure!(
             rec.meta.model_config_hash.is_empty() || rec.meta.model_config_hash == hash,
             "{} was recorded with model config {} ({}), this model is {hash}: pass the same --config, or --from-states",

@@ -98,6 +98,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     );
     let mut req = TrimRequest::level(a.speed * MPS_PER_KT);
     req.altitude = a.altitude_m;
+    let field = a.model.field_elevation_m(a.altitude_m)?;
     let meta = a.model.recording_meta(
         a.dt,
         "none",
@@ -112,6 +113,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
             title(a.axis),
             a.amplitude_pct
         ),
+        field,
     )?;
     let file = std::fs::File::create(&a.out).with_context(|| {
         format!(
@@ -120,7 +122,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         )
     })?;
     let rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
-    let mut session = Session::new(heli, Scenario::new(None), StartCondition::Trim(req))?
+    let mut scenario = Scenario::new(None);
+    scenario.field_elevation_m = field;
+    let mut session = Session::new(heli, scenario, StartCondition::Trim(req))?
         .with_dt(a.dt)?
         .with_test_input(TestInput {
             shape: a.input,

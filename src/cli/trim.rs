@@ -33,7 +33,12 @@ pub fn run(a: &TrimArgs) -> anyhow::Result<()> {
         a.climb_fpm.is_finite() && a.climb_fpm.abs() <= 4000.0,
         "--climb-fpm must be within ±4000 ft/min"
     );
-    let env = Environment::default();
+    let env = Environment {
+        field_elevation: a
+            .model
+            .field_elevation_m(TrimRequest::level(0.0).altitude)?,
+        ..Environment::default()
+    };
     let twist = heli.params().main_rotor.twist;
     let mut requests = Vec::new();
     for &kt in &a.speeds {

@@ -18,6 +18,9 @@ pub enum ConfigError {
     /// The helicopter file is invalid.
     #[error(transparent)]
     Params(#[from] ParamsError),
+    /// A flight condition is out of range.
+    #[error(transparent)]
+    Condition(#[from] ConditionError),
     /// Another TOML file is invalid.
     #[error("{path}: {message}")]
     Parse {
@@ -90,5 +93,150 @@ impl ConfigSource {
     /// The parameters it holds.
     pub fn params(&self) -> Result<HelicopterParams, ConfigError> {
         Ok(HelicopterParams::from_toml_str(&self.text, &self.name)?)
+    }
+}
+
+/// A flight condition that is not a start state: weight, CG and the air's density altitude
+/// (the CLI's `--weight-kg`, `--cg-fs-in`, `--cg-wl-in`, `--density-altitude-ft`); every
+/// value `None` keeps the parameter file's (or sea level).
+#[derive(Debug, Clone, Copy, PartialEq, Default, clap::Args)]
+pub struct Conditions {
+    /// Gross mass in kg (inertias scale with it); default: the file's (7438.9 kg = 16,400 lb).
+    #[arg(long)]
+    pub weight_kg: Option<f64>,
+    /// Density altitude (ft) of the air at the start condition (ISA); default: sea level at
+    /// the airfield.
+    #[arg(long, allow_negative_numbers = true)]
+    pub density_altitude_ft: Option<f64>,
+    /// CG fuselage station (in, + aft); default: the file's (360.4).
+    #[arg(long)]
+    pub cg_fs_in: Option<f64>,
+    /// CG waterline (in, + up); default: the file's (247.2).
+    #[arg(long)]
+    pub cg_wl_in: Option<f64>,
+}
+
+/// A condition outside the range the model is meant for.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{option} must be within {lo}..{hi} {unit}, got {value}")]
+pub struct ConditionError {
+    /// The option (`--cg-fs-in`).
+    pub option: &'static str,
+    /// Lowest accepted.
+    pub lo: f64,
+    /// Highest accepted.
+    pub hi: f64,
+    /// Unit.
+    pub unit: &'static str,
+    /// What was given.
+    pub value: f64,
+}
+
+/// Recording metadata keys of a condition, with their accepted ranges and units.
+const CONDITION_KEYS: [(&str, &str, f64, f64, &str); 4] = [
+    ("weight_kg", "--weight-kg", 1000.0, 12_000.0, "kg"),
+    (
+        "density_altitude_ft",
+        "--density-altitude-ft",
+        -2000.0,
+        20_000.0,
+        "ft",
+    ),
+    ("cg_fs_in", "--cg-fs-in", 300.0, 420.0, "in"),
+    ("cg_wl_in", "--cg-wl-in", 180.0, 320.0, "in"),
+];
+
+impl Conditions {
+    fn values(&self) -> [Option<f64>; 4] {
+        [
+            self.weight_kg,
+            self.density_altitude_ft,
+            self.cg_fs_in,
+            self.cg_wl_in,
+        ]
+    }
+
+    /// Checks every given value is finite and in range.
+    pub fn validate(&self) -> Result<(), ConditionError> {
+        for ((_, option, lo, hi, unit), v) in CONDITION_KEYS.iter().zip(self.values()) {
+            if let Some(value) = v
+                && !(value.is_finite() && (*lo..=*hi).contains(&value))
+            {
+                return Err(ConditionError {
+                    option,
+                    lo: *lo,
+                    hi: *hi,
+                    unit,
+                    value,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The model of `config` at this weight and CG.
+    pub fn helicopter(
+        &self,
+        config: &ConfigSource,
+    ) -> Result<crate::model::Helicopter, ConfigError> {
+        self.validate()?;
+        let mut p = HelicopterParams::from_toml_str_with_cg(
+            &config.text,
+            &config.name,
+            self.cg_fs_in,
+            self.cg_wl_in,
+        )?;
+        if let Some(m) = self.weight_kg {
+            p = p.with_mass(m);
+        }
+        Ok(crate::model::Helicopter::new(p))
+    }
+
+    /// The ISA elevation (m) of the airfield origin that puts air `height_m` above it at the
+    /// density altitude (0 without one).
+    pub fn field_elevation_m(&self, height_m: f64) -> Result<f64, ConditionError> {
+        self.validate()?;
+        Ok(self
+            .density_altitude_ft
+            .map_or(0.0, |ft| ft * crate::io::units::M_PER_FT - height_m))
+    }
+
+    /// Writes the given values (and a non-zero field elevation) into a recording's metadata.
+    pub fn record(&self, meta: &mut crate::record::Meta, field_elevation_m: f64) {
+        for ((key, ..), v) in CONDITION_KEYS.iter().zip(self.values()) {
+            if let Some(v) = v {
+                meta.extra.push((key.to_string(), v.to_string()));
+            }
+        }
+        if field_elevation_m != 0.0 {
+            meta.extra
+                .push(("field_elevation_m".into(), field_elevation_m.to_string()));
+        }
+    }
+
+    /// The condition a recording was flown at.
+    pub fn from_meta(meta: &crate::record::Meta) -> Self {
+        let get = |k: &str| {
+            meta.extra
+                .iter()
+                .find(|(key, _)| key == k)
+                .and_then(|(_, v)| v.parse().ok())
+        };
+        Self {
+            weight_kg: get("weight_kg"),
+            density_altitude_ft: get("density_altitude_ft"),
+            cg_fs_in: get("cg_fs_in"),
+            cg_wl_in: get("cg_wl_in"),
+        }
+    }
+
+    /// These values, with `other`'s where these are not given.
+    pub fn or(&self, other: &Conditions) -> Self {
+        Self {
+            weight_kg: self.weight_kg.or(other.weight_kg),
+            density_altitude_ft: self.density_altitude_ft.or(other.density_altitude_ft),
+            cg_fs_in: self.cg_fs_in.or(other.cg_fs_in),
+            cg_wl_in: self.cg_wl_in.or(other.cg_wl_in),
+        }
     }
 }

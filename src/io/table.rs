@@ -33,6 +33,19 @@ impl Progress {
         }
     }
 
+    /// A reporter for several labelled stages: a new bar whenever the label changes.
+    pub fn labelled() -> impl FnMut(&str, f64) {
+        let mut bar: Option<Progress> = None;
+        move |label: &str, f: f64| {
+            if bar.as_ref().is_none_or(|b| b.label != label) {
+                bar = Some(Progress::new(label));
+            }
+            if let Some(b) = bar.as_mut() {
+                b.update(f, "");
+            }
+        }
+    }
+
     /// Reports `fraction` (0..1) done; `what` is appended (e.g. `12/40 frames`).
     pub fn update(&mut self, fraction: f64, what: &str) {
         let pct = (fraction.clamp(0.0, 1.0) * 100.0).floor() as i64;

@@ -451,10 +451,27 @@ impl HelicopterParams {
 
     /// Parses and validates a parameter file; `source_name` labels errors (usually the path).
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self, ParamsError> {
-        let file: ParamsFile = toml::from_str(text).map_err(|e| ParamsError::Parse {
+        Self::from_toml_str_with_cg(text, source_name, None, None)
+    }
+
+    /// As [`HelicopterParams::from_toml_str`], with the CG moved to this station and
+    /// waterline (in; `None`: the file's) before the stations are turned into body axes.
+    pub fn from_toml_str_with_cg(
+        text: &str,
+        source_name: &str,
+        cg_station_in: Option<f64>,
+        cg_waterline_in: Option<f64>,
+    ) -> Result<Self, ParamsError> {
+        let mut file: ParamsFile = toml::from_str(text).map_err(|e| ParamsError::Parse {
             source_name: source_name.to_string(),
             message: e.to_string(),
         })?;
+        if let Some(s) = cg_station_in {
+            file.cg.station_in = s;
+        }
+        if let Some(w) = cg_waterline_in {
+            file.cg.waterline_in = w;
+        }
         Self::from_file(&file, source_name)
     }
 

@@ -105,6 +105,20 @@ fn wrap(a: f64) -> f64 {
     a - t * ((a + std::f64::consts::PI) / t).floor()
 }
 
+impl Targets {
+    /// Hold a hover over `state`'s point on its heading, at its height or `min_height_m`
+    /// (CG altitude, m) if that is higher.
+    pub fn hover_over(state: &State, min_height_m: f64) -> Self {
+        Targets {
+            forward_speed: Some(0.0),
+            lateral_speed: Some(0.0),
+            heading: Some(state.euler().2),
+            height: Some(state.altitude().max(min_height_m)),
+            ..Default::default()
+        }
+    }
+}
+
 impl Autopilot {
     /// A fresh autopilot acting about the trim inputs `trim`.
     pub fn new(gains: AutopilotGains, trim: PilotInputs) -> Self {

@@ -95,7 +95,15 @@ impl Recording {
             state: Box::new(first.state),
             inputs: first.inputs,
         };
-        let mut session = Session::new(heli.clone(), Scenario::new(course), start)
+        let mut scenario = Scenario::new(course);
+        scenario.field_elevation_m = self
+            .meta
+            .extra
+            .iter()
+            .find(|(k, _)| k == "field_elevation_m")
+            .and_then(|(_, v)| v.parse().ok())
+            .unwrap_or(0.0);
+        let mut session = Session::new(heli.clone(), scenario, start)
             .and_then(|s| s.with_dt(self.meta.dt_s))
             .map_err(|e| Divergence::Setup(e.to_string()))?;
         let mut states = Vec::with_capacity(self.rows.len());

@@ -324,3 +324,120 @@ fn analyze_rejects_bad_input_clearly() {
         );
     }
 }
+
+#[test]
+fn flight_conditions_are_applied_recorded_and_replayed() {
+    let d = scratch("conditions");
+    let run = d.join("da.csv");
+    let run_s = run.to_str().expect("utf8");
+    let args = [
+        "simulate",
+        "--speed",
+        "60",
+        "--duration",
+        "2",
+        "--input",
+        "doublet",
+        "--density-altitude-ft",
+        "5250",
+        "--cg-fs-in",
+        "351",
+        "--cg-wl-in",
+        "231.5",
+        "--weight-kg",
+        "7257.5",
+        "--out",
+        run_s,
+    ];
+    let (ok, _, err) = rotorsim(&args);
+    assert!(ok, "{err}");
+    let rec = rotorsim::record::Recording::read(&run).expect("recording");
+    let extra = |k: &str| {
+        rec.meta
+            .extra
+            .iter()
+            .find(|(key, _)| key == k)
+            .map(|(_, v)| v.clone())
+    };
+    assert_eq!(extra("density_altitude_ft").as_deref(), Some("5250"));
+    assert_eq!(extra("cg_fs_in").as_deref(), Some("351"));
+    let field: f64 = extra("field_elevation_m")
+        .expect("field")
+        .parse()
+        .expect("number");
+    assert!((field - (5250.0 * 0.3048 - 300.0)).abs() < 1e-9, "{field}");
+    // Thinner air: more collective than at sea level for the same trim.
+    let (_, sl, _) = rotorsim(&["trim", "--speeds", "60", "--format", "csv"]);
+    let (_, da, _) = rotorsim(&[
+        "trim",
+        "--speeds",
+        "60",
+        "--format",
+        "csv",
+        "--density-altitude-ft",
+        "5250",
+    ]);
+    let coll = |t: &str| -> f64 {
+        t.lines()
+            .nth(1)
+            .expect("row")
+            .split(',')
+            .nth(1)
+            .expect("cell")
+            .parse()
+            .expect("num")
+    };
+    assert!(coll(&da) > coll(&sl) + 1.0, "{da} vs {sl}");
+    // The run re-simulates with the recorded condition, not with the file's.
+    let at = rotorsim::model::HelicopterParams::from_toml_str_with_cg(
+        rotorsim::model::UH60A_TOML,
+        "uh60a",
+        Some(351.0),
+        Some(231.5),
+    )
+    .expect("params")
+    .with_mass(7257.5);
+    rec.verify(&rotorsim::model::Helicopter::new(at))
+        .expect("verifies");
+    assert!(rec.verify(&rotorsim::model::Helicopter::uh60a()).is_err());
+    for bad in [["--cg-fs-in", "nan"], ["--density-altitude-ft", "1e9"]] {
+        let (ok, _, err) = rotorsim(&["trim", "--speeds", "0", bad[0], bad[1]]);
+        assert!(
+            !ok && err.contains(bad[0]) && !err.contains("panicked"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn validate_writes_its_report_and_names_a_bad_output() {
+    let d = scratch("validate");
+    let out = d.join("v");
+    let (ok, md, err) = rotorsim(&["validate", "--out", out.to_str().expect("utf8")]);
+    assert!(ok, "{err}");
+    assert!(
+        md.contains("p_lat") && md.contains("q_lon") && md.contains("collective"),
+        "{md}"
+    );
+    for f in [
+        "summary.md",
+        "results.json",
+        "bode_p_lat.png",
+        "bode_q_lon.png",
+        "trims.png",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).expect("json"))
+            .expect("parses");
+    let worst = j["frequency_responses"][0]["Ok"]["worst_phase_error_deg"].as_f64();
+    assert!(worst.is_some_and(f64::is_finite), "{j}");
+    let blocker = d.join("file");
+    std::fs::write(&blocker, "x").expect("write");
+    let (ok, _, err) = rotorsim(&["validate", "--out", blocker.to_str().expect("utf8")]);
+    assert!(
+        !ok && err.contains("file") && !err.contains("panicked"),
+        "{err}"
+    );
+}

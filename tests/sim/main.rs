@@ -17,3 +17,4 @@ mod scoring;
 mod session;
 mod stability;
 mod trim;
+mod validation;

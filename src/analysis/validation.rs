@@ -1,0 +1,709 @@
+//! The model against UH-60A flight test (pure; the data are bundled in `assets/flight-test/`
+//! with their citation lines): hover frequency responses (Fletcher 1995, CIFER, Fig. 3),
+//! level-flight trims (Ballin, NASA TM-88360, Fig. B1) and 100 kt climbs and descents
+//! (Fig. B3), each flown at the flight test's condition (weight, CG, density altitude).
+//!
+//! Conventions (from the data's README): Fletcher's inputs are stick inches (1 % of rotorsim
+//! cyclic travel = 0.1 in, so model gains gain +20 dB) and δlon is positive aft (the ADS-33
+//! sign, [`HqAxis::control_sign`]); Ballin's longitudinal cyclic is 0 = full forward
+//! (rotorsim's is 100 − that). Flight points below coherence 0.6, and Ballin's `aefa_test`
+//! points below 45 kt (flagged `overlap`), are not compared.
+
+use serde::Serialize;
+
+use crate::analysis::frf::{FrfConfig, IoRecord, estimate};
+use crate::analysis::history::TimeHistory;
+use crate::analysis::hq::{HqAxis, SweepTest, drift_hold_gain, run_sweeps};
+use crate::analysis::linearize;
+use crate::analysis::sweep::SweepConfig;
+use crate::io::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT, W_PER_KW};
+use crate::model::{Environment, Helicopter, HelicopterParams, TrimRequest, trim, trim_sequence};
+use crate::pilot::autopilot::AutopilotGains;
+
+/// Fletcher (1995) Fig. 3, hover frequency responses from flight.
+pub const FLETCHER_FIG3_CSV: &str = include_str!("../../assets/flight-test/fletcher_fig3.csv");
+/// Ballin (1987) Fig. B1, level-flight trims.
+pub const BALLIN_B1_CSV: &str = include_str!("../../assets/flight-test/ballin_b1.csv");
+/// Ballin (1987) Fig. B3, climbs and descents at 100 kt.
+pub const BALLIN_B3_CSV: &str = include_str!("../../assets/flight-test/ballin_b3.csv");
+
+/// Watts per horsepower (550 ft·lbf/s).
+pub const W_PER_HP: f64 = 745.699_872;
+/// Kilograms per pound.
+pub const KG_PER_LB: f64 = 0.453_592_37;
+/// Lowest flight coherence compared (ADS-33 / CIFER practice).
+pub const MIN_COHERENCE: f64 = 0.6;
+/// The band compared (rad/s): the issue's, inside the data's coherent range.
+pub const BAND_RAD_S: (f64, f64) = (1.5, 10.0);
+
+/// A flight-test data file that cannot be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{file}:{line}: {reason}")]
+pub struct DataError {
+    /// File name.
+    pub file: String,
+    /// 1-based line.
+    pub line: usize,
+    /// What is wrong.
+    pub reason: String,
+}
+
+/// One digitized point: `series`/`response`, `quantity`, x, y and flag.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DataPoint {
+    /// Panel or response (`p_lat`, `a`, `collective`).
+    pub group: String,
+    /// Quantity (`magnitude_db`, `collective`).
+    pub quantity: String,
+    /// Series (`aefa_test`, `sikorsky_genhel`); `flight` for Fletcher.
+    pub series: String,
+    /// Abscissa (rad/s, kt, 1000 ft/min).
+    pub x: f64,
+    /// Value.
+    pub y: f64,
+    /// Digitizer flag, or empty.
+    pub flag: String,
+}
+
+/// Parses a flight-test CSV (`#` citation lines, one header line). Fletcher's layout is
+/// `response,quantity,frequency_rad_s,value,flag`; Ballin's
+/// `panel,quantity,unit,x_quantity,x_unit,series,x,y,flag`.
+pub fn parse_data(text: &str, file: &str) -> Result<Vec<DataPoint>, DataError> {
+    let err = |line: usize, reason: String| DataError {
+        file: file.into(),
+        line,
+        reason,
+    };
+    let mut header: Option<Vec<String>> = None;
+    let mut out = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        let Some(h) = &header else {
+            header = Some(cells.iter().map(|c| c.to_string()).collect());
+            continue;
+        };
+        if cells.len() != h.len() {
+            return Err(err(
+                i + 1,
+                format!("{} fields, the header has {}", cells.len(), h.len()),
+            ));
+        }
+        let col = |name: &str| h.iter().position(|c| c == name).map(|j| cells[j]);
+        let num = |name: &str| -> Result<f64, DataError> {
+            let v = col(name).ok_or_else(|| err(i + 1, format!("no column '{name}'")))?;
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    err(
+                        i + 1,
+                        format!("column '{name}': '{v}' is not a finite number"),
+                    )
+                })
+        };
+        let (group, x, y, series) = if h.iter().any(|c| c == "response") {
+            (
+                col("response"),
+                num("frequency_rad_s")?,
+                num("value")?,
+                "flight",
+            )
+        } else {
+            (
+                col("panel"),
+                num("x")?,
+                num("y")?,
+                col("series").unwrap_or(""),
+            )
+        };
+        out.push(DataPoint {
+            group: group.unwrap_or("").to_string(),
+            quantity: col("quantity").unwrap_or("").to_string(),
+            series: series.to_string(),
+            x,
+            y,
+            flag: col("flag").unwrap_or("").to_string(),
+        });
+    }
+    if out.is_empty() {
+        return Err(err(0, "no data rows".into()));
+    }
+    Ok(out)
+}
+
+/// Linear interpolation of `pts` (sorted by x) at `x`, in log x when `log_x`; `None` outside.
+fn interp(pts: &[(f64, f64)], x: f64, log_x: bool) -> Option<f64> {
+    let f = |v: f64| if log_x { v.ln() } else { v };
+    let k = pts.windows(2).position(|w| w[0].0 <= x && x <= w[1].0)?;
+    let (a, b) = (pts[k], pts[k + 1]);
+    let t = if b.0 > a.0 {
+        (f(x) - f(a.0)) / (f(b.0) - f(a.0))
+    } else {
+        0.0
+    };
+    Some(a.1 + t * (b.1 - a.1))
+}
+
+fn curve(data: &[DataPoint], group: &str, quantity: &str, series: &str) -> Vec<(f64, f64)> {
+    let mut v: Vec<(f64, f64)> = data
+        .iter()
+        .filter(|p| p.group == group && p.quantity == quantity && p.series == series)
+        .map(|p| (p.x, p.y))
+        .collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+/// A flight-test condition.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Condition {
+    /// Gross weight (lb).
+    pub weight_lb: f64,
+    /// CG station (in).
+    pub cg_fs_in: f64,
+    /// CG waterline (in); `None`: the parameter file's.
+    pub cg_wl_in: Option<f64>,
+    /// Density altitude (ft).
+    pub density_altitude_ft: f64,
+}
+
+impl Condition {
+    /// Fletcher's hover: about 14,350 lb, CG FS 360 (no waterline given), sea level assumed.
+    pub const FLETCHER_HOVER: Condition = Condition {
+        weight_lb: 14_350.0,
+        cg_fs_in: 360.0,
+        cg_wl_in: None,
+        density_altitude_ft: 0.0,
+    };
+    /// Ballin's trims: 16,000 lb, CG FS 351.0 / WL 231.5, density altitude 5,250 ft.
+    pub const BALLIN: Condition = Condition {
+        weight_lb: 16_000.0,
+        cg_fs_in: 351.0,
+        cg_wl_in: Some(231.5),
+        density_altitude_ft: 5_250.0,
+    };
+
+    /// The model at this condition from the parameter file's text (`source`: its name).
+    pub fn helicopter(
+        &self,
+        text: &str,
+        source: &str,
+    ) -> Result<Helicopter, crate::model::ParamsError> {
+        let p = HelicopterParams::from_toml_str_with_cg(
+            text,
+            source,
+            Some(self.cg_fs_in),
+            self.cg_wl_in,
+        )?
+        .with_mass(self.weight_lb * KG_PER_LB);
+        Ok(Helicopter::new(p))
+    }
+
+    /// The ISA field elevation (m) that puts the air at `height_m` above it at this density
+    /// altitude.
+    pub fn field_elevation_m(&self, height_m: f64) -> f64 {
+        self.density_altitude_ft * M_PER_FT - height_m
+    }
+}
+
+/// Errors of one frequency response against flight, over the band where flight γ² ≥ 0.6.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrfErrors {
+    /// Response (`p_lat`, `q_lon`).
+    pub response: String,
+    /// Points compared.
+    pub points: usize,
+    /// Mean |model − flight| gain (dB).
+    pub mean_gain_error_db: f64,
+    /// Mean signed model − flight gain (dB).
+    pub mean_signed_gain_error_db: f64,
+    /// RMS gain error (dB).
+    pub rms_gain_error_db: f64,
+    /// RMS phase error (deg).
+    pub rms_phase_error_deg: f64,
+    /// Largest |phase error| (deg) and where (rad/s).
+    pub worst_phase_error_deg: f64,
+    /// Frequency of the worst phase error (rad/s).
+    pub worst_phase_at_rad_s: f64,
+    /// Per point: ω, flight and model gain (dB), flight and model phase (deg), coherence.
+    pub rows: Vec<[f64; 6]>,
+}
+
+/// The model's response, ready to compare: ω (rad/s), gain (dB of (rad/s)/in), phase (deg).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelFrf {
+    /// ω (rad/s).
+    pub omega: Vec<f64>,
+    /// Gain (dB of (rad/s)/in).
+    pub gain_db: Vec<f64>,
+    /// Phase (deg), unwrapped from the lowest frequency.
+    pub phase_deg: Vec<f64>,
+    /// Sweep coherence γ².
+    pub coherence: Vec<f64>,
+}
+
+/// Flies the ADS-33 sweeps on `axis` in hover and returns the on-axis *rate* response per
+/// inch of stick (p/δlat for roll, q/δlon with aft positive for pitch).
+pub fn model_rate_response(
+    heli: &Helicopter,
+    axis: HqAxis,
+    env: &Environment<'_>,
+) -> Result<ModelFrf, String> {
+    let t = trim(heli, &TrimRequest::level(0.0), env).map_err(|e| e.to_string())?;
+    let lin = linearize(heli, &t, env);
+    let sweep = SweepConfig {
+        w_min_rad_s: 0.3,
+        w_max_rad_s: 24.0,
+        ..SweepConfig::default()
+    };
+    let test = SweepTest {
+        axis,
+        sweep,
+        records: 3,
+        dt: crate::session::DEFAULT_DT,
+        drift_hold_pct_per_rad: drift_hold_gain(&lin, axis, 0.3),
+    };
+    let recs: Vec<TimeHistory> =
+        run_sweeps(heli, &t, env, &AutopilotGains::uh60a(), &test, &mut |_| {})
+            .map_err(|e| e.to_string())?;
+    let ci = axis.control().index();
+    let ri = axis.rate_index().ok_or("not an attitude axis")?;
+    let io: Vec<IoRecord> = recs
+        .iter()
+        .map(|r| {
+            let dt = r.dt().unwrap_or(test.dt);
+            let k = 4;
+            let u0 = r.inputs[0][ci];
+            // Stick inches: 1 % of travel is 0.1 in.
+            let input = (0..r.len())
+                .step_by(k)
+                .map(|j| axis.control_sign() * (r.inputs[j][ci] - u0) * 0.1)
+                .collect();
+            let output = (0..r.len()).step_by(k).map(|j| r.rates[j][ri]).collect();
+            IoRecord {
+                dt: dt * k as f64,
+                input,
+                output,
+            }
+        })
+        .collect();
+    let frf = estimate(&io, &FrfConfig::for_band(0.3, 24.0)).map_err(|e| e.to_string())?;
+    let mut phase = frf.phase_deg();
+    // Unwrap along ω.
+    for k in 1..phase.len() {
+        while phase[k] - phase[k - 1] > 180.0 {
+            phase[k] -= 360.0;
+        }
+        while phase[k] - phase[k - 1] < -180.0 {
+            phase[k] += 360.0;
+        }
+    }
+    Ok(ModelFrf {
+        omega: frf.omega.clone(),
+        gain_db: frf.gain_db(),
+        phase_deg: phase,
+        coherence: frf.coherence.clone(),
+    })
+}
+
+/// Compares `model` with the flight response `response` of Fletcher's Fig. 3 over
+/// [`BAND_RAD_S`] where the flight coherence is at least [`MIN_COHERENCE`]. The model's
+/// phase is moved by whole turns to the flight's branch (the data sit near −360° for p).
+pub fn compare_frf(
+    model: &ModelFrf,
+    data: &[DataPoint],
+    response: &str,
+) -> Result<FrfErrors, String> {
+    let mag = curve(data, response, "magnitude_db", "flight");
+    let ph = curve(data, response, "phase_deg", "flight");
+    let coh = curve(data, response, "coherence", "flight");
+    let mg: Vec<(f64, f64)> = model
+        .omega
+        .iter()
+        .copied()
+        .zip(model.gain_db.iter().copied())
+        .collect();
+    let mp: Vec<(f64, f64)> = model
+        .omega
+        .iter()
+        .copied()
+        .zip(model.phase_deg.iter().copied())
+        .collect();
+    let mut rows = Vec::new();
+    for &(w, fp) in &ph {
+        if !(BAND_RAD_S.0..=BAND_RAD_S.1).contains(&w) {
+            continue;
+        }
+        let (Some(c), Some(fg), Some(g), Some(p)) = (
+            interp(&coh, w, true),
+            interp(&mag, w, true),
+            interp(&mg, w, true),
+            interp(&mp, w, true),
+        ) else {
+            continue;
+        };
+        if c >= MIN_COHERENCE {
+            rows.push([w, fg, g, fp, p, c]);
+        }
+    }
+    if rows.is_empty() {
+        return Err(format!(
+            "no coherent flight points of {response} in the band"
+        ));
+    }
+    // Whole turns that bring the model's phase nearest the flight's on average.
+    let mean_d = rows.iter().map(|r| r[4] - r[3]).sum::<f64>() / rows.len() as f64;
+    let turns = (mean_d / 360.0).round();
+    for r in &mut rows {
+        r[4] -= 360.0 * turns;
+    }
+    let n = rows.len() as f64;
+    let dg: Vec<f64> = rows.iter().map(|r| r[2] - r[1]).collect();
+    let dp: Vec<f64> = rows.iter().map(|r| r[4] - r[3]).collect();
+    let (k, worst) =
+        dp.iter().enumerate().fold(
+            (0, 0.0f64),
+            |(k, m), (i, d)| if d.abs() > m { (i, d.abs()) } else { (k, m) },
+        );
+    Ok(FrfErrors {
+        response: response.to_string(),
+        points: rows.len(),
+        mean_gain_error_db: dg.iter().map(|d| d.abs()).sum::<f64>() / n,
+        mean_signed_gain_error_db: dg.iter().sum::<f64>() / n,
+        rms_gain_error_db: (dg.iter().map(|d| d * d).sum::<f64>() / n).sqrt(),
+        rms_phase_error_deg: (dp.iter().map(|d| d * d).sum::<f64>() / n).sqrt(),
+        worst_phase_error_deg: worst,
+        worst_phase_at_rad_s: rows[k][0],
+        rows,
+    })
+}
+
+/// One trim quantity against flight.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrimErrors {
+    /// Quantity (`collective`, `longitudinal_cyclic`, ..., `main_rotor_power`).
+    pub quantity: String,
+    /// Unit of the errors (`% travel`, `deg`, `% of flight`).
+    pub unit: String,
+    /// Per point: x (kt or 1000 ft/min), flight, model.
+    pub rows: Vec<[f64; 3]>,
+    /// Largest |model − flight| in `unit`.
+    pub worst_error: f64,
+    /// Mean |model − flight| in `unit`.
+    pub mean_error: f64,
+}
+
+/// The quantities compared, with the rotorsim value of a trim row and the error unit.
+const TRIM_QUANTITIES: [(&str, &str); 6] = [
+    ("collective", "% travel"),
+    ("longitudinal_cyclic", "% travel"),
+    ("lateral_cyclic", "% travel"),
+    ("pedal", "% travel"),
+    ("pitch_attitude", "deg"),
+    ("main_rotor_power", "% of flight"),
+];
+
+/// The model's value of `quantity` in the flight data's units.
+fn model_value(q: &str, t: &crate::model::TrimPoint, power_scale: f64) -> f64 {
+    match q {
+        "collective" => t.inputs.collective_pct,
+        "longitudinal_cyclic" => 100.0 - t.inputs.lon_cyclic_pct,
+        "lateral_cyclic" => t.inputs.lat_cyclic_pct,
+        "pedal" => t.inputs.pedal_pct,
+        "pitch_attitude" => t.state.euler().1.to_degrees(),
+        _ => t.evaluation.main_rotor.power / W_PER_HP / power_scale,
+    }
+}
+
+fn trim_errors(q: &str, unit: &str, rows: Vec<[f64; 3]>) -> TrimErrors {
+    let err = |r: &[f64; 3]| {
+        if unit == "% of flight" {
+            100.0 * (r[2] - r[1]) / r[1]
+        } else {
+            r[2] - r[1]
+        }
+    };
+    let n = rows.len().max(1) as f64;
+    TrimErrors {
+        quantity: q.to_string(),
+        unit: unit.to_string(),
+        worst_error: rows.iter().map(|r| err(r).abs()).fold(0.0, f64::max),
+        mean_error: rows.iter().map(|r| err(r).abs()).sum::<f64>() / n,
+        rows,
+    }
+}
+
+/// Level trims at Ballin's condition at the `aefa_test` airspeeds from 50 kt, against flight.
+pub fn level_trims(
+    text: &str,
+    source: &str,
+    data: &[DataPoint],
+) -> Result<Vec<TrimErrors>, String> {
+    let c = Condition::BALLIN;
+    let heli = c.helicopter(text, source).map_err(|e| e.to_string())?;
+    let mut out = Vec::new();
+    let panels = [("c", 0), ("a", 1), ("b", 2), ("g", 3), ("d", 4), ("i", 5)];
+    for (panel, qi) in panels {
+        let (q, unit) = TRIM_QUANTITIES[qi];
+        let pts: Vec<(f64, f64)> = curve(data, panel, q, "aefa_test")
+            .into_iter()
+            .filter(|p| p.0 >= 45.0 && p.0 <= 150.0)
+            .collect();
+        let reqs: Vec<TrimRequest> = pts
+            .iter()
+            .map(|p| TrimRequest::level(p.0 * MPS_PER_KT))
+            .collect();
+        let mut env = Environment::default();
+        env.field_elevation = c.field_elevation_m(reqs.first().map_or(300.0, |r| r.altitude));
+        let trims = trim_sequence(&heli, &reqs, &env).map_err(|e| e.to_string())?;
+        let rows = pts
+            .iter()
+            .zip(&trims)
+            .map(|(p, t)| [p.0, p.1, model_value(q, t, 1.0)])
+            .collect();
+        out.push(trim_errors(q, unit, rows));
+    }
+    Ok(out)
+}
+
+/// Slopes of collective (% per 1000 ft/min) and main-rotor power (hp per 1000 ft/min) at
+/// 100 kt: flight (least squares through `aefa_test`) and model (trims at the same rates).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClimbSlopes {
+    /// Flight collective slope (% per 1000 ft/min).
+    pub flight_collective: f64,
+    /// Model collective slope.
+    pub model_collective: f64,
+    /// Flight power slope (hp per 1000 ft/min).
+    pub flight_power_hp: f64,
+    /// Model power slope.
+    pub model_power_hp: f64,
+}
+
+fn slope(pts: &[(f64, f64)]) -> f64 {
+    let n = pts.len() as f64;
+    let (mx, my) = (
+        pts.iter().map(|p| p.0).sum::<f64>() / n,
+        pts.iter().map(|p| p.1).sum::<f64>() / n,
+    );
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    sxy / sxx
+}
+
+/// Climbs and descents at 100 kt (Fig. B3 gives no weight, CG or altitude: Ballin's B1
+/// condition is assumed, and only slopes are compared).
+pub fn climb_slopes(text: &str, source: &str, data: &[DataPoint]) -> Result<ClimbSlopes, String> {
+    let c = Condition::BALLIN;
+    let heli = c.helicopter(text, source).map_err(|e| e.to_string())?;
+    let coll = curve(data, "collective", "collective", "aefa_test");
+    let pow: Vec<(f64, f64)> = curve(data, "power", "main_rotor_power", "aefa_test")
+        .into_iter()
+        .map(|p| (p.0, p.1 * 100.0))
+        .collect();
+    let rates: Vec<f64> = coll.iter().map(|p| p.0).collect();
+    let reqs: Vec<TrimRequest> = rates
+        .iter()
+        .map(|r| {
+            let mut q = TrimRequest::level(100.0 * MPS_PER_KT);
+            q.climb_rate = r * 1000.0 * MPS_PER_FPM;
+            q
+        })
+        .collect();
+    let mut env = Environment::default();
+    env.field_elevation = c.field_elevation_m(reqs.first().map_or(300.0, |r| r.altitude));
+    let trims = trim_sequence(&heli, &reqs, &env).map_err(|e| e.to_string())?;
+    let mc: Vec<(f64, f64)> = rates
+        .iter()
+        .zip(&trims)
+        .map(|(r, t)| (*r, t.inputs.collective_pct))
+        .collect();
+    let mp: Vec<(f64, f64)> = rates
+        .iter()
+        .zip(&trims)
+        .map(|(r, t)| (*r, t.evaluation.main_rotor.power / W_PER_HP))
+        .collect();
+    Ok(ClimbSlopes {
+        flight_collective: slope(&coll),
+        model_collective: slope(&mc),
+        flight_power_hp: slope(&pow),
+        model_power_hp: slope(&mp),
+    })
+}
+
+/// The whole validation: every bundled case.
+#[derive(Debug, Clone, Serialize)]
+pub struct ValidationReport {
+    /// The parameter file.
+    pub model_config: String,
+    /// Hover condition flown for the frequency responses.
+    pub hover_condition: Condition,
+    /// Hover p/δlat and q/δlon against Fletcher Fig. 3.
+    pub frequency_responses: Vec<Result<FrfErrors, String>>,
+    /// Level trims against Ballin Fig. B1 (`aefa_test`, ≥ 45 kt).
+    pub level_trims: Result<Vec<TrimErrors>, String>,
+    /// 100 kt climb/descent slopes against Ballin Fig. B3.
+    pub climbs: Result<ClimbSlopes, String>,
+    /// The model responses (for figures).
+    #[serde(skip)]
+    pub model_responses: Vec<Option<ModelFrf>>,
+}
+
+/// The responses compared: (Fletcher name, axis).
+pub const RESPONSES: [(&str, HqAxis); 2] = [("p_lat", HqAxis::Roll), ("q_lon", HqAxis::Pitch)];
+
+impl ValidationReport {
+    /// Runs every case with the parameter file `text` (named `source`).
+    pub fn run(
+        text: &str,
+        source: &str,
+        progress: &mut dyn FnMut(&str),
+    ) -> Result<Self, DataError> {
+        let fletcher = parse_data(FLETCHER_FIG3_CSV, "assets/flight-test/fletcher_fig3.csv")?;
+        let b1 = parse_data(BALLIN_B1_CSV, "assets/flight-test/ballin_b1.csv")?;
+        let b3 = parse_data(BALLIN_B3_CSV, "assets/flight-test/ballin_b3.csv")?;
+        let hover = Condition::FLETCHER_HOVER;
+        let mut responses = Vec::new();
+        let mut models = Vec::new();
+        match hover.helicopter(text, source) {
+            Ok(heli) => {
+                let mut env = Environment::default();
+                env.field_elevation = hover.field_elevation_m(TrimRequest::level(0.0).altitude);
+                for (name, axis) in RESPONSES {
+                    progress(&format!("hover {name} sweeps"));
+                    let m = model_rate_response(&heli, axis, &env);
+                    responses.push(
+                        m.as_ref()
+                            .map_err(Clone::clone)
+                            .and_then(|m| compare_frf(m, &fletcher, name)),
+                    );
+                    models.push(m.ok());
+                }
+            }
+            Err(e) => responses.push(Err(e.to_string())),
+        }
+        progress("level trims");
+        let level = level_trims(text, source, &b1);
+        progress("climbs and descents");
+        let climbs = climb_slopes(text, source, &b3);
+        Ok(Self {
+            model_config: source.to_string(),
+            hover_condition: hover,
+            frequency_responses: responses,
+            level_trims: level,
+            climbs,
+            model_responses: models,
+        })
+    }
+
+    /// The Markdown summary.
+    pub fn to_markdown(&self) -> String {
+        use std::fmt::Write;
+        let mut md = String::new();
+        let _ = writeln!(
+            md,
+            "# rotorsim against UH-60A flight test\n\nModel: {}. Data: `assets/flight-test/` (citations in each file).\n",
+            self.model_config
+        );
+        let _ = writeln!(
+            md,
+            "## Hover frequency responses (Fletcher 1995, Fig. 3)\n\nCondition: {} lb, CG FS {} in, density altitude {} ft (sea level assumed: the paper gives none). Band {}–{} rad/s where flight γ² ≥ {}.\n\n| response | points | mean abs Δgain dB | mean Δgain dB | RMS Δgain dB | RMS Δphase deg | worst abs Δphase deg (at rad/s) |\n|---|---|---|---|---|---|---|",
+            self.hover_condition.weight_lb,
+            self.hover_condition.cg_fs_in,
+            self.hover_condition.density_altitude_ft,
+            BAND_RAD_S.0,
+            BAND_RAD_S.1,
+            MIN_COHERENCE
+        );
+        for r in &self.frequency_responses {
+            let _ = match r {
+                Ok(e) => writeln!(
+                    md,
+                    "| {} | {} | {:.2} | {:+.2} | {:.2} | {:.1} | {:.1} ({:.2}) |",
+                    e.response,
+                    e.points,
+                    e.mean_gain_error_db,
+                    e.mean_signed_gain_error_db,
+                    e.rms_gain_error_db,
+                    e.rms_phase_error_deg,
+                    e.worst_phase_error_deg,
+                    e.worst_phase_at_rad_s
+                ),
+                Err(e) => writeln!(md, "| failed: {e} | | | | | | |"),
+            };
+        }
+        let _ = writeln!(
+            md,
+            "\n![p/δlat](bode_p_lat.png) ![q/δlon](bode_q_lon.png)\n"
+        );
+        let _ = writeln!(
+            md,
+            "## Level trims (Ballin, TM-88360 Fig. B1, `aefa_test` ≥ 45 kt)\n\nCondition: 16,000 lb, CG FS 351.0 / WL 231.5 in, density altitude 5,250 ft.\n"
+        );
+        match &self.level_trims {
+            Ok(v) => {
+                let _ = writeln!(
+                    md,
+                    "| quantity | unit | mean abs error | worst abs error |\n|---|---|---|---|"
+                );
+                for t in v {
+                    let _ = writeln!(
+                        md,
+                        "| {} | {} | {:.2} | {:.2} |",
+                        t.quantity, t.unit, t.mean_error, t.worst_error
+                    );
+                }
+                let _ = writeln!(md, "\n![trims](trims.png)\n");
+            }
+            Err(e) => {
+                let _ = writeln!(md, "failed: {e}\n");
+            }
+        }
+        let _ = writeln!(
+            md,
+            "## Climbs and descents at 100 kt (Ballin Fig. B3; slopes only)\n"
+        );
+        match &self.climbs {
+            Ok(c) => {
+                let _ = writeln!(
+                    md,
+                    "| slope per 1000 ft/min | flight | model |\n|---|---|---|\n| collective % | {:.2} | {:.2} |\n| main-rotor power hp | {:.0} | {:.0} |",
+                    c.flight_collective, c.model_collective, c.flight_power_hp, c.model_power_hp
+                );
+            }
+            Err(e) => {
+                let _ = writeln!(md, "failed: {e}");
+            }
+        }
+        md
+    }
+
+    /// The figures: (file name, picture).
+    pub fn figures(&self) -> Vec<(String, crate::viz::plot::Canvas)> {
+        let mut out = Vec::new();
+        for (r, m) in self.frequency_responses.iter().zip(&self.model_responses) {
+            if let (Ok(e), Some(m)) = (r, m) {
+                out.push((
+                    format!("bode_{}.png", e.response),
+                    crate::viz::figures::validation_bode(e, m),
+                ));
+            }
+        }
+        if let Ok(t) = &self.level_trims {
+            out.push((
+                "trims.png".to_string(),
+                crate::viz::figures::validation_trims(t),
+            ));
+        }
+        out
+    }
+}
+
+/// Kilowatts of a horsepower figure (for people reading the trim table).
+pub fn hp_to_kw(hp: f64) -> f64 {
+    hp * W_PER_HP / W_PER_KW
+}

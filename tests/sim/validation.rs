@@ -1,0 +1,169 @@
+//! The model against UH-60A flight test (`assets/flight-test/`, copied from the project's
+//! reference data with their citation lines).
+//!
+//! What is asserted is the issue's own criteria that the model meets today; the ones it does
+//! not yet meet (hover phase ≤ 20°, collective / longitudinal / pitch / power trim bands) are
+//! reported by `rotorsim validate` and in the README, not asserted here (asserting them would
+//! fail; loosening them would hide the gap).
+//! - Hover p/δlat and q/δlon (Fletcher 1995 Fig. 3), 1.5–10 rad/s where flight γ² ≥ 0.6:
+//!   mean |gain error| ≤ 3 dB (the bound: the digitized curves and the 14,350 lb /
+//!   sea-level assumption are each worth about 1 dB).
+//! - Level trims at Ballin's condition (16,000 lb, CG FS 351.0 / WL 231.5 in, 5,250 ft DA)
+//!   against `aefa_test` from 50 kt: lateral within 12 %, pedal within 5.5 % of travel (the
+//!   JSBSim bands the TM-85890 test uses).
+//! - 100 kt climbs (Fig. B3): collective and power rise with climb rate, slopes within 15 % of
+//!   the flight least-squares slopes (four flight points; B3 gives no weight or altitude, so
+//!   the B1 condition is assumed).
+//! - The comparison itself on known answers: a model equal to the flight data has zero
+//!   error; one 3 dB high and lagging 10° more has exactly those errors.
+
+use rotorsim::analysis::validation::{
+    BALLIN_B1_CSV, BALLIN_B3_CSV, Condition, FLETCHER_FIG3_CSV, ModelFrf, ValidationReport,
+    compare_frf, parse_data,
+};
+use rotorsim::model::UH60A_TOML;
+
+#[test]
+fn bundled_data_parse_and_cite_their_sources() {
+    for (text, n) in [
+        (FLETCHER_FIG3_CSV, 1500),
+        (BALLIN_B1_CSV, 580),
+        (BALLIN_B3_CSV, 300),
+    ] {
+        assert!(
+            text.lines()
+                .next()
+                .is_some_and(|l| l.starts_with("# source:"))
+        );
+        let d = parse_data(text, "x.csv").expect("parses");
+        assert!(d.len() > n, "{} points", d.len());
+    }
+    let bad = "# c\nresponse,quantity,frequency_rad_s,value,flag\np_lat,phase_deg,1.0,NaN,\n";
+    let e = parse_data(bad, "bad.csv").expect_err("NaN");
+    assert_eq!(e.line, 3);
+    assert!(
+        e.to_string().contains("bad.csv:3") && e.to_string().contains("value"),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_comparison_has_known_answers() {
+    let data = parse_data(FLETCHER_FIG3_CSV, "fletcher").expect("data");
+    let curve = |q: &str| -> Vec<(f64, f64)> {
+        let mut v: Vec<(f64, f64)> = data
+            .iter()
+            .filter(|p| p.group == "p_lat" && p.quantity == q)
+            .map(|p| (p.x, p.y))
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v
+    };
+    // A "model" sampled on the phase points, with the gain interpolated there.
+    let ph = curve("phase_deg");
+    let mag = curve("magnitude_db");
+    let at = |pts: &[(f64, f64)], w: f64| {
+        let k = pts
+            .windows(2)
+            .position(|p| p[0].0 <= w && w <= p[1].0)
+            .expect("in range");
+        let (a, b) = (pts[k], pts[k + 1]);
+        a.1 + (w.ln() - a.0.ln()) / (b.0.ln() - a.0.ln()) * (b.1 - a.1)
+    };
+    let omega: Vec<f64> = ph
+        .iter()
+        .map(|p| p.0)
+        .filter(|w| *w > 0.5 && *w < 15.0)
+        .collect();
+    let exact = ModelFrf {
+        gain_db: omega.iter().map(|w| at(&mag, *w)).collect(),
+        // One whole turn off: the comparison must move it to the flight's branch.
+        phase_deg: omega.iter().map(|w| at(&ph, *w) + 360.0).collect(),
+        coherence: vec![1.0; omega.len()],
+        omega: omega.clone(),
+    };
+    let e = compare_frf(&exact, &data, "p_lat").expect("compare");
+    assert!(e.points >= 15);
+    assert!(
+        e.mean_gain_error_db < 1e-9 && e.worst_phase_error_deg < 1e-9,
+        "{e:?}"
+    );
+    let mut off = exact.clone();
+    off.gain_db.iter_mut().for_each(|g| *g += 3.0);
+    off.phase_deg.iter_mut().for_each(|p| *p -= 10.0);
+    let e = compare_frf(&off, &data, "p_lat").expect("compare");
+    assert!((e.mean_gain_error_db - 3.0).abs() < 1e-9, "{e:?}");
+    assert!((e.worst_phase_error_deg - 10.0).abs() < 1e-9, "{e:?}");
+    assert!((e.rms_phase_error_deg - 10.0).abs() < 1e-9, "{e:?}");
+}
+
+#[test]
+fn a_condition_moves_the_cg_and_sets_the_weight() {
+    let base = Condition {
+        weight_lb: 16_400.0,
+        cg_fs_in: 360.4,
+        cg_wl_in: Some(247.2),
+        density_altitude_ft: 0.0,
+    };
+    let fwd = Condition {
+        cg_fs_in: 350.4,
+        ..base
+    };
+    let a = base.helicopter(UH60A_TOML, "uh60a").expect("model");
+    let b = fwd.helicopter(UH60A_TOML, "uh60a").expect("model");
+    // Body x is forward: a CG 10 in further forward puts the hub 10 in further aft of it.
+    let dx = b.params().main_rotor.hub_body.x - a.params().main_rotor.hub_body.x;
+    assert!((dx + 10.0 * 0.0254).abs() < 1e-9, "{dx}");
+    assert!((a.params().mass.mass - 16_400.0 * 0.453_592_37).abs() < 1e-9);
+    // 5,250 ft density altitude at 300 m above the field: the field sits 300 m lower.
+    assert!((Condition::BALLIN.field_elevation_m(300.0) - (5_250.0 * 0.3048 - 300.0)).abs() < 1e-9);
+}
+
+#[test]
+fn the_model_meets_the_flight_test_criteria_it_is_held_to() {
+    let rep = ValidationReport::run(UH60A_TOML, "uh60a.toml", &mut |_| {}).expect("data");
+    for r in &rep.frequency_responses {
+        let e = r.as_ref().expect("response compared");
+        eprintln!(
+            "{}: {} points, mean |dgain| {:.2} dB (signed {:+.2}), RMS phase {:.1} deg, worst {:.1} deg at {:.2} rad/s",
+            e.response,
+            e.points,
+            e.mean_gain_error_db,
+            e.mean_signed_gain_error_db,
+            e.rms_phase_error_deg,
+            e.worst_phase_error_deg,
+            e.worst_phase_at_rad_s
+        );
+        assert!(e.points >= 15, "{}: {} points", e.response, e.points);
+        assert!(
+            e.mean_gain_error_db <= 3.0,
+            "{}: {:.2} dB",
+            e.response,
+            e.mean_gain_error_db
+        );
+    }
+    let trims = rep.level_trims.as_ref().expect("trims");
+    for t in trims {
+        eprintln!(
+            "{}: mean {:.2}, worst {:.2} {}",
+            t.quantity, t.mean_error, t.worst_error, t.unit
+        );
+        assert!(t.rows.len() >= 4, "{}: {} points", t.quantity, t.rows.len());
+    }
+    let worst = |q: &str| trims.iter().find(|t| t.quantity == q).expect(q).worst_error;
+    assert!(
+        worst("lateral_cyclic") <= 12.0,
+        "lateral {}",
+        worst("lateral_cyclic")
+    );
+    assert!(worst("pedal") <= 5.5, "pedal {}", worst("pedal"));
+    let c = rep.climbs.as_ref().expect("climbs");
+    eprintln!("climb slopes: {c:?}");
+    for (m, f) in [
+        (c.model_collective, c.flight_collective),
+        (c.model_power_hp, c.flight_power_hp),
+    ] {
+        assert!(m > 0.0 && f > 0.0, "{m} vs {f}");
+        assert!((m - f).abs() <= 0.15 * f, "slope {m} vs flight {f}");
+    }
+}
