@@ -457,8 +457,10 @@ pub fn level_trims(
             .iter()
             .map(|p| TrimRequest::level(p.0 * MPS_PER_KT))
             .collect();
-        let mut env = Environment::default();
-        env.field_elevation = c.field_elevation_m(reqs.first().map_or(300.0, |r| r.altitude));
+        let env = Environment {
+            field_elevation: c.field_elevation_m(reqs.first().map_or(300.0, |r| r.altitude)),
+            ..Environment::default()
+        };
         let trims = trim_sequence(&heli, &reqs, &env).map_err(|e| e.to_string())?;
         let rows = pts
             .iter()
@@ -514,8 +516,10 @@ pub fn climb_slopes(text: &str, source: &str, data: &[DataPoint]) -> Result<Clim
             q
         })
         .collect();
-    let mut env = Environment::default();
-    env.field_elevation = c.field_elevation_m(reqs.first().map_or(300.0, |r| r.altitude));
+    let env = Environment {
+        field_elevation: c.field_elevation_m(reqs.first().map_or(300.0, |r| r.altitude)),
+        ..Environment::default()
+    };
     let trims = trim_sequence(&heli, &reqs, &env).map_err(|e| e.to_string())?;
     let mc: Vec<(f64, f64)> = rates
         .iter()
@@ -571,8 +575,10 @@ impl ValidationReport {
         let mut models = Vec::new();
         match hover.helicopter(text, source) {
             Ok(heli) => {
-                let mut env = Environment::default();
-                env.field_elevation = hover.field_elevation_m(TrimRequest::level(0.0).altitude);
+                let env = Environment {
+                    field_elevation: hover.field_elevation_m(TrimRequest::level(0.0).altitude),
+                    ..Environment::default()
+                };
                 for (name, axis) in RESPONSES {
                     progress(&format!("hover {name} sweeps"));
                     let m = model_rate_response(&heli, axis, &env);

@@ -12,7 +12,6 @@ use rotorsim::analysis::history::TimeHistory;
 use rotorsim::analysis::hq::HqAxis;
 use rotorsim::analysis::report::{HqReport, HqRequest, HqTests};
 use rotorsim::analysis::sweep::SweepConfig;
-use rotorsim::model::TrimRequest;
 use rotorsim::record::Recording;
 use rotorsim::session::DEFAULT_DT;
 
@@ -111,9 +110,7 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         least_squares: a.least_squares,
         attitude_command: a.attitude_command,
         dt: DEFAULT_DT,
-        field_elevation_m: a
-            .model
-            .field_elevation_m(TrimRequest::level(0.0).altitude)?,
+        field_elevation_m: a.model.conditions.trim_field_elevation_m()?,
     };
     let rep = HqReport::run(&a.model.helicopter()?, &req, &mut Progress::labelled())?;
     for (i, r) in rep.sweeps.iter().enumerate() {

@@ -14,6 +14,7 @@ use rotorsim::render::{AdapterChoice, CameraKind, SceneSnapshot, scene_of};
 use rotorsim::session::{DEFAULT_DT, Outputs, Scenario, ScriptedPilot, Session, StartCondition};
 use rotorsim::viz::hud::{ALERT_S, HudFrame};
 use rotorsim::world::course::Course;
+use rotorsim::world::turbulence::TurbulenceOptions;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, EventLoop};
@@ -78,6 +79,8 @@ pub struct FlyArgs {
     /// this scale and attach it to the recording (as `rotorsim rate` does).
     #[arg(long, value_enum)]
     pub rate: Option<RatingScale>,
+    #[command(flatten)]
+    pub turbulence: TurbulenceOptions,
     #[command(flatten)]
     pub model: ModelArgs,
 }
@@ -359,8 +362,7 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     };
     let course_name = course.as_ref().map_or("none".into(), |c| c.name.clone());
     let mut scenario = Scenario::new(course);
-    scenario.field_elevation_m = a.model.field_elevation_m(0.0)?;
-    let field = scenario.field_elevation_m;
+    scenario.field_elevation_m = a.model.conditions.field_elevation_m(0.0)?;
     let mut session = Session::new(heli, scenario, a.start.clone())?;
     if a.frames.is_some() {
         // Scripted pilot: lift off to and hold a 3 m hover over the start point.
@@ -369,16 +371,18 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         let reference = session.start().reference;
         session = session.with_pilot(ScriptedPilot::hold(t, reference));
     }
+    session = session.with_turbulence(a.turbulence.dryden());
     session.clock_mut().set_time_scale(a.time_scale);
     // Open the recording before the window, so an unwritable path fails at once.
     if let Some(p) = &a.record {
-        let meta = a.model.recording_meta(
+        let mut meta = a.model.recording_meta(
             DEFAULT_DT,
             &course_name,
             &format!("fly --start {}", a.start),
             "fly",
-            field,
+            session.scenario().field_elevation_m,
         )?;
+        a.turbulence.record(&mut meta);
         let file = std::fs::File::create(p).with_context(|| {
             format!(
                 "cannot write the recording {}: check the directory exists and is writable",

@@ -27,9 +27,7 @@ pub fn run(a: &LinearizeArgs) -> anyhow::Result<()> {
     );
     let heli = a.model.helicopter()?;
     let env = Environment {
-        field_elevation: a
-            .model
-            .field_elevation_m(TrimRequest::level(0.0).altitude)?,
+        field_elevation: a.model.conditions.trim_field_elevation_m()?,
         ..Environment::default()
     };
     let t = trim(&heli, &TrimRequest::level(a.speed * MPS_PER_KT), &env)?;

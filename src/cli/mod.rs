@@ -87,11 +87,6 @@ impl ModelArgs {
         Ok(self.conditions.helicopter(&self.config_source()?)?)
     }
 
-    /// The ISA field elevation (m) for the density altitude at `height_m` above the field.
-    pub fn field_elevation_m(&self, height_m: f64) -> anyhow::Result<f64> {
-        Ok(self.conditions.field_elevation_m(height_m)?)
-    }
-
     /// Recording metadata for a run of this model ([`Meta::for_run`]) with the condition.
     pub fn recording_meta(
         &self,

@@ -7,6 +7,7 @@ use rotorsim::record::{RatingScale, Recorder, Recording, append_rating};
 use rotorsim::scoring::{Score, score};
 use rotorsim::session::{DEFAULT_DT, Scenario, ScriptedPilot, Session, StartCondition};
 use rotorsim::world::course::Course;
+use rotorsim::world::turbulence::TurbulenceOptions;
 
 use super::{Format, ModelArgs};
 
@@ -25,6 +26,8 @@ pub struct AutopilotArgs {
     /// Output recording (CSV).
     #[arg(long)]
     pub out: PathBuf,
+    #[command(flatten)]
+    pub turbulence: TurbulenceOptions,
     #[command(flatten)]
     pub model: ModelArgs,
 }
@@ -46,8 +49,11 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         "--max-duration-s must be > 0"
     );
     let heli = a.model.helicopter()?;
-    let field = a.model.field_elevation_m(course.start.wheel_height_m)?;
-    let meta = a.model.recording_meta(
+    let field = a
+        .model
+        .conditions
+        .field_elevation_m(course.start.wheel_height_m)?;
+    let mut meta = a.model.recording_meta(
         DEFAULT_DT,
         &course.name,
         &format!(
@@ -63,6 +69,7 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
             a.out.display()
         )
     })?;
+    a.turbulence.record(&mut meta);
     let rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
     // Flown in the solid airfield: ground contact, the mask and poles, ground effect over them.
     let mut scenario = Scenario::new(Some(course.clone()));
@@ -71,6 +78,7 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     let reference = session.start().reference;
     let pilot = ScriptedPilot::route(&course, a.start_hover_s, session.model(), reference);
     session = session.with_pilot(pilot);
+    session = session.with_turbulence(a.turbulence.dryden());
     session.attach(Box::new(rec));
     let finished_at = session.fly_route(a.max_duration_s)?;
     session.finish()?;

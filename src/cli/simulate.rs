@@ -11,6 +11,7 @@ use rotorsim::pilot::autopilot::Targets;
 use rotorsim::pilot::signals::{Axis, Shape, TestInput};
 use rotorsim::record::Recorder;
 use rotorsim::session::{Scenario, ScriptedPilot, Session, StartCondition};
+use rotorsim::world::turbulence::TurbulenceOptions;
 
 use super::ModelArgs;
 
@@ -62,6 +63,8 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub out: PathBuf,
     #[command(flatten)]
+    pub turbulence: TurbulenceOptions,
+    #[command(flatten)]
     pub model: ModelArgs,
 }
 
@@ -69,7 +72,8 @@ pub struct SimulateArgs {
 fn title(v: impl ValueEnum) -> String {
     let name = v
         .to_possible_value()
-        .map_or(String::new(), |p| p.get_name().to_string());
+        .map(|p| p.get_name().to_string())
+        .unwrap_or_default();
     let mut c = name.chars();
     c.next()
         .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
@@ -98,8 +102,8 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     );
     let mut req = TrimRequest::level(a.speed * MPS_PER_KT);
     req.altitude = a.altitude_m;
-    let field = a.model.field_elevation_m(a.altitude_m)?;
-    let meta = a.model.recording_meta(
+    let field = a.model.conditions.field_elevation_m(a.altitude_m)?;
+    let mut meta = a.model.recording_meta(
         a.dt,
         "none",
         &format!(
@@ -121,6 +125,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
             a.out.display()
         )
     })?;
+    a.turbulence.record(&mut meta);
     let rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
     let mut scenario = Scenario::new(None);
     scenario.field_elevation_m = field;
@@ -150,6 +155,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     if let Some(t) = targets {
         session = session.with_pilot(ScriptedPilot::hold(t, start.reference));
     }
+    session = session.with_turbulence(a.turbulence.dryden());
     session.attach(Box::new(rec));
     let n = (a.duration / a.dt).round() as u64;
     let started = Instant::now();

@@ -34,9 +34,7 @@ pub fn run(a: &TrimArgs) -> anyhow::Result<()> {
         "--climb-fpm must be within ±4000 ft/min"
     );
     let env = Environment {
-        field_elevation: a
-            .model
-            .field_elevation_m(TrimRequest::level(0.0).altitude)?,
+        field_elevation: a.model.conditions.trim_field_elevation_m()?,
         ..Environment::default()
     };
     let twist = heli.params().main_rotor.twist;

@@ -201,6 +201,13 @@ impl Conditions {
             .map_or(0.0, |ft| ft * crate::io::units::M_PER_FT - height_m))
     }
 
+    /// [`Conditions::field_elevation_m`] for a trim at [`TrimRequest::level`]'s height.
+    ///
+    /// [`TrimRequest::level`]: crate::model::TrimRequest::level
+    pub fn trim_field_elevation_m(&self) -> Result<f64, ConditionError> {
+        self.field_elevation_m(crate::model::TrimRequest::level(0.0).altitude)
+    }
+
     /// Writes the given values (and a non-zero field elevation) into a recording's metadata.
     pub fn record(&self, meta: &mut crate::record::Meta, field_elevation_m: f64) {
         for ((key, ..), v) in CONDITION_KEYS.iter().zip(self.values()) {

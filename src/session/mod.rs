@@ -197,6 +197,7 @@ pub struct Session {
     pilot: Option<ScriptedPilot>,
     pilot_at_start: Option<ScriptedPilot>,
     test_input: Option<TestInput>,
+    turbulence: Option<crate::world::turbulence::Dryden>,
     live: LiveDetector,
     events: Events,
     sinks: Vec<Box<dyn Sink>>,
@@ -260,6 +261,7 @@ impl Session {
             pilot: None,
             pilot_at_start: None,
             test_input: None,
+            turbulence: None,
             live: LiveDetector::default(),
             events: Events::NONE,
             sinks: Vec::new(),
@@ -290,6 +292,34 @@ impl Session {
         self
     }
 
+    /// Flies in seeded Dryden turbulence: each step's gust (held over the step's RK4 stages)
+    /// is added to the mean wind, so the recorded wind carries it and replay needs no seed.
+    /// `None` keeps calm air.
+    pub fn with_turbulence(mut self, t: Option<crate::world::turbulence::Dryden>) -> Self {
+        self.turbulence = t;
+        self
+    }
+
+    /// The wind of the next step: the mean wind plus the turbulence's gust (advanced here).
+    fn step_wind(&mut self) -> Vector3<f64> {
+        let Some(t) = self.turbulence.as_mut() else {
+            return self.wind_ned;
+        };
+        let v_air = self.state.velocity_ned() - self.wind_ned;
+        let horizontal = v_air.x.hypot(v_air.y);
+        // The gust axes: u along the horizontal flight path (the heading when slower than
+        // 1 m/s), v to its right, w down.
+        let psi = if horizontal > 1.0 {
+            v_air.y.atan2(v_air.x)
+        } else {
+            self.state.euler().2
+        };
+        let height = self.state.altitude().max(0.0);
+        let [u, v, w] = t.step(self.dt, height, v_air.norm());
+        let (s, c) = psi.sin_cos();
+        self.wind_ned + Vector3::new(c * u - s * v, s * u + c * v, w)
+    }
+
     /// Attaches a per-step sink (called in attachment order).
     pub fn attach(&mut self, sink: Box<dyn Sink>) {
         self.sinks.push(sink);
@@ -302,7 +332,7 @@ impl Session {
         }
     }
 
-    /// Sets the wind (world NED, m/s) from the next step on.
+    /// Sets the (mean) wind, world NED (m/s), from the next step on.
     pub fn set_wind(&mut self, wind_ned: Vector3<f64>) {
         self.wind_ned = wind_ned;
     }
@@ -431,7 +461,8 @@ impl Session {
             arr[ti.axis.index()] += ti.value(self.state.time);
             u = PilotInputs::from_array(arr);
         }
-        let env = self.scenario.environment(self.wind_ned, self.wheel_brake);
+        let wind = self.step_wind();
+        let env = self.scenario.environment(wind, self.wheel_brake);
         let out = match self.heli.step(&self.state, &u, &env, dt) {
             Ok(o) => o,
             Err(e) => {
@@ -531,6 +562,9 @@ impl Session {
         self.inputs = self.start.inputs;
         self.applied = self.start.inputs;
         self.pilot = self.pilot_at_start.clone();
+        if let Some(t) = self.turbulence.as_mut() {
+            t.reset();
+        }
         self.clock.reset();
         self.live = LiveDetector::default();
         self.events = Events::NONE;

@@ -17,4 +17,5 @@ mod scoring;
 mod session;
 mod stability;
 mod trim;
+mod turbulence;
 mod validation;
