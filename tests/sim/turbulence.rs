@@ -83,17 +83,14 @@ fn intensities_and_scale_lengths_match_the_specification() {
             sum[k][1] += l / seeds.len() as f64;
         }
     }
-    for k in 0..3 {
-        let (es, el) = (
-            sum[k][0] / sc.sigma_m_s[k] - 1.0,
-            sum[k][1] / sc.length_m[k] - 1.0,
-        );
+    for (k, &[sigma, length]) in sum.iter().enumerate() {
+        let (es, el) = (sigma / sc.sigma_m_s[k] - 1.0, length / sc.length_m[k] - 1.0);
         eprintln!(
             "component {k}: sigma {:.3} m/s (spec {:.3}, {:+.1} %), L {:.1} m (spec {:.1}, {:+.1} %)",
-            sum[k][0],
+            sigma,
             sc.sigma_m_s[k],
             100.0 * es,
-            sum[k][1],
+            length,
             sc.length_m[k],
             100.0 * el
         );
