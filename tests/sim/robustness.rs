@@ -1,11 +1,13 @@
 //! Robustness: ≥ 10⁴ simulated seconds of seeded random stick inputs from several trims —
-//! steep descents through the vortex-ring region, full deflections, large attitudes — with no
+//! steep descents through the vortex-ring region, full deflections, large attitudes — in
+//! severe Dryden turbulence and thin air (5,250 ft density altitude at the trims), with no
 //! NaN, infinity, panic or step error; out-of-range inputs are clamped, non-finite ones
 //! rejected with an error.
 
 use nalgebra::Vector3;
 use rotorsim::io::units::MPS_PER_KT;
 use rotorsim::model::{Environment, PilotInputs, StepError, TrimRequest, trim};
+use rotorsim::world::turbulence::{Dryden, Intensity};
 
 use crate::common::{DT, heli};
 
@@ -24,7 +26,12 @@ impl Rng {
 #[test]
 fn ten_thousand_seconds_of_random_inputs_stay_finite() {
     let h = heli();
-    let env = Environment::default();
+    // Every option the model has: thin air and severe turbulence.
+    let env = Environment {
+        field_elevation: 5250.0 * 0.3048 - 3000.0,
+        ..Environment::default()
+    };
+    let mut gusts = Dryden::new(Intensity::Severe, 0x5EED);
     // (airspeed kt, climb m/s): hover, cruise, fast, and a steep vertical descent near the
     // vortex ring (hover induced velocity ≈ 12 m/s; −6 m/s is mid-VRS).
     let starts = [
@@ -71,6 +78,11 @@ fn ten_thousand_seconds_of_random_inputs_stay_finite() {
                 hold = 0.2 + 2.8 * rng.next_f64();
             }
             hold -= DT;
+            let [gu, gv, gw] = gusts.step(DT, s.altitude(), s.velocity_body.norm());
+            let env = Environment {
+                wind_ned: Vector3::new(gu, gv, gw),
+                ..env
+            };
             let out = h
                 .step(&s, &u, &env, DT)
                 .unwrap_or_else(|e| panic!("t = {:.3} s from {kt} kt: {e}", s.time));
