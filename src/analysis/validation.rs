@@ -16,7 +16,7 @@ use crate::analysis::history::TimeHistory;
 use crate::analysis::hq::{HqAxis, SweepTest, drift_hold_gain, run_sweeps};
 use crate::analysis::linearize;
 use crate::analysis::sweep::SweepConfig;
-use crate::io::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT, W_PER_KW};
+use crate::io::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
 use crate::model::{Environment, Helicopter, HelicopterParams, TrimRequest, trim, trim_sequence};
 use crate::pilot::autopilot::AutopilotGains;
 
@@ -707,9 +707,4 @@ impl ValidationReport {
         }
         out
     }
-}
-
-/// Kilowatts of a horsepower figure (for people reading the trim table).
-pub fn hp_to_kw(hp: f64) -> f64 {
-    hp * W_PER_HP / W_PER_KW
 }

@@ -223,12 +223,7 @@ impl Conditions {
 
     /// The condition a recording was flown at.
     pub fn from_meta(meta: &crate::record::Meta) -> Self {
-        let get = |k: &str| {
-            meta.extra
-                .iter()
-                .find(|(key, _)| key == k)
-                .and_then(|(_, v)| v.parse().ok())
-        };
+        let get = |k: &str| meta.extra_value(k);
         Self {
             weight_kg: get("weight_kg"),
             density_altitude_ft: get("density_altitude_ft"),

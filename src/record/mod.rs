@@ -136,6 +136,15 @@ pub struct Meta {
 }
 
 impl Meta {
+    /// The first `# key = value` line of `key` beyond the fixed ones, parsed; `None` when it is
+    /// absent or does not parse.
+    pub fn extra_value<T: std::str::FromStr>(&self, key: &str) -> Option<T> {
+        self.extra
+            .iter()
+            .find(|(k, _)| k == key)
+            .and_then(|(_, v)| v.parse().ok())
+    }
+
     /// The metadata of a run of the model in `config`: format and program versions, the
     /// config's hash, the step, course, start condition and writing program.
     pub fn for_run(

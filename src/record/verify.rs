@@ -96,13 +96,7 @@ impl Recording {
             inputs: first.inputs,
         };
         let mut scenario = Scenario::new(course);
-        scenario.field_elevation_m = self
-            .meta
-            .extra
-            .iter()
-            .find(|(k, _)| k == "field_elevation_m")
-            .and_then(|(_, v)| v.parse().ok())
-            .unwrap_or(0.0);
+        scenario.field_elevation_m = self.meta.extra_value("field_elevation_m").unwrap_or(0.0);
         let mut session = Session::new(heli.clone(), scenario, start)
             .and_then(|s| s.with_dt(self.meta.dt_s))
             .map_err(|e| Divergence::Setup(e.to_string()))?;

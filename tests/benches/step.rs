@@ -63,15 +63,14 @@ fn benches(c: &mut Criterion) {
         height: Some(t.state.altitude()),
         ..Default::default()
     };
-    // The same hover step through the executive (pilot, sinks, events, live detector): the
-    // session's own cost is the difference to rk4_step_0kt.
-    let mut session =
-        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
-    c.bench_function("session_step_0kt", |b| {
+    // The same hover trim (300 m up, in the airfield's contact world) stepped through the
+    // executive (pilot, sinks, events, live detector), back to the trim before each step: the
+    // session's own cost is the difference to rk4_step_0kt_airfield.
+    let trimmed = StartCondition::Trim(TrimRequest::level(0.0));
+    let mut session = Session::new(heli.clone(), Scenario::new(None), trimmed).expect("trim");
+    c.bench_function("session_step_0kt_airfield", |b| {
         b.iter(|| {
-            if session.time() > 10.0 {
-                session.reset();
-            }
+            session.reset();
             black_box(session.step().expect("step"))
         })
     });
