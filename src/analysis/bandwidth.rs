@@ -133,11 +133,15 @@ pub fn bandwidth(frf: &Frf, cfg: &BandwidthConfig) -> Result<Bandwidth, Bandwidt
     let gain: Vec<f64> = keep.iter().map(|&k| gain_all[k]).collect();
     // Unwrap again over the kept points only (gaps may skip a branch).
     let mut phase = super::frf::unwrap_deg(keep.iter().map(|&k| phase_all[k]));
-    // Anchor the branch: attitude responses start between −270° and +90° at low frequency.
-    while phase[0] > 90.0 {
+    // Anchor the branch at 1 rad/s (the first kept point from there): an attitude response
+    // there is an integrator's −90° less the lag of the rate response, between −315° and
+    // +45°. Lower frequencies are no anchor: an unstable low-frequency oscillation (the hover
+    // lateral one, 0.5 rad/s) adds +180° below it, which put the whole curve a turn off.
+    let at = w.iter().position(|&x| x >= 1.0).unwrap_or(0);
+    while phase[at] > 45.0 {
         phase.iter_mut().for_each(|p| *p -= 360.0);
     }
-    while phase[0] <= -270.0 {
+    while phase[at] <= -315.0 {
         phase.iter_mut().for_each(|p| *p += 360.0);
     }
     let (lo, hi) = (w[0], w[w.len() - 1]);

@@ -1,9 +1,9 @@
 //! Exact frequency response of a linear model (pure): H(jω) = c (jωI − A)⁻¹ b, for the
 //! cross-check of the nonlinear sweep estimate.
 
-use nalgebra::{Complex, SMatrix, SVector};
+use nalgebra::{Complex, DMatrix, DVector};
 
-use super::linearize::{LinearModel, N_STATES};
+use super::linearize::LinearModel;
 
 /// The response of state `row` to input `col` at each frequency (rad/s).
 pub fn linear_response(
@@ -12,14 +12,13 @@ pub fn linear_response(
     col: usize,
     omega: &[f64],
 ) -> Vec<Complex<f64>> {
+    let n = lin.n_states();
     let a = lin.a.map(|v| Complex::new(v, 0.0));
-    let b: SVector<Complex<f64>, N_STATES> =
-        SVector::from_fn(|i, _| Complex::new(lin.b[(i, col)], 0.0));
+    let b = DVector::from_fn(n, |i, _| Complex::new(lin.b[(i, col)], 0.0));
     omega
         .iter()
         .map(|&w| {
-            let m =
-                SMatrix::<Complex<f64>, N_STATES, N_STATES>::identity() * Complex::new(0.0, w) - a;
+            let m = DMatrix::<Complex<f64>>::identity(n, n) * Complex::new(0.0, w) - &a;
             m.lu()
                 .solve(&b)
                 .map_or(Complex::new(f64::NAN, f64::NAN), |x| x[row])

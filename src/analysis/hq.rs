@@ -142,24 +142,25 @@ impl HqAxis {
 }
 
 /// Quasi-steady control power of the swept control on the axis's rate (rate/s per %), from the
-/// linear model: the actuators are first order, so their steady deflection per % is
-/// B/(−A_act,act).
+/// linear model with its actuator, servo and rotor states residualised
+/// ([`LinearModel::quasi_steady`]).
 pub fn control_power(lin: &LinearModel, axis: HqAxis) -> f64 {
     let (row, col) = (axis.linear_row(), axis.control().index());
-    (9..13)
-        .map(|j| lin.a[(row, j)] * lin.b[(j, col)] / -lin.a[(j, j)])
-        .sum()
+    lin.quasi_steady().map_or(0.0, |(_, b)| b[(row, col)])
 }
 
 /// Drift-hold gain (% per rad of attitude) giving crossover `wc` (rad/s) on a rate response
-/// with damping |A_rr| and control power `control_power`: k = wc·|A_rr|/|power|.
+/// with quasi-steady damping |A_rr| and control power `control_power`: k = wc·|A_rr|/|power|.
 pub fn drift_hold_gain(lin: &LinearModel, axis: HqAxis, wc: f64) -> f64 {
     let row = axis.linear_row();
-    let p = control_power(lin, axis).abs();
+    let Some((a, b)) = lin.quasi_steady() else {
+        return 0.0;
+    };
+    let p = b[(row, axis.control().index())].abs();
     if p == 0.0 || !axis.is_attitude() {
         0.0
     } else {
-        wc * lin.a[(row, row)].abs() / p
+        wc * a[(row, row)].abs() / p
     }
 }
 

@@ -1,19 +1,27 @@
 //! Linearisation about a trim: A, B by central differences, eigenvalues with mode names.
 //!
-//! States (14): u, v, w (m/s), p, q, r (rad/s), φ, θ, ψ (rad), θ0, θ1s, θ1c, θ0T (rad, the
-//! actuators), PBA (%). Inputs (4): collective, longitudinal, lateral, pedal (% of travel).
-//! The pitch-bias actuator is linear only below its 3 %/s rate limit (small perturbations).
+//! States, model-sized: the 14 body and actuator states u, v, w (m/s), p, q, r (rad/s), φ, θ,
+//! ψ (rad), θ0, θ1s, θ1c, θ0T (rad, the actuators), PBA (%), then the rotor states the model
+//! integrates ([`ROTOR_STATE_NAMES`]: servo rates, flap, inflow, rotor speed and engines).
+//! Inputs (4): collective, longitudinal, lateral, pedal (% of travel). The pitch-bias
+//! actuator is linear only below its 3 %/s rate limit (small perturbations).
 
-use nalgebra::{Complex, DMatrix, SMatrix, Vector3};
+use nalgebra::{Complex, DMatrix, Vector3};
 
-use crate::model::{Environment, Helicopter, PilotInputs, State, TrimPoint, attitude_from_euler};
+use crate::model::{
+    Environment, FlapModel, Helicopter, InflowModel, PilotInputs, ROTOR_STATE_LEN,
+    ROTOR_STATE_OFFSET, RotorSpeedModel, RotorStates, ServoModel, State, TrimPoint,
+    attitude_from_euler,
+};
 
-/// Number of linear states.
-pub const N_STATES: usize = 14;
+/// Number of body and actuator states (always present, first).
+pub const N_BODY: usize = 14;
+/// Number of rigid-body states u…ψ (the first of the body states).
+pub const N_RIGID: usize = 9;
 /// Number of inputs.
 pub const N_INPUTS: usize = 4;
-/// State names with units, in order.
-pub const STATE_NAMES: [&str; N_STATES] = [
+/// Names of the body and actuator states with units, in order.
+pub const STATE_NAMES: [&str; N_BODY] = [
     "u_m_s",
     "v_m_s",
     "w_m_s",
@@ -29,6 +37,25 @@ pub const STATE_NAMES: [&str; N_STATES] = [
     "theta0t_rad",
     "pitch_bias_pct",
 ];
+/// Names of the rotor states, in [`RotorStates::to_array`] order.
+pub const ROTOR_STATE_NAMES: [&str; ROTOR_STATE_LEN] = [
+    "flap_beta0_rad",
+    "flap_beta1c_rad",
+    "flap_beta1s_rad",
+    "flap_beta0_rate_rad_s",
+    "flap_beta1c_rate_rad_s",
+    "flap_beta1s_rate_rad_s",
+    "inflow_v0_m_s",
+    "inflow_v1s_m_s",
+    "inflow_v1c_m_s",
+    "servo_theta0_rate_rad_s",
+    "servo_theta1s_rate_rad_s",
+    "servo_theta1c_rate_rad_s",
+    "rotor_speed_rad_s",
+    "engine1_power_w",
+    "engine2_power_w",
+    "governor_integral_rad",
+];
 /// Input names with units, in order.
 pub const INPUT_NAMES: [&str; N_INPUTS] = [
     "collective_pct",
@@ -37,15 +64,65 @@ pub const INPUT_NAMES: [&str; N_INPUTS] = [
     "pedal_pct",
 ];
 
+/// What a rotor state is, for naming modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Coning,
+    ConingRate,
+    Flap,
+    FlapRate,
+    Inflow,
+    Servo,
+    Drive,
+}
+
+fn rotor_kind(i: usize) -> Kind {
+    match i {
+        0 => Kind::Coning,
+        1 | 2 => Kind::Flap,
+        3 => Kind::ConingRate,
+        4 | 5 => Kind::FlapRate,
+        6..=8 => Kind::Inflow,
+        9..=11 => Kind::Servo,
+        _ => Kind::Drive,
+    }
+}
+
+/// The rotor states (indices into [`RotorStates::to_array`]) that `heli` integrates.
+pub fn rotor_states_of(heli: &Helicopter) -> Vec<usize> {
+    let p = heli.params();
+    let dy = &p.dynamics;
+    let mut v = Vec::new();
+    if dy.flap == FlapModel::Multiblade {
+        v.extend(0..6);
+    }
+    if dy.inflow == InflowModel::PittPeters {
+        v.extend(6..9);
+    }
+    if dy.servo == ServoModel::Genhel {
+        v.extend(9..12);
+    }
+    if dy.rotor_speed == RotorSpeedModel::Governed {
+        v.push(12);
+        v.extend((0..p.drive_train.engines).map(|i| 13 + i));
+        v.push(15);
+    }
+    v
+}
+
 /// A linear model ẋ = A x + B u about a trim.
 #[derive(Debug, Clone)]
 pub struct LinearModel {
-    /// State matrix.
-    pub a: SMatrix<f64, N_STATES, N_STATES>,
-    /// Input matrix.
-    pub b: SMatrix<f64, N_STATES, N_INPUTS>,
+    /// State names with units: [`STATE_NAMES`], then the model's rotor states.
+    pub names: Vec<&'static str>,
+    /// State matrix (n × n).
+    pub a: DMatrix<f64>,
+    /// Input matrix (n × 4).
+    pub b: DMatrix<f64>,
     /// Eigenvalues with their mode names, sorted by real part (most unstable last).
     pub modes: Vec<Mode>,
+    /// The rotor states included (indices into [`RotorStates::to_array`]).
+    rotor: Vec<usize>,
 }
 
 /// One eigenvalue of A with a physical name.
@@ -73,20 +150,26 @@ impl Mode {
     }
 }
 
-fn state_from_x(trim: &TrimPoint, x: &[f64; N_STATES]) -> State {
+fn state_from_x(trim: &TrimPoint, rotor: &[usize], x: &[f64]) -> State {
     let mut s = trim.state;
     s.velocity_body = Vector3::new(x[0], x[1], x[2]);
     s.angular_velocity_body = Vector3::new(x[3], x[4], x[5]);
     s.world_from_body = attitude_from_euler(x[6], x[7], x[8]);
     s.blade_pitch = crate::model::BladePitch::from_array([x[9], x[10], x[11], x[12]]);
     s.pitch_bias_pct = x[13];
+    let mut r = s.rotor.to_array();
+    for (k, &i) in rotor.iter().enumerate() {
+        r[i] = x[N_BODY + k];
+    }
+    s.rotor = RotorStates::from_array(&r);
     s
 }
 
-fn x_from_state(s: &State) -> [f64; N_STATES] {
+fn x_from_state(s: &State, rotor: &[usize]) -> Vec<f64> {
     let (phi, theta, psi) = s.euler();
     let b = s.blade_pitch.to_array();
-    [
+    let r = s.rotor.to_array();
+    let mut x = vec![
         s.velocity_body.x,
         s.velocity_body.y,
         s.velocity_body.z,
@@ -101,17 +184,20 @@ fn x_from_state(s: &State) -> [f64; N_STATES] {
         b[2],
         b[3],
         s.pitch_bias_pct,
-    ]
+    ];
+    x.extend(rotor.iter().map(|&i| r[i]));
+    x
 }
 
 fn xdot(
     heli: &Helicopter,
     trim: &TrimPoint,
-    x: &[f64; N_STATES],
+    rotor: &[usize],
+    x: &[f64],
     u: &[f64; N_INPUTS],
     env: &Environment<'_>,
-) -> [f64; N_STATES] {
-    let s = state_from_x(trim, x);
+) -> Vec<f64> {
+    let s = state_from_x(trim, rotor, x);
     let e = heli.evaluate(&s, &PilotInputs::from_array(*u), env);
     let d = e.derivative;
     let (phi, theta) = (x[6], x[7]);
@@ -120,26 +206,44 @@ fn xdot(
     let phi_dot = p + (q * phi.sin() + r * phi.cos()) * theta.tan();
     let theta_dot = q * phi.cos() - r * phi.sin();
     let psi_dot = (q * phi.sin() + r * phi.cos()) / theta.cos();
-    [
+    let mut f = vec![
         d[3], d[4], d[5], d[10], d[11], d[12], phi_dot, theta_dot, psi_dot, d[13], d[14], d[15],
         d[16], d[17],
-    ]
+    ];
+    f.extend(rotor.iter().map(|&i| d[ROTOR_STATE_OFFSET + i]));
+    f
 }
 
-/// Linearises about `trim` with central differences (steps 1e-4 in SI/rad units, 1e-3 %).
+/// Central-difference step for a rotor state (its own units).
+fn rotor_step(i: usize) -> f64 {
+    match rotor_kind(i) {
+        Kind::Drive if i == 13 || i == 14 => 10.0, // W
+        Kind::Inflow => 1e-3,                      // m/s
+        _ => 1e-5,
+    }
+}
+
+/// Linearises about `trim` with central differences (steps 1e-4 in SI/rad units, 1e-3 %;
+/// rotor states: 1e-5 rad, rad/s or rad, 1e-3 m/s of inflow, 10 W of engine power).
 pub fn linearize(heli: &Helicopter, trim: &TrimPoint, env: &Environment<'_>) -> LinearModel {
-    let x0 = x_from_state(&trim.state);
+    let rotor = rotor_states_of(heli);
+    let x0 = x_from_state(&trim.state, &rotor);
+    let n = x0.len();
     let u0 = trim.inputs.to_array();
-    let mut a = SMatrix::<f64, N_STATES, N_STATES>::zeros();
-    let mut b = SMatrix::<f64, N_STATES, N_INPUTS>::zeros();
-    for j in 0..N_STATES {
-        let h = 1e-4;
-        let (mut xp, mut xm) = (x0, x0);
+    let mut a = DMatrix::<f64>::zeros(n, n);
+    let mut b = DMatrix::<f64>::zeros(n, N_INPUTS);
+    for j in 0..n {
+        let h = if j < N_BODY {
+            1e-4
+        } else {
+            rotor_step(rotor[j - N_BODY])
+        };
+        let (mut xp, mut xm) = (x0.clone(), x0.clone());
         xp[j] += h;
         xm[j] -= h;
-        let fp = xdot(heli, trim, &xp, &u0, env);
-        let fm = xdot(heli, trim, &xm, &u0, env);
-        for i in 0..N_STATES {
+        let fp = xdot(heli, trim, &rotor, &xp, &u0, env);
+        let fm = xdot(heli, trim, &rotor, &xm, &u0, env);
+        for i in 0..n {
             a[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
@@ -148,28 +252,41 @@ pub fn linearize(heli: &Helicopter, trim: &TrimPoint, env: &Environment<'_>) -> 
         let (mut up, mut um) = (u0, u0);
         up[j] += h;
         um[j] -= h;
-        let fp = xdot(heli, trim, &x0, &up, env);
-        let fm = xdot(heli, trim, &x0, &um, env);
-        for i in 0..N_STATES {
+        let fp = xdot(heli, trim, &rotor, &x0, &up, env);
+        let fm = xdot(heli, trim, &rotor, &x0, &um, env);
+        for i in 0..n {
             b[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
-    let modes = name_modes(&a);
-    LinearModel { a, b, modes }
+    let omega = heli.params().main_rotor.omega;
+    let modes = name_modes(&a, &rotor, omega);
+    let mut names: Vec<&'static str> = STATE_NAMES.to_vec();
+    names.extend(rotor.iter().map(|&i| ROTOR_STATE_NAMES[i]));
+    LinearModel {
+        names,
+        a,
+        b,
+        modes,
+        rotor,
+    }
 }
 
 /// Eigenvalues of A, each named from its eigenvector's dominant states.
-fn name_modes(a: &SMatrix<f64, N_STATES, N_STATES>) -> Vec<Mode> {
+fn name_modes(a: &DMatrix<f64>, rotor: &[usize], omega: f64) -> Vec<Mode> {
+    let n = a.nrows();
     let eig = a.complex_eigenvalues();
-    let ac =
-        DMatrix::<Complex<f64>>::from_fn(N_STATES, N_STATES, |i, j| Complex::new(a[(i, j)], 0.0));
+    let ac = DMatrix::<Complex<f64>>::from_fn(n, n, |i, j| Complex::new(a[(i, j)], 0.0));
+    let act = ac.transpose();
     let mut modes: Vec<Mode> = eig
         .iter()
         .map(|&l| {
             let v = eigenvector(&ac, l);
+            // Participation factors |w_i v_i| (w: left eigenvector) do not depend on units.
+            let w = eigenvector(&act, l);
+            let part: Vec<f64> = v.iter().zip(&w).map(|(a, b)| (a * b).norm()).collect();
             Mode {
                 eigenvalue: l,
-                name: classify(l, &v),
+                name: classify(l, &v, &part, rotor, omega),
             }
         })
         .collect();
@@ -203,26 +320,58 @@ fn eigenvector(a: &DMatrix<Complex<f64>>, l: Complex<f64>) -> Vec<Complex<f64>> 
     v.iter().copied().collect()
 }
 
-/// Names a mode from the magnitudes of its eigenvector: velocities scaled by 1/(10 m/s) so
-/// that 10 m/s weighs like 1 rad/s, attitude angles by |λ| so that they weigh as the rates
-/// they come from (otherwise slow modes look like heading modes).
-fn classify(l: Complex<f64>, v: &[Complex<f64>]) -> String {
+/// Names a mode. Which part of the model it belongs to (body, actuators and servos, flapping,
+/// inflow, rotor speed) comes from the participation factors `part`. A body mode is named
+/// from the magnitudes of its eigenvector `v`: velocities scaled by 1/(10 m/s) so that 10 m/s
+/// weighs like 1 rad/s, attitude angles by |λ| so that they weigh as the rates they come from
+/// (otherwise slow modes look like heading modes).
+fn classify(
+    l: Complex<f64>,
+    v: &[Complex<f64>],
+    part: &[f64],
+    rotor: &[usize],
+    omega: f64,
+) -> String {
     let ln = l.norm();
     let w = |i: usize| match i {
         0..=2 => v[i].norm() / 10.0,
         6..=8 => v[i].norm() * ln,
         _ => v[i].norm(),
     };
-    let act: f64 = (9..14)
-        .map(|i| if i == 13 { w(i) / 10.0 } else { w(i) })
-        .sum();
+    let body: f64 = part[..9].iter().sum();
+    let mut act: f64 = part[9..N_BODY].iter().sum();
+    let (mut coning, mut flap, mut inflow, mut drive) = (0.0, 0.0, 0.0, 0.0);
+    for (k, &i) in rotor.iter().enumerate() {
+        let m = part[N_BODY + k];
+        match rotor_kind(i) {
+            Kind::Coning | Kind::ConingRate => coning += m,
+            Kind::Flap | Kind::FlapRate => flap += m,
+            Kind::Inflow => inflow += m,
+            Kind::Servo => act += m,
+            Kind::Drive => drive += m,
+        }
+    }
     let lon = w(0) + w(4) + w(7);
     let lat = w(1) + w(3) + w(6);
     let heave = w(2);
     let yaw = w(5) + w(8);
     let oscill = l.im.abs() > 1e-6;
-    if act > lon + lat + heave + yaw {
+    let rotor_max = coning.max(flap).max(inflow).max(drive);
+    if act > body && act >= rotor_max {
         return "actuator".to_string();
+    }
+    if rotor_max > body.max(act) {
+        return if drive == rotor_max {
+            "rotor speed / governor".into()
+        } else if inflow == rotor_max {
+            "inflow".into()
+        } else if coning == rotor_max {
+            "coning".into()
+        } else if l.im.abs() < 0.5 * omega {
+            "regressing flap".into()
+        } else {
+            "advancing flap".into()
+        };
     }
     if l.norm() < 1e-6 {
         return if yaw >= lon.max(lat) {
@@ -268,10 +417,44 @@ fn classify(l: Complex<f64>, v: &[Complex<f64>]) -> String {
 }
 
 impl LinearModel {
-    fn rows<const C: usize>(m: &SMatrix<f64, N_STATES, C>) -> Vec<Vec<f64>> {
-        (0..N_STATES)
-            .map(|i| (0..C).map(|j| m[(i, j)]).collect())
+    fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+        (0..m.nrows())
+            .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
             .collect()
+    }
+
+    /// Number of states.
+    pub fn n_states(&self) -> usize {
+        self.a.nrows()
+    }
+
+    /// The rigid-body model u…ψ (9 states) with every actuator, servo, flap, inflow and
+    /// drive-train state residualised (taken at its steady state for the body states and
+    /// inputs: A_ss − A_sf A_ff⁻¹ A_fs, B_s − A_sf A_ff⁻¹ B_f); the PBA, which is slow,
+    /// stays out of it (held). `None` if A_ff is singular.
+    pub fn quasi_steady(&self) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+        let n = self.n_states();
+        let fast: Vec<usize> = (N_RIGID..n).filter(|&i| i != N_BODY - 1).collect();
+        let slow: Vec<usize> = (0..N_RIGID).collect();
+        let pick = |m: &DMatrix<f64>, rows: &[usize], cols: &[usize]| {
+            DMatrix::from_fn(rows.len(), cols.len(), |i, j| m[(rows[i], cols[j])])
+        };
+        let all_inputs: Vec<usize> = (0..N_INPUTS).collect();
+        let a_ff = pick(&self.a, &fast, &fast);
+        let a_fs = pick(&self.a, &fast, &slow);
+        let a_sf = pick(&self.a, &slow, &fast);
+        let b_f = pick(&self.b, &fast, &all_inputs);
+        let lu = a_ff.lu();
+        let x_as = lu.solve(&a_fs)?;
+        let x_bs = lu.solve(&b_f)?;
+        let a = pick(&self.a, &slow, &slow) - &a_sf * x_as;
+        let b = pick(&self.b, &slow, &all_inputs) - &a_sf * x_bs;
+        Some((a, b))
+    }
+
+    /// The rotor states included (indices into [`RotorStates::to_array`]).
+    pub fn rotor_states(&self) -> &[usize] {
+        &self.rotor
     }
 
     /// The model as JSON: state and input names, A, B and the modes (`airspeed_kt`: the
@@ -288,7 +471,7 @@ impl LinearModel {
             })
             .collect();
         serde_json::json!({
-            "airspeed_kt": airspeed_kt, "states": STATE_NAMES, "inputs": INPUT_NAMES,
+            "airspeed_kt": airspeed_kt, "states": self.names, "inputs": INPUT_NAMES,
             "a": Self::rows(&self.a), "b": Self::rows(&self.b), "eigenvalues": modes,
         })
     }
@@ -300,21 +483,21 @@ impl LinearModel {
         let _ = writeln!(
             t,
             "Linear model about level trim at {airspeed_kt} kt (states: {})",
-            STATE_NAMES.join(", ")
+            self.names.join(", ")
         );
         let _ = writeln!(t, "\nA =");
-        for (name, r) in STATE_NAMES.iter().zip(Self::rows(&self.a)) {
+        for (name, r) in self.names.iter().zip(Self::rows(&self.a)) {
             let cells: String = r.iter().map(|v| format!("{v:>10.4}")).collect();
-            let _ = writeln!(t, "{name:>12} {cells}");
+            let _ = writeln!(t, "{name:>24} {cells}");
         }
         let _ = writeln!(
             t,
             "\nB (per % of travel; inputs: {}) =",
             INPUT_NAMES.join(", ")
         );
-        for (name, r) in STATE_NAMES.iter().zip(Self::rows(&self.b)) {
+        for (name, r) in self.names.iter().zip(Self::rows(&self.b)) {
             let cells: String = r.iter().map(|v| format!("{v:>12.5}")).collect();
-            let _ = writeln!(t, "{name:>12} {cells}");
+            let _ = writeln!(t, "{name:>24} {cells}");
         }
         let _ = writeln!(
             t,

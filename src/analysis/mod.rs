@@ -17,4 +17,7 @@ pub mod sweep;
 pub mod trim_table;
 pub mod validation;
 
-pub use linearize::{INPUT_NAMES, LinearModel, Mode, N_INPUTS, N_STATES, STATE_NAMES, linearize};
+pub use linearize::{
+    INPUT_NAMES, LinearModel, Mode, N_BODY, N_INPUTS, N_RIGID, ROTOR_STATE_NAMES, STATE_NAMES,
+    linearize, rotor_states_of,
+};

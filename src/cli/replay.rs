@@ -133,7 +133,8 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
             row += 1;
         }
         let r = &rec.rows[row];
-        let env = scenario.environment(r.wind_ned, r.wheel_brake);
+        let mut env = scenario.environment(r.wind_ned, r.wheel_brake);
+        env.engines_failed = r.engines_failed;
         let eval = heli.evaluate(&states[row], &r.inputs.clamped()?, &env);
         let scene = scene_of(
             &heli,

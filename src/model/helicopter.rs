@@ -14,8 +14,10 @@ use super::fuselage::{Fuselage, FuselageOutput};
 use super::gear::{ContactEvents, GearOutput, LandingGear};
 use super::loads::Loads;
 use super::main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
-use super::params::HelicopterParams;
-use super::state::{STATE_LEN, State, StateVector};
+use super::params::{FlapModel, HelicopterParams, InflowModel, RotorSpeedModel, ServoModel};
+use super::state::{
+    ROTOR_STATE_LEN, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, State, StateVector,
+};
 use super::tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
 use super::terrain::{FlatGround, Ground};
 
@@ -30,6 +32,9 @@ pub struct Environment<'a> {
     pub field_elevation: f64,
     /// Main-wheel brakes applied (the pilot's toe brakes / parking brake).
     pub wheel_brake: bool,
+    /// Engines failed (fuel cut: power runs down, the engine declutches); only the governed
+    /// rotor-speed model has engines.
+    pub engines_failed: [bool; 2],
 }
 
 impl std::fmt::Debug for Environment<'_> {
@@ -47,6 +52,7 @@ impl Default for Environment<'static> {
             wind_ned: Vector3::zeros(),
             field_elevation: 0.0,
             wheel_brake: true,
+            engines_failed: [false; 2],
         }
     }
 }
@@ -83,6 +89,26 @@ pub struct AirData {
     pub hub_height_above_ground: f64,
 }
 
+/// Rotor speed and engines.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DriveOutput {
+    /// Main-rotor speed Ω (rad/s).
+    pub omega: f64,
+    /// Rotor speed NR in % of the reference.
+    pub rotor_speed_pct: f64,
+    /// dΩ/dt (rad/s²).
+    pub omega_dot: f64,
+    /// Power each engine delivers (W); with constant rotor speed, the power required shared
+    /// between the engines.
+    pub engine_power: [f64; 2],
+    /// Engine torque in % of `drive_train.torque_100pct_n_m`.
+    pub engine_torque_pct: [f64; 2],
+    /// Power the rotors, gearbox and accessories take (W).
+    pub power_required: f64,
+    /// Whether the governor asks more than an engine can give.
+    pub power_limited: bool,
+}
+
 /// Everything computed in one evaluation of F(x, u).
 #[derive(Debug, Clone, Copy)]
 pub struct Evaluation {
@@ -106,6 +132,8 @@ pub struct Evaluation {
     pub air: AirData,
     /// Aerodynamic specific force at the CG, body axes (m/s²): what an accelerometer reads.
     pub specific_force_body: Vector3<f64>,
+    /// Rotor speed and engines.
+    pub drive: DriveOutput,
 }
 
 /// A step that could not be taken.
@@ -259,15 +287,105 @@ impl Helicopter {
             lambda0_main: 0.05,
             lambda0_tail: 0.05,
             gear: Default::default(),
+            rotor: RotorStates::at_speed(self.params.main_rotor.omega),
         };
         s.pitch_bias_pct = self.controls.pitch_bias_command(0.0, 0.0, 0.0);
-        s.blade_pitch = self.controls.command(
-            &inputs.clamped().unwrap_or_default(),
-            (0.0, 0.0),
-            (0.0, 0.0),
-            s.pitch_bias_pct,
-        );
+        let u = inputs.clamped().unwrap_or_default();
+        s.blade_pitch = self
+            .controls
+            .command(&u, (0.0, 0.0), (0.0, 0.0), s.pitch_bias_pct);
+        self.settle_rotor(&s, &u, &Environment::default())
+    }
+
+    /// `state` with the rotor, servo and drive-train states at their steady state for the
+    /// rest of it: Ω at its reference, servo rates zero, the Pitt–Peters inflow solved
+    /// (Newton on its three rates), the flap states at the closed-form flapping with zero
+    /// rates, each running engine delivering its share of the power required and the governor
+    /// integral holding it. The `thesis` preset only sets Ω (which it does not use).
+    pub fn settle_rotor(&self, state: &State, inputs: &PilotInputs, env: &Environment<'_>) -> State {
+        let p = &self.params;
+        let dy = &p.dynamics;
+        let mut s = *state;
+        s.rotor.omega = p.main_rotor.omega;
+        s.rotor.servo_rate = [0.0; 3];
+        if dy.is_thesis() {
+            return s;
+        }
+        if dy.inflow == InflowModel::PittPeters {
+            s.rotor.inflow = self.solve_pitt_peters(&s, inputs, env);
+        }
+        let e = self.evaluate_with(&s, inputs, env, true);
+        if dy.flap == FlapModel::Multiblade {
+            s.rotor.flap = e.main_rotor.flap_quasi_steady;
+            s.rotor.flap_rate = [0.0; 3];
+        }
+        let d = &p.drive_train;
+        let running: Vec<usize> = (0..d.engines).filter(|&i| !env.engines_failed[i]).collect();
+        s.rotor.engine_power = [0.0; 2];
+        if !running.is_empty() {
+            let share = e.drive.power_required / running.len() as f64;
+            for &i in &running {
+                s.rotor.engine_power[i] = share;
+            }
+            s.rotor.governor_integral = if d.governor_ki > 0.0 {
+                share / d.governor_ki
+            } else {
+                0.0
+            };
+        }
         s
+    }
+
+    /// The Pitt–Peters inflow states at which their rates vanish (quasi-steady flapping), by
+    /// Newton's method from the state's inflow (or the Newton-inflow warm start).
+    fn solve_pitt_peters(&self, s: &State, inputs: &PilotInputs, env: &Environment<'_>) -> [f64; 3] {
+        let omega_r = s.rotor.omega * self.params.main_rotor.radius;
+        let mut v = s.rotor.inflow;
+        if v[0] <= 0.0 || !v.iter().all(|x| x.is_finite()) {
+            v = [s.lambda0_main.max(0.02) * omega_r, 0.0, 0.0];
+        }
+        let rates = |v: [f64; 3]| {
+            let mut t = *s;
+            t.rotor.inflow = v;
+            self.evaluate_with(&t, inputs, env, true)
+                .main_rotor
+                .inflow_rate
+        };
+        let norm = |r: &[f64; 3]| r.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let mut r = rates(v);
+        for _ in 0..40 {
+            let h = 1e-6 * omega_r;
+            let mut jac = nalgebra::Matrix3::<f64>::zeros();
+            for j in 0..3 {
+                let (mut vp, mut vm) = (v, v);
+                vp[j] += h;
+                vm[j] -= h;
+                let (rp, rm) = (rates(vp), rates(vm));
+                for i in 0..3 {
+                    jac[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
+                }
+            }
+            let Some(dv) = jac.lu().solve(&Vector3::new(-r[0], -r[1], -r[2])) else {
+                break;
+            };
+            // Backtrack until the rates shrink.
+            let mut t = 1.0;
+            let mut next = v;
+            for _ in 0..10 {
+                next = [v[0] + t * dv[0], v[1] + t * dv[1], v[2] + t * dv[2]];
+                if norm(&rates(next)) < norm(&r) {
+                    break;
+                }
+                t *= 0.5;
+            }
+            let step = (t * dv.norm()) / omega_r;
+            v = next;
+            r = rates(v);
+            if step < 1e-13 || norm(&r) < 1e-12 {
+                break;
+            }
+        }
+        v
     }
 
     /// The empennage model (stabilator schedule, wake window).
@@ -287,7 +405,27 @@ impl Helicopter {
         inputs: &PilotInputs,
         env: &Environment<'_>,
     ) -> Evaluation {
+        self.evaluate_with(state, inputs, env, false)
+    }
+
+    /// [`Helicopter::evaluate`], with the flapping taken quasi-steady (the closed form, the
+    /// flap states' steady state) when `quasi_steady_flap`: what trim solves with.
+    pub(crate) fn evaluate_with(
+        &self,
+        state: &State,
+        inputs: &PilotInputs,
+        env: &Environment<'_>,
+        quasi_steady_flap: bool,
+    ) -> Evaluation {
         let p = &self.params;
+        let dy = &p.dynamics;
+        let governed = dy.rotor_speed == RotorSpeedModel::Governed;
+        let omega_ref = p.main_rotor.omega;
+        let omega = if governed {
+            state.rotor.omega
+        } else {
+            omega_ref
+        };
         let body_from_world = state.world_from_body.inverse();
         // Pitch (and roll, only when the SCAS needs it) straight from the quaternion: the full
         // Euler decomposition costs two atan2 per evaluation.
@@ -324,8 +462,12 @@ impl Helicopter {
             density: rho,
             hub_height_above_ground: hub_height,
             lambda0_guess: state.lambda0_main,
+            omega,
+            flap: (dy.flap == FlapModel::Multiblade && !quasi_steady_flap)
+                .then_some((state.rotor.flap, state.rotor.flap_rate)),
+            inflow: (dy.inflow == InflowModel::PittPeters).then_some(state.rotor.inflow),
         });
-        let downwash = mr.lambda0 * p.main_rotor.omega * p.main_rotor.radius;
+        let downwash = mr.lambda0 * omega * p.main_rotor.radius;
         let tr = self.tail_rotor.evaluate(&TailRotorInputs {
             velocity_body: v_air,
             angular_velocity_body: w,
@@ -335,6 +477,7 @@ impl Helicopter {
             airspeed,
             lambda0_guess: state.lambda0_tail,
             damping: p.main_rotor.inflow_damping,
+            omega: p.tail_rotor.omega * (omega / omega_ref),
         });
         let fus = self.fuselage.evaluate(v_air, rho, downwash);
         let emp = self.empennage.evaluate(&EmpennageInputs {
@@ -375,15 +518,36 @@ impl Helicopter {
             0.5 * (q.w * w.y + q.k * w.x - q.i * w.z),
             0.5 * (q.w * w.z + q.i * w.y - q.j * w.x),
         ];
-        let act = self
+        let mut act = self
             .controls
             .actuator_rates(&bp, &commanded_pitch)
             .to_array();
-        let derivative: StateVector = [
+        let mut rotor_dot = [0.0; ROTOR_STATE_LEN];
+        if dy.servo == ServoModel::Genhel {
+            // GenHel primary servo 1/(a2 s² + a1 s + 1) on θ0, θ1s, θ1c; θ0T stays first order.
+            let d = &p.drive_train;
+            let (cmd, pos) = (commanded_pitch.to_array(), bp.to_array());
+            for i in 0..3 {
+                let rate = state.rotor.servo_rate[i];
+                act[i] = rate;
+                rotor_dot[9 + i] = (cmd[i] - pos[i] - d.servo_a1 * rate) / d.servo_a2;
+            }
+        }
+        if !quasi_steady_flap && dy.flap == FlapModel::Multiblade {
+            rotor_dot[0..3].copy_from_slice(&state.rotor.flap_rate);
+            rotor_dot[3..6].copy_from_slice(&mr.flap_acceleration);
+        }
+        if dy.inflow == InflowModel::PittPeters {
+            rotor_dot[6..9].copy_from_slice(&mr.inflow_rate);
+        }
+        let drive = self.drive(state, env, &mr, &tr, rho, &mut rotor_dot);
+        let mut derivative: StateVector = [0.0; STATE_LEN];
+        derivative[..ROTOR_STATE_OFFSET].copy_from_slice(&[
             pos_dot.x, pos_dot.y, pos_dot.z, v_dot.x, v_dot.y, v_dot.z, q_dot[0], q_dot[1],
             q_dot[2], q_dot[3], w_dot.x, w_dot.y, w_dot.z, act[0], act[1], act[2], act[3],
             pba_rate,
-        ];
+        ]);
+        derivative[ROTOR_STATE_OFFSET..].copy_from_slice(&rotor_dot);
         Evaluation {
             derivative,
             loads: ComponentLoads {
@@ -408,6 +572,96 @@ impl Helicopter {
                 hub_height_above_ground: hub_height,
             },
             specific_force_body: total.force / m,
+            drive,
+        }
+    }
+
+    /// Rotor speed, engines and governor: fills Ω̇, the engine-power and governor-integral
+    /// rates in `rotor_dot` (governed rotor speed only) and reports torque and power.
+    ///
+    /// I_R Ω̇ = Σ P_e/Ω − Q_MR − (P_TR + P_acc)/Ω − D Ω, with I_R the rotor and drive inertia
+    /// plus each engaged engine's; per engine the TM-85890 governor P_cmd = K_P e + K_I ∫e −
+    /// K_D Ω̇ (e = Ωref − Ω) through a first-order engine lag, limited to 0…P_max ρ/ρ0; the
+    /// integral stops while an engine is at a limit (anti-windup). A failed engine's power runs
+    /// down and it declutches (its inertia leaves the drive train; a sprag clutch never lets
+    /// the rotor drive an engine).
+    fn drive(
+        &self,
+        state: &State,
+        env: &Environment<'_>,
+        mr: &MainRotorOutput,
+        tr: &TailRotorOutput,
+        rho: f64,
+        rotor_dot: &mut [f64; ROTOR_STATE_LEN],
+    ) -> DriveOutput {
+        let p = &self.params;
+        let d = &p.drive_train;
+        let omega_ref = p.main_rotor.omega;
+        let governed = p.dynamics.rotor_speed == RotorSpeedModel::Governed;
+        let omega = if governed {
+            state.rotor.omega
+        } else {
+            omega_ref
+        };
+        let accessory = d.accessory_power * (1.0 + 0.1 * (omega / omega_ref - 1.0));
+        let power_required = mr.power + tr.power + d.gearbox_damping * omega * omega + accessory;
+        let n = d.engines;
+        let torque_pct = |pw: f64| 100.0 * pw / omega / d.torque_100pct;
+        if !governed {
+            let share = power_required / n as f64;
+            let mut engine_power = [0.0; 2];
+            engine_power[..n].fill(share);
+            return DriveOutput {
+                omega,
+                rotor_speed_pct: 100.0,
+                omega_dot: 0.0,
+                engine_power,
+                engine_torque_pct: engine_power.map(torque_pct),
+                power_required,
+                power_limited: false,
+            };
+        }
+        let rs = &state.rotor;
+        let running = |i: usize| i < n && !env.engines_failed[i];
+        let engaged = (0..n).filter(|&i| running(i)).count();
+        let inertia = d.rotor_inertia + d.engine_inertia * engaged as f64;
+        let delivered: f64 = (0..n).map(|i| rs.engine_power[i].max(0.0)).sum();
+        let mut omega_dot = (delivered - power_required) / omega / inertia;
+        if omega <= d.minimum_rotor_speed_ratio * omega_ref && omega_dot < 0.0 {
+            omega_dot = 0.0;
+        }
+        let error = omega_ref - omega;
+        let p_max = d.engine_power_max * rho / RHO0;
+        let command = d.governor_kp * error + d.governor_ki * rs.governor_integral
+            - d.governor_kd * omega_dot;
+        let mut limited = false;
+        for i in 0..n {
+            let target = if running(i) {
+                if command > p_max || command < 0.0 {
+                    limited = true;
+                }
+                command.clamp(0.0, p_max)
+            } else {
+                0.0
+            };
+            let tau = if running(i) {
+                d.engine_lag
+            } else {
+                d.failed_engine_decay
+            };
+            rotor_dot[13 + i] = (target - rs.engine_power[i]) / tau;
+        }
+        let winding_up = (command > p_max && error > 0.0) || (command < 0.0 && error < 0.0);
+        rotor_dot[12] = omega_dot;
+        rotor_dot[15] = if limited && winding_up { 0.0 } else { error };
+        DriveOutput {
+            omega,
+            rotor_speed_pct: 100.0 * omega / omega_ref,
+            omega_dot,
+            engine_power: rs.engine_power,
+            engine_torque_pct: rs.engine_power.map(|pw| torque_pct(pw.max(0.0))),
+            power_required,
+            power_limited: limited,
         }
     }
 

@@ -35,6 +35,10 @@ const MIN_GROUND_HEIGHT_RATIO: f64 = 0.35;
 const INFLOW_TOL: f64 = 1e-12;
 /// Newton iterations before the bracketing fallback.
 const INFLOW_MAX_ITER: usize = 60;
+/// Floor on the Pitt–Peters mass-flow parameters V_T and V_m (≈ 0.2 λ_hover): in vortex-ring
+/// descent through = λ0 − µz → 0 and V_m can change sign; the floor keeps the inflow finite
+/// and stable there [A].
+const PITT_PETERS_MIN_MASS_FLOW: f64 = 0.01;
 
 /// What the main rotor needs from the executive.
 #[derive(Debug, Clone, Copy)]
@@ -53,8 +57,16 @@ pub struct MainRotorInputs {
     pub density: f64,
     /// Height of the hub above the ground below it (m); `f64::INFINITY` out of ground effect.
     pub hub_height_above_ground: f64,
-    /// Starting guess for λ0 (the previous solution).
+    /// Starting guess for λ0 (the previous solution; Newton inflow only).
     pub lambda0_guess: f64,
+    /// Rotor speed Ω (rad/s).
+    pub omega: f64,
+    /// Multiblade flap states: β0, β1c, β1s (rad) and their rates (rad/s), hub axes;
+    /// `None`: the quasi-steady closed form.
+    pub flap: Option<([f64; 3], [f64; 3])>,
+    /// Pitt–Peters inflow states λ0 ΩR, λ1s ΩR, λ1c ΩR (m/s), hub axes; `None`: Newton
+    /// uniform inflow with the rate and wake-skew gradients.
+    pub inflow: Option<[f64; 3]>,
 }
 
 /// Everything the main rotor computed, for loads, displays and recording.
@@ -86,11 +98,18 @@ pub struct MainRotorOutput {
     pub wake_skew: f64,
     /// Ground-effect inflow factor λ_IGE/λ_OGE (1 out of ground effect).
     pub ground_effect_factor: f64,
-    /// Newton iterations used; 0 when the fallback solved the inflow.
+    /// Newton iterations used; 0 when the fallback solved the inflow or the inflow is a state.
     pub inflow_iterations: u32,
+    /// The quasi-steady (closed-form) flapping β0, β1c, β1s (rad), hub axes, at this inflow:
+    /// the steady state of the flap states.
+    pub flap_quasi_steady: [f64; 3],
+    /// Flap accelerations β̈0, β̈1c, β̈1s (rad/s²), hub axes (zero when quasi-steady).
+    pub flap_acceleration: [f64; 3],
+    /// Pitt–Peters inflow rates (m/s², hub axes; zero for the Newton inflow).
+    pub inflow_rate: [f64; 3],
 }
 
-/// Main-rotor model (stateless: quasi-steady).
+/// Main-rotor model: quasi-steady or with flap and inflow states (supplied by the caller).
 #[derive(Debug, Clone)]
 pub struct MainRotor {
     p: MainRotorParams,
@@ -125,7 +144,8 @@ impl MainRotor {
     /// Evaluates the rotor for one set of inputs.
     pub fn evaluate(&self, inp: &MainRotorInputs) -> MainRotorOutput {
         let p = &self.p;
-        let omega_r = p.omega * p.radius;
+        let omega = inp.omega;
+        let omega_r = omega * p.radius;
         let v_hub = self.to_hub(inp.velocity_body + inp.angular_velocity_body.cross(&p.hub_body));
         let w_hub = self.to_hub(inp.angular_velocity_body);
         let mu = (v_hub.x * v_hub.x + v_hub.y * v_hub.y).sqrt() / omega_r;
@@ -139,58 +159,82 @@ impl MainRotor {
         };
         let rot =
             |s_comp: f64, c_comp: f64| (cw * s_comp + sw * c_comp, -sw * s_comp + cw * c_comp);
-        let (pw, qw) = rot(w_hub.x / p.omega, w_hub.y / p.omega);
+        // Inverse of `rot`: wind-axis (sin, cos) pair → hub axes.
+        let unrot =
+            |s_comp: f64, c_comp: f64| (cw * s_comp - sw * c_comp, sw * s_comp + cw * c_comp);
+        let (pw, qw) = rot(w_hub.x / omega, w_hub.y / omega);
         let (th1sw, th1cw) = rot(inp.theta1s, inp.theta1c);
-        // First-harmonic inflow from the rates (eq. 2-32/2-33).
-        let (l1sw, l1cw) = (p.inflow_rate_factor * pw, p.inflow_rate_factor * qw);
-        let ws = pw - l1sw;
         let a0s = p.lift_slope * p.solidity;
         let (th0, thtw) = (inp.theta0, p.twist);
         let mu2 = mu * mu;
+        let z_ratio = inp.hub_height_above_ground / p.radius;
+        let ge = GroundEffect::new(p.ground_effect, z_ratio, mu);
+        // Per-rev flap rates d = β̇/Ω in wind axes (zero when quasi-steady).
+        let flap_w = inp.flap.map(|(b, r)| {
+            let (b1sw, b1cw) = rot(b[2], b[1]);
+            let (d1sw, d1cw) = rot(r[2] / omega, r[1] / omega);
+            ([b[0], b1cw, b1sw], [r[0] / omega, d1cw, d1sw])
+        });
+        let (d0, d1c, d1s) = flap_w.map_or((0.0, 0.0, 0.0), |(_, d)| (d[0], d[1], d[2]));
 
-        // CT(λ0) is linear in λ0 (eq. 2-54): CT = ct_at_zero − (a0 s / 4) λ0.
-        // λ1c does not enter CT, so the skew term can be added after the inflow solve.
-        let f0_no_lambda = th0 * (1.0 / 3.0 + 0.5 * mu2)
+        // First-harmonic inflow in wind axes: the Pitt–Peters states, or (Newton) the rate
+        // terms of eq. 2-32/2-33 now and the wake-skew gradient once λ0 is known.
+        let (l1sw, l1cw) = match inp.inflow {
+            Some(v) => rot(v[1] / omega_r, v[2] / omega_r),
+            None => (p.inflow_rate_factor * pw, p.inflow_rate_factor * qw),
+        };
+        let ws = pw - l1sw;
+        // CT(λ0) is linear in λ0 (eq. 2-54): CT = ct_at_zero − (a0 s / 4) λ0; λ1c does not
+        // enter CT. With flap states, the flap-rate terms −d0/3 − µ d1s/4 join Padfield's t0
+        // (regenerated symbolically from the same blade-element integrals as the forces below).
+        let mut f0_no_lambda = th0 * (1.0 / 3.0 + 0.5 * mu2)
             + 0.5 * mu * (th1sw + 0.5 * ws)
             + 0.5 * mu_z
             + 0.25 * (1.0 + mu2) * thtw;
+        if flap_w.is_some() {
+            f0_no_lambda -= d0 / 3.0 + 0.25 * mu * d1s;
+        }
         let ct_at_zero = 0.5 * a0s * f0_no_lambda;
         let ct_slope = 0.25 * a0s;
-
-        let z_ratio = inp.hub_height_above_ground / p.radius;
-        let ge = GroundEffect::new(p.ground_effect, z_ratio, mu);
-        let (lambda0, iters) = solve_inflow(
-            InflowProblem {
-                ct_at_zero,
-                ct_slope,
-                mu,
-                mu_z,
-                ground: ge,
-                damping: p.inflow_damping,
-            },
-            inp.lambda0_guess,
-        );
+        let (lambda0, iters, l1cw) = match inp.inflow {
+            Some(v) => (v[0] / omega_r, 0, l1cw),
+            None => {
+                let (lambda0, iters) = solve_inflow(
+                    InflowProblem {
+                        ct_at_zero,
+                        ct_slope,
+                        mu,
+                        mu_z,
+                        ground: ge,
+                        damping: p.inflow_damping,
+                    },
+                    inp.lambda0_guess,
+                );
+                let through = lambda0 - mu_z;
+                // Wake-skew longitudinal inflow gradient (Coleman: λ1c = λ0 tan(χ/2), χ ≤ 90°),
+                // with tan(χ/2) = µ / (√(µ² + λ²) + λ) for λ ≥ 0 and 1 (χ = 90°) beyond.
+                let l1cw = if p.inflow_skew_gradient {
+                    let tan_half = if through > 0.0 {
+                        mu / ((mu * mu + through * through).sqrt() + through)
+                    } else {
+                        1.0
+                    };
+                    l1cw + lambda0 * tan_half.min(1.0)
+                } else {
+                    l1cw
+                };
+                (lambda0, iters, l1cw)
+            }
+        };
         let lz = mu_z - lambda0;
         let through = lambda0 - mu_z; // inflow through the disc, + down
         let wake_skew = mu.atan2(through);
-        // Wake-skew longitudinal inflow gradient (Coleman: λ1c = λ0 tan(χ/2), χ ≤ 90°), with
-        // tan(χ/2) = µ / (√(µ² + λ²) + λ) for λ ≥ 0 and 1 (χ = 90°) beyond.
-        let l1cw = if p.inflow_skew_gradient {
-            let tan_half = if through > 0.0 {
-                mu / ((mu * mu + through * through).sqrt() + through)
-            } else {
-                1.0
-            };
-            l1cw + lambda0 * tan_half.min(1.0)
-        } else {
-            l1cw
-        };
         let wc = qw - l1cw;
         let ct = ct_at_zero - ct_slope * lambda0;
         let ground_effect_factor = ge.factor(lambda0);
 
-        // Quasi-steady flapping in wind axes (harmonic balance of the centre-spring flap
-        // equation β'' + λβ² β = γ/2 ∫ r̄ (ū_T² θ + ū_T ū_P) dr̄ + 2(p̄ cos ψ − q̄ sin ψ)).
+        // Flapping in wind axes (harmonic balance of the centre-spring flap equation
+        // β'' + λβ² β = γ/2 ∫ r̄ (ū_T² θ + ū_T ū_P) dr̄ + 2(p̄ cos ψ − q̄ sin ψ)).
         // γ = ρ a c R⁴ / Iβ: the file gives it at sea-level ISA (uh60a.md [S1]); it scales with
         // the air density (the thesis flew sea level only, so its γ was a constant).
         let g2 = 0.5 * p.lock_number * inp.density / super::RHO0;
@@ -201,8 +245,10 @@ impl MainRotor {
             + thtw * (0.2 + mu2 / 6.0)
             + mu * th1sw / 3.0
             + mu * ws / 6.0;
-        let beta0 = g2 * m0 / lb2;
-        let rc = g2 * (-mu * beta0 / 3.0 + th1cw * (0.25 + 0.125 * mu2) + 0.25 * wc) + 2.0 * pw;
+        // rc, rs: the aerodynamic and gyroscopic forcing of the cyclic flap equations.
+        let rc_of = |beta0: f64| {
+            g2 * (-mu * beta0 / 3.0 + th1cw * (0.25 + 0.125 * mu2) + 0.25 * wc) + 2.0 * pw
+        };
         let rs = g2
             * (0.5 * mu * lz
                 + th1sw * (0.25 + 0.375 * mu2)
@@ -213,13 +259,33 @@ impl MainRotor {
         let a = g2 * (0.25 + 0.125 * mu2);
         let b = g2 * (0.25 - 0.125 * mu2);
         let det = kb * kb + a * b;
-        let b1cw = (kb * rc - a * rs) / det;
-        let b1sw = (kb * rs + b * rc) / det;
+        let qs_beta0 = g2 * m0 / lb2;
+        let qs_rc = rc_of(qs_beta0);
+        let qs_b1cw = (kb * qs_rc - a * rs) / det;
+        let qs_b1sw = (kb * rs + b * qs_rc) / det;
+        let (qs_b1s, qs_b1c) = unrot(qs_b1sw, qs_b1cw);
+        let flap_quasi_steady = [qs_beta0, qs_b1c, qs_b1s];
+        let (b0, b1c, b1s, flap_acceleration) = match flap_w {
+            None => (qs_beta0, qs_b1cw, qs_b1sw, [0.0; 3]),
+            Some((bw, _)) => {
+                let (b0, b1c, b1s) = (bw[0], bw[1], bw[2]);
+                let rc = rc_of(b0);
+                // Multiblade flap equations (per rev², wind axes; with d = 0 and zero
+                // accelerations they are the closed form above). The inertial operator is
+                // isotropic, so the cyclic pair turns back to hub axes unchanged. Omitted: the
+                // body angular accelerations and Ω̇ in the blade's inertial forcing.
+                let acc0 = g2 * (m0 - 0.25 * d0 - mu * d1s / 6.0) - lb2 * b0;
+                let accc = rc - a * b1s - 0.25 * g2 * d1c - 2.0 * d1s - kb * b1c;
+                let accs = rs + b * b1c - g2 * (mu * d0 / 3.0 + 0.25 * d1s) + 2.0 * d1c - kb * b1s;
+                let (hs, hc) = unrot(accs, accc);
+                let w2 = omega * omega;
+                (b0, b1c, b1s, [w2 * acc0, w2 * hc, w2 * hs])
+            }
+        };
 
         // In-plane forces and torque (harmonic averages; δ normalised by a0).
         let delta = (p.delta0 + p.delta2 * ct * ct) / p.lift_slope;
-        let (b0, b1c, b1s) = (beta0, b1cw, b1sw);
-        let cx2 = lz * (0.5 * mu * th0 + 0.25 * mu * thtw + 0.25 * th1sw + 0.5 * ws)
+        let mut cx2 = lz * (0.5 * mu * th0 + 0.25 * mu * thtw + 0.25 * th1sw + 0.5 * ws)
             - 0.25 * b0 * b0 * mu
             + b0 * (-b1s + th1cw + wc) / 6.0
             - 0.25 * b1c * b1c * mu
@@ -230,7 +296,7 @@ impl MainRotor {
             + 3.0 * mu * th1sw * ws / 16.0
             + th0 * ws / 6.0
             + thtw * ws / 8.0;
-        let cy2 = lz * (0.25 * th1cw + 0.5 * wc)
+        let mut cy2 = lz * (0.25 * th1cw + 0.5 * wc)
             + b0 * (-1.5 * lz * mu + b1c * mu2
                 - b1c / 6.0
                 - 0.5 * mu2 * th1sw
@@ -251,7 +317,7 @@ impl MainRotor {
             + mu * th1sw * wc / 16.0
             + th0 * wc / 6.0
             + thtw * wc / 8.0;
-        let cq2 = -0.5 * lz * lz + lz * (-0.25 * mu * th1sw - th0 / 3.0 - 0.25 * thtw)
+        let mut cq2 = -0.5 * lz * lz + lz * (-0.25 * mu * th1sw - th0 / 3.0 - 0.25 * thtw)
             - 0.25 * b0 * b0 * mu2
             + b0 * (-b1s * mu / 3.0 + mu * th1cw / 6.0 + mu * wc / 3.0)
             - b1c * b1c * (3.0 * mu2 / 16.0 + 0.125)
@@ -262,6 +328,78 @@ impl MainRotor {
             - mu * th0 * ws / 6.0
             - mu * thtw * ws / 8.0
             - 0.125 * (th1cw * wc + th1sw * ws + wc * wc + ws * ws);
+        if flap_w.is_some() {
+            // Flap-rate terms of the same harmonic averages (derived symbolically with β' ≠ 0;
+            // with d = 0 they vanish and the thesis's closed forms above are exact).
+            cx2 += d0
+                * (-0.5 * b1c + d1s / 3.0 - 0.25 * mu * th0 - mu * thtw / 6.0 - th1sw / 6.0
+                    - ws / 3.0)
+                + d1c * (-b0 / 6.0 + b1s * mu / 16.0 - mu * th1cw / 16.0)
+                + d1s
+                    * (b1c * mu / 16.0 - 0.5 * lz - 3.0 * mu * th1sw / 16.0 - th0 / 6.0
+                        - 0.125 * thtw);
+            cy2 += d0
+                * (0.75 * b0 * mu + 0.5 * b1s + d1c / 3.0 - th1cw / 6.0 - wc / 3.0)
+                + d1c
+                    * (7.0 * b1c * mu / 16.0 - 0.5 * lz - mu * th1sw / 16.0 - th0 / 6.0
+                        - 0.125 * thtw)
+                + d1s * (b0 / 6.0 + 5.0 * b1s * mu / 16.0 - mu * th1cw / 16.0);
+            cq2 += -0.25 * d0 * d0
+                + d0 * (-b1c * mu / 3.0 + 2.0 * lz / 3.0 + mu * th1sw / 6.0 + 0.25 * th0
+                    + 0.2 * thtw)
+                - 0.125 * d1c * d1c
+                + d1c * (-b0 * mu / 3.0 - 0.25 * b1s + 0.125 * th1cw + 0.25 * wc)
+                - 0.125 * d1s * d1s
+                + d1s
+                    * (0.25 * b1c + mu * th0 / 6.0 + 0.125 * mu * thtw + 0.125 * th1sw
+                        + 0.25 * ws);
+        }
+
+        // Pitt–Peters (Peters & HaQuang 1988): M λ' + V L̃⁻¹ (λ0/k_G, λ1s, λ1c) = (CT, Cs, Cc)
+        // per rev, wind axes. Cs, Cc are the aerodynamic first-harmonic flap moments (lift on
+        // the advancing side, lift over the tail: Cc > 0 means more lift downstream), so in
+        // rotorsim's signs L̃ is Peters' symmetric matrix times diag(1, −1, −1): L̃0c = −k,
+        // L̃c0 = +k, never singular (the symmetric form is, at χ = 77.7°). Dividing λ0 by the
+        // ground-effect factor makes the steady state the Newton residual's (k_G CT/(2 V_T)).
+        let inflow_rate = if inp.inflow.is_some() {
+            let mc = -mu * b0 / 3.0 + th1cw * (0.25 + 0.125 * mu2) + 0.25 * wc
+                - (0.25 + 0.125 * mu2) * b1s
+                - 0.25 * d1c;
+            let ms = 0.5 * mu * lz
+                + th1sw * (0.25 + 0.375 * mu2)
+                + 2.0 * mu * th0 / 3.0
+                + 0.5 * mu * thtw
+                + 0.25 * ws
+                + (0.25 - 0.125 * mu2) * b1c
+                - mu * d0 / 3.0
+                - 0.25 * d1s;
+            let (cs, cc) = (0.25 * a0s * ms, 0.25 * a0s * mc);
+            let v_t = (mu2 + through * through).sqrt().max(PITT_PETERS_MIN_MASS_FLOW);
+            let v_m = ((mu2 + through * (through + lambda0)) / v_t).max(PITT_PETERS_MIN_MASS_FLOW);
+            let x = if through > 0.0 {
+                (mu / ((mu2 + through * through).sqrt() + through)).min(1.0)
+            } else {
+                1.0
+            };
+            let k = 15.0 * std::f64::consts::PI / 64.0 * x;
+            let (l00, lss, lcc, l0c, lc0) = (0.5, 2.0 * (1.0 + x * x), 2.0 * (1.0 - x * x), -k, k);
+            let det_c = l00 * lcc - l0c * lc0;
+            let l0_oge = lambda0 / ground_effect_factor.max(0.05);
+            let inv0 = (lcc * l0_oge - l0c * l1cw) / det_c;
+            let invc = (-lc0 * l0_oge + l00 * l1cw) / det_c;
+            let invs = l1sw / lss;
+            // dv/dt = ΩR · Ω · M⁻¹(…); M = diag(8/(3π), 16/(45π), 16/(45π)).
+            let scale = omega_r * omega;
+            let m0_inv = 3.0 * std::f64::consts::PI / 8.0;
+            let m1_inv = 45.0 * std::f64::consts::PI / 16.0;
+            let dl0 = scale * m0_inv * (ct - v_t * inv0);
+            let dls = scale * m1_inv * (cs - v_m * invs);
+            let dlc = scale * m1_inv * (cc - v_m * invc);
+            let (hs, hc) = unrot(dls, dlc);
+            [dl0, hs, hc]
+        } else {
+            [0.0; 3]
+        };
 
         let norm_force =
             inp.density * omega_r * omega_r * std::f64::consts::PI * p.radius * p.radius;
@@ -271,12 +409,12 @@ impl MainRotor {
         let torque = 0.5 * a0s * cq2 * norm_force * p.radius;
 
         // Back to hub axes (inverse of the wind rotation).
-        let beta1s = cw * b1sw - sw * b1cw;
-        let beta1c = sw * b1sw + cw * b1cw;
+        let (beta1s, beta1c) = unrot(b1s, b1c);
         let force_hub = Vector3::new(cw * x_w - sw * y_w, sw * x_w + cw * y_w, -thrust);
-        // Hub moments: stiffness (eq. 2-38/2-39), torque tilt (eq. 2-46/2-47, sign corrected)
-        // and the torque reaction on the fuselage (+z for an anticlockwise rotor).
-        let k_hub = 0.5 * p.blades * p.hub_stiffness;
+        // Hub moments: stiffness (eq. 2-38/2-39; Kβ ∝ Ω²), torque tilt (eq. 2-46/2-47, sign
+        // corrected) and the torque reaction on the fuselage (+z for an anticlockwise rotor).
+        let speed_ratio = omega / p.omega;
+        let k_hub = 0.5 * p.blades * p.hub_stiffness * (speed_ratio * speed_ratio);
         let moment_hub = Vector3::new(
             -k_hub * beta1s - 0.5 * torque * beta1c,
             -k_hub * beta1c + 0.5 * torque * beta1s,
@@ -289,16 +427,19 @@ impl MainRotor {
             thrust,
             ct,
             torque,
-            power: torque * p.omega,
+            power: torque * omega,
             lambda0,
             mu,
             mu_z,
-            beta0,
+            beta0: b0,
             beta1c,
             beta1s,
             wake_skew,
             ground_effect_factor,
             inflow_iterations: iters,
+            flap_quasi_steady,
+            flap_acceleration,
+            inflow_rate,
         }
     }
 }

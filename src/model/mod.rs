@@ -30,9 +30,14 @@ pub use helicopter::{
 pub use loads::Loads;
 pub use main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 pub use params::{
-    GearParams, HelicopterParams, ParamsError, ParamsFile, Table1, UH60A_TOML, WheelParams,
+    DriveTrainParams, DynamicsParams, FlapModel, GearParams, HelicopterParams, InflowModel,
+    ModelPreset, ParamsError, ParamsFile, RotorSpeedModel, ServoModel, Table1, UH60A_TOML,
+    WheelParams,
 };
-pub use state::{STATE_LEN, State, StateVector, attitude_from_euler};
+pub use state::{
+    ROTOR_STATE_LEN, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, State, StateVector,
+    attitude_from_euler,
+};
 pub use tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
 pub use terrain::{
     ContactWorld, FAR_ABOVE_M, FlatGround, GRID_CELL_M, Ground, Obstacle, SurfaceContact,

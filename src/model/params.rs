@@ -122,6 +122,180 @@ file_section!(
     /// `[scas]`: proportional stability augmentation.
     ScasFile { enabled: bool, k_theta: f64, k_q: f64, k_phi: f64, k_p: f64 }
 );
+file_section!(
+    /// `[dynamics]`: which rotor, servo and rotor-speed models run. `model` picks a preset;
+    /// each of `flap`, `inflow`, `servo`, `rotor_speed` overrides its part of the preset.
+    DynamicsFile {
+        model: ModelPreset,
+        #[serde(default)] flap: Option<FlapModel>,
+        #[serde(default)] inflow: Option<InflowModel>,
+        #[serde(default)] servo: Option<ServoModel>,
+        #[serde(default)] rotor_speed: Option<RotorSpeedModel>,
+    }
+);
+file_section!(
+    /// `[drive_train]`: rotor-speed degree of freedom, engines and their governor.
+    DriveTrainFile {
+        rotor_inertia_kg_m2: f64, engine_inertia_kg_m2: f64, gearbox_damping_n_m_s: f64,
+        accessory_power_kw: f64, engines: u32, engine_power_max_kw: f64, engine_lag_s: f64,
+        failed_engine_decay_s: f64, governor_kp_w_per_rad_s: f64, governor_ki_w_per_rad: f64,
+        governor_kd_w_per_rad_s2: f64, torque_100pct_n_m: f64, minimum_rotor_speed_ratio: f64,
+        primary_servo_s2: f64, primary_servo_s: f64,
+    }
+);
+
+/// A named set of model choices (`[dynamics] model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelPreset {
+    /// The seed thesis's model: quasi-steady flapping, Newton–Raphson uniform inflow with rate
+    /// and skew gradients, 25 ms first-order actuators, constant rotor speed.
+    Thesis,
+    /// The model validated against UH-60A flight test: multiblade flap dynamics, Pitt–Peters
+    /// inflow, GenHel's second-order primary servos, governed rotor speed with two engines.
+    Flight,
+}
+
+impl ModelPreset {
+    /// The name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelPreset::Thesis => "thesis",
+            ModelPreset::Flight => "flight",
+        }
+    }
+}
+
+impl std::str::FromStr for ModelPreset {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "thesis" => Ok(ModelPreset::Thesis),
+            "flight" => Ok(ModelPreset::Flight),
+            _ => Err(format!("unknown model '{s}': use 'thesis' or 'flight'")),
+        }
+    }
+}
+
+/// Blade flapping.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FlapModel {
+    /// The closed-form harmonic balance (no flap states; the thesis).
+    QuasiSteady,
+    /// Second-order multiblade coning and cyclic flap states (Padfield ch. 3).
+    Multiblade,
+}
+
+/// Main-rotor inflow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InflowModel {
+    /// Momentum-theory uniform inflow solved each evaluation, λ1 from rates and wake skew.
+    Newton,
+    /// Pitt–Peters three-state dynamic inflow (λ0, λ1s, λ1c).
+    PittPeters,
+}
+
+/// Main-rotor blade-pitch actuators.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ServoModel {
+    /// First order with `controls.actuator_time_constant_s` (thesis eq. 2-99).
+    FirstOrder,
+    /// GenHel's primary servo 1/(a2 s² + a1 s + 1) on θ0, θ1s, θ1c (`drive_train.primary_servo_*`).
+    Genhel,
+}
+
+/// Rotor speed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RotorSpeedModel {
+    /// Ω fixed at `main_rotor.omega_rad_s`.
+    Constant,
+    /// Ω a state: drive-train inertia, engines, power-turbine governor.
+    Governed,
+}
+
+/// The model choices in force.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DynamicsParams {
+    /// The preset named in the file.
+    pub preset: ModelPreset,
+    /// Flapping.
+    pub flap: FlapModel,
+    /// Inflow.
+    pub inflow: InflowModel,
+    /// Main-rotor actuators.
+    pub servo: ServoModel,
+    /// Rotor speed.
+    pub rotor_speed: RotorSpeedModel,
+}
+
+impl DynamicsParams {
+    /// Every part as the preset has it.
+    pub fn preset(preset: ModelPreset) -> Self {
+        match preset {
+            ModelPreset::Thesis => Self {
+                preset,
+                flap: FlapModel::QuasiSteady,
+                inflow: InflowModel::Newton,
+                servo: ServoModel::FirstOrder,
+                rotor_speed: RotorSpeedModel::Constant,
+            },
+            ModelPreset::Flight => Self {
+                preset,
+                flap: FlapModel::Multiblade,
+                inflow: InflowModel::PittPeters,
+                servo: ServoModel::Genhel,
+                rotor_speed: RotorSpeedModel::Governed,
+            },
+        }
+    }
+
+    /// Whether every part is the thesis's (no rotor, servo-rate or engine states).
+    pub fn is_thesis(&self) -> bool {
+        self.flap == FlapModel::QuasiSteady
+            && self.inflow == InflowModel::Newton
+            && self.servo == ServoModel::FirstOrder
+            && self.rotor_speed == RotorSpeedModel::Constant
+    }
+}
+
+/// Drive train, engines and governor (SI).
+#[derive(Debug, Clone)]
+pub struct DriveTrainParams {
+    /// Rotor, hub, gearbox and tail-drive inertia at rotor speed (kg m²).
+    pub rotor_inertia: f64,
+    /// Inertia each engaged engine adds at rotor speed (kg m²).
+    pub engine_inertia: f64,
+    /// Gearbox damping (N m s).
+    pub gearbox_damping: f64,
+    /// Accessory power at the reference rotor speed (W).
+    pub accessory_power: f64,
+    /// Number of engines.
+    pub engines: usize,
+    /// Sea-level maximum power per engine (W); scaled with ρ/ρ0 in flight.
+    pub engine_power_max: f64,
+    /// Engine first-order lag (s).
+    pub engine_lag: f64,
+    /// Decay time of a failed engine's power (s).
+    pub failed_engine_decay: f64,
+    /// Governor proportional gain per engine (W per rad/s of droop).
+    pub governor_kp: f64,
+    /// Governor integral gain per engine (W per rad of integrated droop).
+    pub governor_ki: f64,
+    /// Governor derivative gain per engine (W per rad/s² of rotor acceleration).
+    pub governor_kd: f64,
+    /// Engine torque at 100 % on the torque gauge, at rotor speed (N m).
+    pub torque_100pct: f64,
+    /// Rotor speed ratio Ω/Ωref below which the rotor is held from slowing further.
+    pub minimum_rotor_speed_ratio: f64,
+    /// Primary servo a2 (s²) in 1/(a2 s² + a1 s + 1).
+    pub servo_a2: f64,
+    /// Primary servo a1 (s).
+    pub servo_a1: f64,
+}
 
 /// The whole parameter file, as written.
 #[derive(Debug, Clone, Deserialize)]
@@ -141,6 +315,8 @@ pub struct ParamsFile {
     pub controls: ControlsFile,
     pub scas: ScasFile,
     pub gear: GearFile,
+    pub dynamics: DynamicsFile,
+    pub drive_train: DriveTrainFile,
 }
 
 /// A 1-D table for linear interpolation, breakpoints in radians.
@@ -435,6 +611,10 @@ pub struct HelicopterParams {
     pub controls: ControlParams,
     /// Landing gear.
     pub gear: GearParams,
+    /// Model choices.
+    pub dynamics: DynamicsParams,
+    /// Drive train and engines.
+    pub drive_train: DriveTrainParams,
 }
 
 /// The bundled UH-60A parameter file (TM-85890 configuration).
@@ -917,8 +1097,67 @@ impl HelicopterParams {
             tail_wheel_locked: g.tail_wheel_locked,
             hard_landing_sink_rate: g.hard_landing_sink_rate_m_s,
         };
+        let d = &f.drive_train;
+        for (k, x) in [
+            ("drive_train.rotor_inertia_kg_m2", d.rotor_inertia_kg_m2),
+            ("drive_train.engine_power_max_kw", d.engine_power_max_kw),
+            ("drive_train.engine_lag_s", d.engine_lag_s),
+            ("drive_train.failed_engine_decay_s", d.failed_engine_decay_s),
+            ("drive_train.torque_100pct_n_m", d.torque_100pct_n_m),
+            ("drive_train.primary_servo_s2", d.primary_servo_s2),
+            ("drive_train.primary_servo_s", d.primary_servo_s),
+        ] {
+            v.positive(k, x)?;
+        }
+        for (k, x) in [
+            ("drive_train.engine_inertia_kg_m2", d.engine_inertia_kg_m2),
+            ("drive_train.gearbox_damping_n_m_s", d.gearbox_damping_n_m_s),
+            ("drive_train.accessory_power_kw", d.accessory_power_kw),
+            ("drive_train.governor_kp_w_per_rad_s", d.governor_kp_w_per_rad_s),
+            ("drive_train.governor_ki_w_per_rad", d.governor_ki_w_per_rad),
+            ("drive_train.governor_kd_w_per_rad_s2", d.governor_kd_w_per_rad_s2),
+        ] {
+            v.range(k, x, 0.0, 1e12)?;
+        }
+        if !(1..=2).contains(&d.engines) {
+            return Err(v.invalid("drive_train.engines", "1 or 2 engines are modelled"));
+        }
+        v.range(
+            "drive_train.minimum_rotor_speed_ratio",
+            d.minimum_rotor_speed_ratio,
+            0.05,
+            0.9,
+        )?;
+        let drive_train = DriveTrainParams {
+            rotor_inertia: d.rotor_inertia_kg_m2,
+            engine_inertia: d.engine_inertia_kg_m2,
+            gearbox_damping: d.gearbox_damping_n_m_s,
+            accessory_power: d.accessory_power_kw * 1e3,
+            engines: d.engines as usize,
+            engine_power_max: d.engine_power_max_kw * 1e3,
+            engine_lag: d.engine_lag_s,
+            failed_engine_decay: d.failed_engine_decay_s,
+            governor_kp: d.governor_kp_w_per_rad_s,
+            governor_ki: d.governor_ki_w_per_rad,
+            governor_kd: d.governor_kd_w_per_rad_s2,
+            torque_100pct: d.torque_100pct_n_m,
+            minimum_rotor_speed_ratio: d.minimum_rotor_speed_ratio,
+            servo_a2: d.primary_servo_s2,
+            servo_a1: d.primary_servo_s,
+        };
+        let dy = &f.dynamics;
+        let pre = DynamicsParams::preset(dy.model);
+        let dynamics = DynamicsParams {
+            preset: dy.model,
+            flap: dy.flap.unwrap_or(pre.flap),
+            inflow: dy.inflow.unwrap_or(pre.inflow),
+            servo: dy.servo.unwrap_or(pre.servo),
+            rotor_speed: dy.rotor_speed.unwrap_or(pre.rotor_speed),
+        };
         Ok(Self {
             gear,
+            dynamics,
+            drive_train,
             mass: MassParams {
                 mass: m.mass_kg,
                 ixx: m.ixx_kg_m2,
@@ -933,6 +1172,12 @@ impl HelicopterParams {
             fin,
             controls,
         })
+    }
+
+    /// The same parameters with every model choice set to `preset`'s.
+    pub fn with_preset(mut self, preset: ModelPreset) -> Self {
+        self.dynamics = DynamicsParams::preset(preset);
+        self
     }
 
     /// Scales the mass to `mass_kg` and the inertias in proportion (as J-SimpleHel does for W).

@@ -11,11 +11,84 @@ use super::controls::BladePitch;
 use super::gear::GearMemory;
 
 /// Number of integrated states.
-pub const STATE_LEN: usize = 18;
+pub const STATE_LEN: usize = 34;
 
 /// The flat integration vector: position (3), velocity (3), quaternion w,x,y,z (4), rates (3),
-/// blade pitch θ0, θ1s, θ1c, θ0T (4), pitch-bias actuator (%) (1).
+/// blade pitch θ0, θ1s, θ1c, θ0T (4), pitch-bias actuator (%) (1), then the rotor states of
+/// [`RotorStates`] (16). Models that do not use a rotor state keep its derivative at zero.
 pub type StateVector = [f64; STATE_LEN];
+
+/// Rotor, servo and drive-train states (used by the `flight` model; the `thesis` preset
+/// leaves them at their start values).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RotorStates {
+    /// Multiblade flapping β0, β1c, β1s (rad), hub axes (β1c + forward, β1s + to port).
+    pub flap: [f64; 3],
+    /// Their rates (rad/s).
+    pub flap_rate: [f64; 3],
+    /// Pitt–Peters inflow velocities λ0 ΩR, λ1s ΩR, λ1c ΩR (m/s, + down), hub axes; λ0
+    /// includes ground effect.
+    pub inflow: [f64; 3],
+    /// Primary-servo rates dθ0/dt, dθ1s/dt, dθ1c/dt (rad/s).
+    pub servo_rate: [f64; 3],
+    /// Main-rotor speed Ω (rad/s).
+    pub omega: f64,
+    /// Power each engine delivers (W).
+    pub engine_power: [f64; 2],
+    /// Governor integral ∫(Ωref − Ω) dt (rad).
+    pub governor_integral: f64,
+}
+
+impl RotorStates {
+    /// Rotor at speed `omega`, everything else zero.
+    pub fn at_speed(omega: f64) -> Self {
+        Self {
+            omega,
+            ..Default::default()
+        }
+    }
+
+    fn write(&self, x: &mut [f64]) {
+        x[0..3].copy_from_slice(&self.flap);
+        x[3..6].copy_from_slice(&self.flap_rate);
+        x[6..9].copy_from_slice(&self.inflow);
+        x[9..12].copy_from_slice(&self.servo_rate);
+        x[12] = self.omega;
+        x[13] = self.engine_power[0];
+        x[14] = self.engine_power[1];
+        x[15] = self.governor_integral;
+    }
+
+    fn read(x: &[f64]) -> Self {
+        Self {
+            flap: [x[0], x[1], x[2]],
+            flap_rate: [x[3], x[4], x[5]],
+            inflow: [x[6], x[7], x[8]],
+            servo_rate: [x[9], x[10], x[11]],
+            omega: x[12],
+            engine_power: [x[13], x[14]],
+            governor_integral: x[15],
+        }
+    }
+
+    /// As the 16 numbers of the integration vector (flap, flap rates, inflow, servo rates,
+    /// Ω, engine powers, governor integral).
+    pub fn to_array(&self) -> [f64; ROTOR_STATE_LEN] {
+        let mut x = [0.0; ROTOR_STATE_LEN];
+        self.write(&mut x);
+        x
+    }
+
+    /// From [`RotorStates::to_array`]'s layout.
+    pub fn from_array(x: &[f64; ROTOR_STATE_LEN]) -> Self {
+        Self::read(x)
+    }
+}
+
+/// Number of [`RotorStates`] numbers.
+pub const ROTOR_STATE_LEN: usize = 16;
+/// Where the rotor states start in the integration vector.
+pub const ROTOR_STATE_OFFSET: usize = STATE_LEN - ROTOR_STATE_LEN;
 
 /// Full vehicle state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +114,8 @@ pub struct State {
     /// Landing-gear friction anchors and rotor-strike flag: discrete memory, not integrated
     /// (default: airborne, nothing touching).
     pub gear: GearMemory,
+    /// Rotor, servo and drive-train states.
+    pub rotor: RotorStates,
 }
 
 impl State {
@@ -48,7 +123,7 @@ impl State {
     pub fn to_vector(&self) -> StateVector {
         let q = self.world_from_body.quaternion();
         let b = self.blade_pitch.to_array();
-        [
+        let body = [
             self.position_ned.x,
             self.position_ned.y,
             self.position_ned.z,
@@ -67,7 +142,11 @@ impl State {
             b[2],
             b[3],
             self.pitch_bias_pct,
-        ]
+        ];
+        let mut x = [0.0; STATE_LEN];
+        x[..ROTOR_STATE_OFFSET].copy_from_slice(&body);
+        self.rotor.write(&mut x[ROTOR_STATE_OFFSET..]);
+        x
     }
 
     /// Unpacks the integrated states (the quaternion is renormalised), keeping `self`'s time
@@ -86,6 +165,7 @@ impl State {
             lambda0_main: self.lambda0_main,
             lambda0_tail: self.lambda0_tail,
             gear: self.gear,
+            rotor: RotorStates::read(&x[ROTOR_STATE_OFFSET..]),
         }
     }
 

@@ -32,6 +32,8 @@ pub struct TailRotorInputs {
     pub lambda0_guess: f64,
     /// Newton damping.
     pub damping: f64,
+    /// Tail-rotor speed (rad/s).
+    pub omega: f64,
 }
 
 /// Tail-rotor results.
@@ -69,7 +71,7 @@ impl TailRotor {
     /// Evaluates the tail rotor.
     pub fn evaluate(&self, inp: &TailRotorInputs) -> TailRotorOutput {
         let p = &self.p;
-        let omega_r = p.omega * p.radius;
+        let omega_r = inp.omega * p.radius;
         let mut v = inp.velocity_body + inp.angular_velocity_body.cross(&p.hub_body);
         v.z -= p.downwash_factor * inp.main_rotor_downwash; // eq. 2-68
         // Normal velocity along −thrust (eq. 2-69 generalised to the canted shaft).

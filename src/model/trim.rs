@@ -129,6 +129,7 @@ fn state_for(
         lambda0_main: lambda.0,
         lambda0_tail: lambda.1,
         gear: Default::default(),
+        rotor: crate::model::RotorStates::at_speed(heli.params().main_rotor.omega),
     };
     s.pitch_bias_pct = heli
         .controls()
@@ -139,7 +140,7 @@ fn state_for(
         (w_body.x, w_body.y),
         s.pitch_bias_pct,
     );
-    (s, inputs)
+    (heli.settle_rotor(&s, &inputs, env), inputs)
 }
 
 fn residual(

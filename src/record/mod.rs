@@ -22,13 +22,14 @@ mod verify;
 pub use verify::{Divergence, FIELD_NAMES, Verified, state_bits};
 
 /// Recording format version written and accepted.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 /// Rows between flushes.
 pub const FLUSH_EVERY: usize = 256;
 
-/// The columns, in order. The first 28 are the exact simulation state and inputs; the rest
-/// are derived values for people and tools.
-pub const COLUMNS: [&str; 77] = [
+/// The columns, in order. The first 28, the rotor states (`flap_beta0_rad` …
+/// `governor_integral_rad`), `engines_failed` and `wheel_brake` are the exact simulation state
+/// and inputs; the rest are derived values for people and tools.
+pub const COLUMNS: [&str; 97] = [
     "time_s",
     "collective_pct",
     "lon_cyclic_pct",
@@ -103,12 +104,34 @@ pub const COLUMNS: [&str; 77] = [
     "gear_mx_nm",
     "gear_my_nm",
     "gear_mz_nm",
+    "flap_beta0_rad",
+    "flap_beta1c_rad",
+    "flap_beta1s_rad",
+    "flap_beta0_rate_rad_s",
+    "flap_beta1c_rate_rad_s",
+    "flap_beta1s_rate_rad_s",
+    "inflow_v0_m_s",
+    "inflow_v1s_m_s",
+    "inflow_v1c_m_s",
+    "servo_theta0_rate_rad_s",
+    "servo_theta1s_rate_rad_s",
+    "servo_theta1c_rate_rad_s",
+    "rotor_speed_rad_s",
+    "engine1_power_w",
+    "engine2_power_w",
+    "governor_integral_rad",
+    "rotor_speed_pct",
+    "engine1_torque_pct",
+    "engine2_torque_pct",
+    "engines_failed",
     "wheel_brake",
     "phase",
     "event",
 ];
 /// Number of numeric columns (all but `phase` and `event`).
 const NUMERIC: usize = COLUMNS.len() - 2;
+/// Index of the first rotor-state column.
+const ROTOR_COLUMN: usize = 74;
 
 /// Metadata at the head of a recording.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -190,6 +213,8 @@ pub struct Row {
     pub wind_ned: Vector3<f64>,
     /// Main-wheel brakes applied over the next step.
     pub wheel_brake: bool,
+    /// Engines failed over the next step.
+    pub engines_failed: [bool; 2],
     /// Heading (rad), as derived from the state.
     pub heading_rad: f64,
     /// Wheel height above flat ground (m).
@@ -355,6 +380,15 @@ impl<W: Write> Recorder<W> {
             let c: &Loads = c;
             v.extend(c.force.iter().chain(c.moment.iter()));
         }
+        v.extend(state.rotor.to_array());
+        let d = &eval.drive;
+        v.extend([
+            d.rotor_speed_pct,
+            d.engine_torque_pct[0],
+            d.engine_torque_pct[1],
+        ]);
+        let failed = &env.engines_failed;
+        v.push(f64::from(u8::from(failed[0]) + 2 * u8::from(failed[1])));
         v.push(if env.wheel_brake { 1.0 } else { 0.0 });
         let clean = |s: &str| s.replace([',', '\n', '\r'], " ");
         let mut line: Vec<String> = v.into_iter().map(num).collect();
@@ -518,7 +552,20 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             lambda0_main: v[23],
             lambda0_tail: v[24],
             gear: Default::default(),
+            rotor: crate::model::RotorStates::from_array(&std::array::from_fn(|i| {
+                v[ROTOR_COLUMN + i]
+            })),
         };
+        let mask = v[NUMERIC - 2];
+        if ![0.0, 1.0, 2.0, 3.0].contains(&mask) {
+            return Err(err(
+                line_no,
+                format!(
+                    "column 'engines_failed' holds {mask}: it is 0 (none), 1 (engine 1), 2 (engine 2) or 3 (both)"
+                ),
+            ));
+        }
+        let engines_failed = [mask == 1.0 || mask == 3.0, mask >= 2.0];
         if let Some(prev) = rows.last() {
             let prev: &Row = prev;
             if state.time <= prev.state.time {
@@ -536,6 +583,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             inputs: PilotInputs::from_array([v[1], v[2], v[3], v[4]]),
             wind_ned: Vector3::new(v[25], v[26], v[27]),
             wheel_brake: v[NUMERIC - 1] != 0.0,
+            engines_failed,
             heading_rad: v[30].to_radians(),
             wheel_height_m: v[32],
             flapping: [v[33], v[34], v[35]],

@@ -7,8 +7,12 @@ use crate::world::course::Course;
 
 use super::Recording;
 
+/// Number of values compared by [`state_bits`]: the integrated state, the two inflow warm
+/// starts and the time.
+pub const N_FIELDS: usize = crate::model::STATE_LEN + 3;
+
 /// Names of the values compared by [`state_bits`], in order (recording column names).
-pub const FIELD_NAMES: [&str; 21] = [
+pub const FIELD_NAMES: [&str; N_FIELDS] = [
     "north_m",
     "east_m",
     "down_m",
@@ -27,15 +31,31 @@ pub const FIELD_NAMES: [&str; 21] = [
     "theta1c_rad",
     "theta0t_rad",
     "pitch_bias_pct",
+    "flap_beta0_rad",
+    "flap_beta1c_rad",
+    "flap_beta1s_rad",
+    "flap_beta0_rate_rad_s",
+    "flap_beta1c_rate_rad_s",
+    "flap_beta1s_rate_rad_s",
+    "inflow_v0_m_s",
+    "inflow_v1s_m_s",
+    "inflow_v1c_m_s",
+    "servo_theta0_rate_rad_s",
+    "servo_theta1s_rate_rad_s",
+    "servo_theta1c_rate_rad_s",
+    "rotor_speed_rad_s",
+    "engine1_power_w",
+    "engine2_power_w",
+    "governor_integral_rad",
     "lambda0_main",
     "lambda0_tail",
     "time_s",
 ];
 
 /// The exact bits of every recorded state value, in [`FIELD_NAMES`] order.
-pub fn state_bits(s: &State) -> [u64; 21] {
+pub fn state_bits(s: &State) -> [u64; N_FIELDS] {
     let x = s.to_vector();
-    let mut out = [0u64; 21];
+    let mut out = [0u64; N_FIELDS];
     for (o, v) in out.iter_mut().zip(
         x.iter()
             .chain([s.lambda0_main, s.lambda0_tail, s.time].iter()),
@@ -106,6 +126,7 @@ impl Recording {
             session.set_inputs(pair[0].inputs);
             session.set_wind(pair[0].wind_ned);
             session.set_wheel_brake(pair[0].wheel_brake);
+            session.set_engines_failed(pair[0].engines_failed);
             match session.step() {
                 Ok(_) => {}
                 Err(SessionError::Model(error)) => {

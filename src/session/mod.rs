@@ -78,6 +78,7 @@ impl Scenario {
             wind_ned,
             field_elevation: self.field_elevation_m,
             wheel_brake,
+            engines_failed: [false; 2],
         }
     }
 }
@@ -194,6 +195,7 @@ pub struct Session {
     applied: PilotInputs,
     wind_ned: Vector3<f64>,
     wheel_brake: bool,
+    engines_failed: [bool; 2],
     pilot: Option<ScriptedPilot>,
     pilot_at_start: Option<ScriptedPilot>,
     test_input: Option<TestInput>,
@@ -258,6 +260,7 @@ impl Session {
             applied: s.inputs,
             wind_ned: Vector3::zeros(),
             wheel_brake: true,
+            engines_failed: [false; 2],
             pilot: None,
             pilot_at_start: None,
             test_input: None,
@@ -347,6 +350,24 @@ impl Session {
         self.wheel_brake
     }
 
+    /// Fails (true) or restores engines 1 and 2 from the next step on (governed rotor speed
+    /// only; a restored engine spools up through its lag and the governor).
+    pub fn set_engines_failed(&mut self, failed: [bool; 2]) {
+        self.engines_failed = failed;
+    }
+
+    /// Which engines are failed.
+    pub fn engines_failed(&self) -> [bool; 2] {
+        self.engines_failed
+    }
+
+    /// The model's environment at this wind, with the session's brakes and engine failures.
+    fn env(&self, wind_ned: Vector3<f64>) -> Environment<'_> {
+        let mut env = self.scenario.environment(wind_ned, self.wheel_brake);
+        env.engines_failed = self.engines_failed;
+        env
+    }
+
     /// The current state.
     pub fn state(&self) -> &State {
         &self.state
@@ -419,7 +440,7 @@ impl Session {
 
     /// Everything displays and outputs read at the current state (evaluates the model once).
     pub fn outputs(&self) -> Outputs<'_> {
-        let env = self.scenario.environment(self.wind_ned, self.wheel_brake);
+        let env = self.env(self.wind_ned);
         let inputs = self.applied.clamped().unwrap_or(self.applied);
         Outputs {
             model: &self.heli,
@@ -462,7 +483,8 @@ impl Session {
             u = PilotInputs::from_array(arr);
         }
         let wind = self.step_wind();
-        let env = self.scenario.environment(wind, self.wheel_brake);
+        let mut env = self.scenario.environment(wind, self.wheel_brake);
+        env.engines_failed = self.engines_failed;
         let out = match self.heli.step(&self.state, &u, &env, dt) {
             Ok(o) => o,
             Err(e) => {

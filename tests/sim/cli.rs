@@ -144,7 +144,10 @@ fn linearize_json_lists_named_eigenvalues() {
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&stdout).expect("json");
     let eig = v["eigenvalues"].as_array().expect("eigenvalues");
-    assert_eq!(eig.len(), 14);
+    let states = v["states"].as_array().expect("states");
+    // 14 body and actuator states and the flight model's 16 rotor states.
+    assert_eq!(states.len(), 30);
+    assert_eq!(eig.len(), states.len());
     assert!(
         eig.iter()
             .all(|e| e["name"].as_str().is_some_and(|n| !n.is_empty()))
@@ -218,9 +221,10 @@ fn analyze_writes_the_report_plots_records_and_json_keys() {
     ] {
         assert!(v[key].is_number(), "{key} missing or not a number: {json}");
     }
-    // Hover roll: ω180 near 10 rad/s (the default 3 × 90 s analysis gives 10.07), Level 1.
+    // Hover roll with the flight model at 16,400 lb: the default 3 × 90 s analysis gives
+    // ω180 5.39 rad/s (Fletcher's flight data at 14,350 lb: 6.73; the thesis model: 10.07).
     let w180 = v["w180_rad_s"].as_f64().expect("w180");
-    assert!((8.0..12.0).contains(&w180), "{w180}");
+    assert!((4.5..8.0).contains(&w180), "{w180}");
     let q = v["quickness"].as_array().expect("quickness list");
     assert!(q.len() >= 3);
     for p in q {

@@ -1,7 +1,9 @@
 //! Shared helpers for the sim tests.
 
 use rotorsim::io::units::MPS_PER_KT;
-use rotorsim::model::{Environment, Helicopter, PilotInputs, State, TrimPoint, TrimRequest, trim};
+use rotorsim::model::{
+    Environment, Helicopter, ModelPreset, PilotInputs, State, TrimPoint, TrimRequest, trim,
+};
 use rotorsim::pilot::autopilot::{Autopilot, AutopilotGains, Targets};
 
 /// Default integration step (s).
@@ -55,4 +57,10 @@ pub fn fly(
         out.push(s);
     }
     out
+}
+
+/// The bundled UH-60A with the seed thesis's quasi-steady rotor (`model = "thesis"`), for the
+/// tests of the thesis model's own properties.
+pub fn thesis_heli() -> Helicopter {
+    Helicopter::new(rotorsim::model::HelicopterParams::uh60a().with_preset(ModelPreset::Thesis))
 }

@@ -4,11 +4,11 @@
 //! mode structure the thesis and uh60a.md §3.2 describe: actuators at −1/τ, a roll subsidence
 //! and an unstable hover oscillation.
 
-use nalgebra::SVector;
-use rotorsim::analysis::{N_INPUTS, N_STATES, linearize};
+use nalgebra::DVector;
+use rotorsim::analysis::{N_INPUTS, linearize};
 use rotorsim::model::Environment;
 
-use crate::common::{DT, fly, heli, trim_at};
+use crate::common::{DT, fly, heli, thesis_heli, trim_at};
 
 #[test]
 fn linear_model_tracks_the_nonlinear_response_to_a_small_doublet() {
@@ -31,7 +31,7 @@ fn linear_model_tracks_the_nonlinear_response_to_a_small_doublet() {
         u.lat_cyclic_pct += du(s.time);
         u
     });
-    let mut x = SVector::<f64, N_STATES>::zeros();
+    let mut x = DVector::<f64>::zeros(lin.n_states());
     let mut max_dev: f64 = 0.0;
     let mut max_err: f64 = 0.0;
     for (k, s) in states.iter().enumerate().take(n) {
@@ -46,15 +46,15 @@ fn linear_model_tracks_the_nonlinear_response_to_a_small_doublet() {
             max_err = max_err.max((v - x[3 + i]).abs());
         }
         let u = |tt: f64| {
-            let mut v = SVector::<f64, N_INPUTS>::zeros();
+            let mut v = DVector::<f64>::zeros(N_INPUTS);
             v[2] = du(tt);
             v
         };
-        let f = |x: &SVector<f64, N_STATES>, tt: f64| lin.a * x + lin.b * u(tt);
+        let f = |x: &DVector<f64>, tt: f64| &lin.a * x + &lin.b * u(tt);
         let k1 = f(&x, time);
-        let k2 = f(&(x + k1 * (0.5 * DT)), time + 0.5 * DT);
-        let k3 = f(&(x + k2 * (0.5 * DT)), time + 0.5 * DT);
-        let k4 = f(&(x + k3 * DT), time + DT);
+        let k2 = f(&(&x + &k1 * (0.5 * DT)), time + 0.5 * DT);
+        let k3 = f(&(&x + &k2 * (0.5 * DT)), time + 0.5 * DT);
+        let k4 = f(&(&x + &k3 * DT), time + DT);
         x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (DT / 6.0);
     }
     assert!(
@@ -68,8 +68,8 @@ fn linear_model_tracks_the_nonlinear_response_to_a_small_doublet() {
 }
 
 #[test]
-fn hover_modes_have_the_expected_structure() {
-    let h = heli();
+fn hover_modes_of_the_thesis_model_have_the_expected_structure() {
+    let h = thesis_heli();
     let env = Environment::default();
     let t = trim_at(&h, 0.0);
     let lin = linearize(&h, &t, &env);
@@ -101,4 +101,35 @@ fn hover_modes_have_the_expected_structure() {
         "the hover needs an unstable oscillation (thesis ch. 3): {:#?}",
         lin.modes
     );
+}
+
+/// The flight model's rotor modes (design: Padfield ch. 3 multiblade flap with λβ² 1.0716,
+/// γ 8.19; Pitt–Peters inflow; GenHel servo ωn 29.6 rad/s, ζ 0.70): the coning mode, the
+/// advancing flap mode near Ω(1 + νβ) − … and a regressing flap mode well below Ω must all
+/// be present and stable, and the servos must sit at their own ωn and ζ.
+#[test]
+fn hover_modes_of_the_flight_model_include_the_rotor() {
+    let h = heli();
+    let env = Environment::default();
+    let t = trim_at(&h, 0.0);
+    let lin = linearize(&h, &t, &env);
+    assert_eq!(lin.n_states(), 14 + 16, "{:?}", lin.names);
+    let named = |n: &str| lin.modes.iter().filter(|m| m.name == n).count();
+    for n in ["coning", "advancing flap", "regressing flap", "inflow", "rotor speed / governor"] {
+        assert!(named(n) >= 1, "no {n} mode: {:#?}", lin.modes);
+    }
+    for m in lin.modes.iter().filter(|m| m.name != "heading (neutral)") {
+        if m.name.contains("flap") || m.name == "coning" || m.name == "inflow" {
+            assert!(m.eigenvalue.re < -1.0, "rotor mode {m:?} must be well damped");
+        }
+    }
+    let omega = h.params().main_rotor.omega;
+    let advancing = lin.modes.iter().filter(|m| m.name == "advancing flap").map(|m| m.eigenvalue.im.abs()).fold(0.0, f64::max);
+    assert!(advancing > 1.5 * omega && advancing < 2.2 * omega, "advancing flap at {advancing} rad/s");
+    let servo = lin
+        .modes
+        .iter()
+        .filter(|m| m.name == "actuator" && (m.natural_frequency() - 29.6).abs() < 0.5)
+        .count();
+    assert!(servo >= 4, "three servos at 29.6 rad/s, ζ 0.70: {:#?}", lin.modes);
 }

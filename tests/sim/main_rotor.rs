@@ -79,6 +79,9 @@ fn run(case: Case) {
         density: 1.225,
         hub_height_above_ground: f64::INFINITY,
         lambda0_guess: 0.05,
+        omega,
+        flap: None,
+        inflow: None,
     });
     let bl = Blade {
         c: &case,

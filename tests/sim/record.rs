@@ -128,7 +128,10 @@ fn corrupt_wrong_version_and_nan_are_named() {
     assert!(e.contains("fields"), "{e}");
 
     // Wrong version.
-    let v1 = text.replace("# format_version = 2", "# format_version = 1");
+    let v1 = text.replace(
+        &format!("# format_version = {}", rotorsim::record::FORMAT_VERSION),
+        "# format_version = 1",
+    );
     let e = parse(&v1, "v1.csv").unwrap_err().to_string();
     assert!(e.contains("v1.csv:2") && e.contains("version 1"), "{e}");
 

@@ -87,6 +87,7 @@ fn pid_hover_hold_recovers_from_a_5_m_s_gust() {
             wind_ned: Vector3::new(0.0, -g, 0.0),
             field_elevation: 0.0,
             wheel_brake: true,
+            engines_failed: [false; 2],
         };
         let u = ap.update(&s, &targets, &t.inputs, DT);
         s = h.step(&s, &u, &env, DT).expect("step").state;
