@@ -17,7 +17,9 @@ use crate::analysis::hq::{HqAxis, SweepTest, drift_hold_gain, run_sweeps};
 use crate::analysis::linearize;
 use crate::analysis::sweep::SweepConfig;
 use crate::io::units::{M_PER_FT, MPS_PER_FPM, MPS_PER_KT};
-use crate::model::{Environment, Helicopter, HelicopterParams, TrimRequest, trim, trim_sequence};
+use crate::model::{
+    Environment, Helicopter, HelicopterParams, ModelPreset, TrimRequest, trim, trim_sequence,
+};
 use crate::pilot::autopilot::AutopilotGains;
 
 /// Fletcher (1995) Fig. 3, hover frequency responses from flight.
@@ -169,15 +171,23 @@ pub struct Condition {
     pub cg_wl_in: Option<f64>,
     /// Density altitude (ft).
     pub density_altitude_ft: f64,
+    /// SAS and FPS off as flown: the pitch-bias actuator (an FPS function) is off.
+    pub sas_fps_off: bool,
+    /// Stabilator held at this incidence (deg, + trailing edge down) instead of scheduled.
+    pub stabilator_fixed_deg: Option<f64>,
 }
 
 impl Condition {
-    /// Fletcher's hover: about 14,350 lb, CG FS 360 (no waterline given), sea level assumed.
+    /// Fletcher's hover: about 14,350 lb, CG FS 360 (no waterline given), sea level assumed;
+    /// flown with SAS and FPS off and the stabilator held at 40° trailing edge down (Fletcher
+    /// 1995 p. VII-4-6 as read by the open eyas UH-60A validation).
     pub const FLETCHER_HOVER: Condition = Condition {
         weight_lb: 14_350.0,
         cg_fs_in: 360.0,
         cg_wl_in: None,
         density_altitude_ft: 0.0,
+        sas_fps_off: true,
+        stabilator_fixed_deg: Some(40.0),
     };
     /// Ballin's trims: 16,000 lb, CG FS 351.0 / WL 231.5, density altitude 5,250 ft.
     pub const BALLIN: Condition = Condition {
@@ -185,13 +195,17 @@ impl Condition {
         cg_fs_in: 351.0,
         cg_wl_in: Some(231.5),
         density_altitude_ft: 5_250.0,
+        sas_fps_off: false,
+        stabilator_fixed_deg: None,
     };
 
-    /// The model at this condition from the parameter file's text (`source`: its name).
+    /// The model at this condition from the parameter file's text (`source`: its name), with
+    /// `preset`'s model choices when given.
     pub fn helicopter(
         &self,
         text: &str,
         source: &str,
+        preset: Option<ModelPreset>,
     ) -> Result<Helicopter, crate::model::ParamsError> {
         let p = HelicopterParams::from_toml_str_with_cg(
             text,
@@ -200,6 +214,17 @@ impl Condition {
             self.cg_wl_in,
         )?
         .with_mass(self.weight_lb * KG_PER_LB);
+        let mut p = match preset {
+            Some(m) => p.with_preset(m),
+            None => p,
+        };
+        if self.sas_fps_off {
+            p.controls.pitch_bias_actuator = false;
+        }
+        if let Some(deg) = self.stabilator_fixed_deg {
+            p.tailplane.schedule = false;
+            p.tailplane.incidence = deg.to_radians();
+        }
         Ok(Helicopter::new(p))
     }
 
@@ -441,10 +466,13 @@ fn trim_errors(q: &str, unit: &str, rows: Vec<[f64; 3]>) -> TrimErrors {
 pub fn level_trims(
     text: &str,
     source: &str,
+    preset: Option<ModelPreset>,
     data: &[DataPoint],
 ) -> Result<Vec<TrimErrors>, String> {
     let c = Condition::BALLIN;
-    let heli = c.helicopter(text, source).map_err(|e| e.to_string())?;
+    let heli = c
+        .helicopter(text, source, preset)
+        .map_err(|e| e.to_string())?;
     let mut out = Vec::new();
     let panels = [("c", 0), ("a", 1), ("b", 2), ("g", 3), ("d", 4), ("i", 5)];
     for (panel, qi) in panels {
@@ -499,9 +527,16 @@ fn slope(pts: &[(f64, f64)]) -> f64 {
 
 /// Climbs and descents at 100 kt (Fig. B3 gives no weight, CG or altitude: Ballin's B1
 /// condition is assumed, and only slopes are compared).
-pub fn climb_slopes(text: &str, source: &str, data: &[DataPoint]) -> Result<ClimbSlopes, String> {
+pub fn climb_slopes(
+    text: &str,
+    source: &str,
+    preset: Option<ModelPreset>,
+    data: &[DataPoint],
+) -> Result<ClimbSlopes, String> {
     let c = Condition::BALLIN;
-    let heli = c.helicopter(text, source).map_err(|e| e.to_string())?;
+    let heli = c
+        .helicopter(text, source, preset)
+        .map_err(|e| e.to_string())?;
     let coll = curve(data, "collective", "collective", "aefa_test");
     let pow: Vec<(f64, f64)> = curve(data, "power", "main_rotor_power", "aefa_test")
         .into_iter()
@@ -539,6 +574,77 @@ pub fn climb_slopes(text: &str, source: &str, data: &[DataPoint]) -> Result<Clim
     })
 }
 
+/// Roll bandwidth and phase delay in hover (ADS-33E-PRF §3.3.2.1 definitions), model and
+/// flight, from the p/δlat responses integrated to φ/δlat.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RollHq {
+    /// Model ω180 (rad/s).
+    pub model_w180_rad_s: f64,
+    /// Model bandwidth (rad/s).
+    pub model_bandwidth_rad_s: f64,
+    /// Model phase delay τp (s).
+    pub model_phase_delay_s: f64,
+    /// Flight ω180 (rad/s).
+    pub flight_w180_rad_s: f64,
+    /// Flight bandwidth (rad/s).
+    pub flight_bandwidth_rad_s: f64,
+    /// Flight phase delay τp (s).
+    pub flight_phase_delay_s: f64,
+}
+
+/// ADS-33 roll metrics of a rate response (ω, gain dB, phase deg, coherence).
+fn roll_metrics(
+    omega: &[f64],
+    gain_db: &[f64],
+    phase_deg: &[f64],
+    coherence: &[f64],
+) -> Result<crate::analysis::bandwidth::Bandwidth, String> {
+    let h = gain_db
+        .iter()
+        .zip(phase_deg)
+        .map(|(g, p)| nalgebra::Complex::from_polar(10f64.powf(g / 20.0), p.to_radians()))
+        .collect();
+    let rate = crate::analysis::frf::Frf {
+        omega: omega.to_vec(),
+        h,
+        coherence: coherence.to_vec(),
+    };
+    crate::analysis::bandwidth::bandwidth(
+        &rate.integrated(),
+        &crate::analysis::bandwidth::BandwidthConfig::default(),
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// [`RollHq`] of the model's p/δlat against Fletcher's.
+pub fn roll_hq(model: &ModelFrf, data: &[DataPoint]) -> Result<RollHq, String> {
+    let m = roll_metrics(
+        &model.omega,
+        &model.gain_db,
+        &model.phase_deg,
+        &model.coherence,
+    )?;
+    let mag = curve(data, "p_lat", "magnitude_db", "flight");
+    let ph = curve(data, "p_lat", "phase_deg", "flight");
+    let coh = curve(data, "p_lat", "coherence", "flight");
+    let w: Vec<f64> = ph.iter().map(|p| p.0).collect();
+    let at = |c: &[(f64, f64)]| -> Vec<f64> {
+        w.iter()
+            .map(|&x| interp(c, x, true).unwrap_or(f64::NAN))
+            .collect()
+    };
+    let phase: Vec<f64> = ph.iter().map(|p| p.1).collect();
+    let f = roll_metrics(&w, &at(&mag), &phase, &at(&coh))?;
+    Ok(RollHq {
+        model_w180_rad_s: m.w180_rad_s,
+        model_bandwidth_rad_s: m.bandwidth_rad_s,
+        model_phase_delay_s: m.phase_delay_s,
+        flight_w180_rad_s: f.w180_rad_s,
+        flight_bandwidth_rad_s: f.bandwidth_rad_s,
+        flight_phase_delay_s: f.phase_delay_s,
+    })
+}
+
 /// The whole validation: every bundled case.
 #[derive(Debug, Clone, Serialize)]
 pub struct ValidationReport {
@@ -548,6 +654,8 @@ pub struct ValidationReport {
     pub hover_condition: Condition,
     /// Hover p/δlat and q/δlon against Fletcher Fig. 3.
     pub frequency_responses: Vec<Result<FrfErrors, String>>,
+    /// Hover roll bandwidth and phase delay, model and flight.
+    pub roll_hq: Result<RollHq, String>,
     /// Level trims against Ballin Fig. B1 (`aefa_test`, ≥ 45 kt).
     pub level_trims: Result<Vec<TrimErrors>, String>,
     /// 100 kt climb/descent slopes against Ballin Fig. B3.
@@ -565,6 +673,7 @@ impl ValidationReport {
     pub fn run(
         text: &str,
         source: &str,
+        preset: Option<ModelPreset>,
         progress: &mut dyn FnMut(&str),
     ) -> Result<Self, DataError> {
         let fletcher = parse_data(FLETCHER_FIG3_CSV, "assets/flight-test/fletcher_fig3.csv")?;
@@ -573,7 +682,7 @@ impl ValidationReport {
         let hover = Condition::FLETCHER_HOVER;
         let mut responses = Vec::new();
         let mut models = Vec::new();
-        match hover.helicopter(text, source) {
+        match hover.helicopter(text, source, preset) {
             Ok(heli) => {
                 let env = Environment {
                     field_elevation: hover.field_elevation_m(TrimRequest::level(0.0).altitude),
@@ -592,14 +701,20 @@ impl ValidationReport {
             }
             Err(e) => responses.push(Err(e.to_string())),
         }
+        let roll = models
+            .first()
+            .and_then(Option::as_ref)
+            .ok_or_else(|| "no model p/δlat response".to_string())
+            .and_then(|m| roll_hq(m, &fletcher));
         progress("level trims");
-        let level = level_trims(text, source, &b1);
+        let level = level_trims(text, source, preset, &b1);
         progress("climbs and descents");
-        let climbs = climb_slopes(text, source, &b3);
+        let climbs = climb_slopes(text, source, preset, &b3);
         Ok(Self {
             model_config: source.to_string(),
             hover_condition: hover,
             frequency_responses: responses,
+            roll_hq: roll,
             level_trims: level,
             climbs,
             model_responses: models,
@@ -617,7 +732,7 @@ impl ValidationReport {
         );
         let _ = writeln!(
             md,
-            "## Hover frequency responses (Fletcher 1995, Fig. 3)\n\nCondition: {} lb, CG FS {} in, density altitude {} ft (sea level assumed: the paper gives none). Band {}–{} rad/s where flight γ² ≥ {}.\n\n| response | points | mean abs Δgain dB | mean Δgain dB | RMS Δgain dB | RMS Δphase deg | worst abs Δphase deg (at rad/s) |\n|---|---|---|---|---|---|---|",
+            "## Hover frequency responses (Fletcher 1995, Fig. 3)\n\nCondition: {} lb, CG FS {} in, density altitude {} ft (sea level assumed: the paper gives none); SAS/FPS off (no pitch-bias actuator), stabilator held at 40°, as flown. Band {}–{} rad/s where flight γ² ≥ {}.\n\n| response | points | mean abs Δgain dB | mean Δgain dB | RMS Δgain dB | RMS Δphase deg | worst abs Δphase deg (at rad/s) |\n|---|---|---|---|---|---|---|",
             self.hover_condition.weight_lb,
             self.hover_condition.cg_fs_in,
             self.hover_condition.density_altitude_ft,
@@ -641,6 +756,23 @@ impl ValidationReport {
                 ),
                 Err(e) => writeln!(md, "| failed: {e} | | | | | | |"),
             };
+        }
+        match &self.roll_hq {
+            Ok(r) => {
+                let _ = writeln!(
+                    md,
+                    "\nRoll attitude φ/δlat (ADS-33E-PRF §3.3.2.1 definitions on the same responses):\n\n| | ω180 rad/s | ωBW rad/s | τp s |\n|---|---|---|---|\n| flight | {:.2} | {:.2} | {:.3} |\n| model | {:.2} | {:.2} | {:.3} |",
+                    r.flight_w180_rad_s,
+                    r.flight_bandwidth_rad_s,
+                    r.flight_phase_delay_s,
+                    r.model_w180_rad_s,
+                    r.model_bandwidth_rad_s,
+                    r.model_phase_delay_s
+                );
+            }
+            Err(e) => {
+                let _ = writeln!(md, "\nRoll bandwidth: failed: {e}");
+            }
         }
         let _ = writeln!(
             md,

@@ -26,7 +26,9 @@ pub fn run(a: &ValidateArgs) -> anyhow::Result<()> {
     let src = a.model.config_source()?;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
-    let rep = ValidationReport::run(&src.text, &src.name, &mut |s| eprintln!("validate: {s}"))?;
+    let rep = ValidationReport::run(&src.text, &src.name, a.model.conditions.model, &mut |s| {
+        eprintln!("validate: {s}")
+    })?;
     let write = |name: &str, bytes: &[u8]| {
         let p = a.out.join(name);
         std::fs::write(&p, bytes).with_context(|| format!("cannot write {}", p.display()))

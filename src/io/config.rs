@@ -114,6 +114,10 @@ pub struct Conditions {
     /// CG waterline (in, + up); default: the file's (247.2).
     #[arg(long)]
     pub cg_wl_in: Option<f64>,
+    /// Rotor model preset, overriding the file's `[dynamics] model`: `flight` (flap and
+    /// inflow dynamics, servos, governed rotor speed) or `thesis` (quasi-steady rotor).
+    #[arg(long)]
+    pub model: Option<crate::model::ModelPreset>,
 }
 
 /// A condition outside the range the model is meant for.
@@ -189,6 +193,9 @@ impl Conditions {
         if let Some(m) = self.weight_kg {
             p = p.with_mass(m);
         }
+        if let Some(preset) = self.model {
+            p = p.with_preset(preset);
+        }
         Ok(crate::model::Helicopter::new(p))
     }
 
@@ -219,6 +226,9 @@ impl Conditions {
             meta.extra
                 .push(("field_elevation_m".into(), field_elevation_m.to_string()));
         }
+        if let Some(m) = self.model {
+            meta.extra.push(("model".into(), m.name().into()));
+        }
     }
 
     /// The condition a recording was flown at.
@@ -229,6 +239,7 @@ impl Conditions {
             density_altitude_ft: get("density_altitude_ft"),
             cg_fs_in: get("cg_fs_in"),
             cg_wl_in: get("cg_wl_in"),
+            model: meta.extra_value("model"),
         }
     }
 
@@ -239,6 +250,7 @@ impl Conditions {
             density_altitude_ft: self.density_altitude_ft.or(other.density_altitude_ft),
             cg_fs_in: self.cg_fs_in.or(other.cg_fs_in),
             cg_wl_in: self.cg_wl_in.or(other.cg_wl_in),
+            model: self.model.or(other.model),
         }
     }
 }

@@ -302,7 +302,12 @@ impl Helicopter {
     /// (Newton on its three rates), the flap states at the closed-form flapping with zero
     /// rates, each running engine delivering its share of the power required and the governor
     /// integral holding it. The `thesis` preset only sets Ω (which it does not use).
-    pub fn settle_rotor(&self, state: &State, inputs: &PilotInputs, env: &Environment<'_>) -> State {
+    pub fn settle_rotor(
+        &self,
+        state: &State,
+        inputs: &PilotInputs,
+        env: &Environment<'_>,
+    ) -> State {
         let p = &self.params;
         let dy = &p.dynamics;
         let mut s = *state;
@@ -338,7 +343,12 @@ impl Helicopter {
 
     /// The Pitt–Peters inflow states at which their rates vanish (quasi-steady flapping), by
     /// Newton's method from the state's inflow (or the Newton-inflow warm start).
-    fn solve_pitt_peters(&self, s: &State, inputs: &PilotInputs, env: &Environment<'_>) -> [f64; 3] {
+    fn solve_pitt_peters(
+        &self,
+        s: &State,
+        inputs: &PilotInputs,
+        env: &Environment<'_>,
+    ) -> [f64; 3] {
         let omega_r = s.rotor.omega * self.params.main_rotor.radius;
         let mut v = s.rotor.inflow;
         if v[0] <= 0.0 || !v.iter().all(|x| x.is_finite()) {

@@ -332,27 +332,37 @@ impl MainRotor {
             // Flap-rate terms of the same harmonic averages (derived symbolically with β' ≠ 0;
             // with d = 0 they vanish and the thesis's closed forms above are exact).
             cx2 += d0
-                * (-0.5 * b1c + d1s / 3.0 - 0.25 * mu * th0 - mu * thtw / 6.0 - th1sw / 6.0
+                * (-0.5 * b1c + d1s / 3.0
+                    - 0.25 * mu * th0
+                    - mu * thtw / 6.0
+                    - th1sw / 6.0
                     - ws / 3.0)
                 + d1c * (-b0 / 6.0 + b1s * mu / 16.0 - mu * th1cw / 16.0)
                 + d1s
-                    * (b1c * mu / 16.0 - 0.5 * lz - 3.0 * mu * th1sw / 16.0 - th0 / 6.0
+                    * (b1c * mu / 16.0
+                        - 0.5 * lz
+                        - 3.0 * mu * th1sw / 16.0
+                        - th0 / 6.0
                         - 0.125 * thtw);
-            cy2 += d0
-                * (0.75 * b0 * mu + 0.5 * b1s + d1c / 3.0 - th1cw / 6.0 - wc / 3.0)
+            cy2 += d0 * (0.75 * b0 * mu + 0.5 * b1s + d1c / 3.0 - th1cw / 6.0 - wc / 3.0)
                 + d1c
-                    * (7.0 * b1c * mu / 16.0 - 0.5 * lz - mu * th1sw / 16.0 - th0 / 6.0
+                    * (7.0 * b1c * mu / 16.0
+                        - 0.5 * lz
+                        - mu * th1sw / 16.0
+                        - th0 / 6.0
                         - 0.125 * thtw)
                 + d1s * (b0 / 6.0 + 5.0 * b1s * mu / 16.0 - mu * th1cw / 16.0);
             cq2 += -0.25 * d0 * d0
-                + d0 * (-b1c * mu / 3.0 + 2.0 * lz / 3.0 + mu * th1sw / 6.0 + 0.25 * th0
+                + d0 * (-b1c * mu / 3.0
+                    + 2.0 * lz / 3.0
+                    + mu * th1sw / 6.0
+                    + 0.25 * th0
                     + 0.2 * thtw)
                 - 0.125 * d1c * d1c
                 + d1c * (-b0 * mu / 3.0 - 0.25 * b1s + 0.125 * th1cw + 0.25 * wc)
                 - 0.125 * d1s * d1s
                 + d1s
-                    * (0.25 * b1c + mu * th0 / 6.0 + 0.125 * mu * thtw + 0.125 * th1sw
-                        + 0.25 * ws);
+                    * (0.25 * b1c + mu * th0 / 6.0 + 0.125 * mu * thtw + 0.125 * th1sw + 0.25 * ws);
         }
 
         // Pitt–Peters (Peters & HaQuang 1988): M λ' + V L̃⁻¹ (λ0/k_G, λ1s, λ1c) = (CT, Cs, Cc)
@@ -374,7 +384,9 @@ impl MainRotor {
                 - mu * d0 / 3.0
                 - 0.25 * d1s;
             let (cs, cc) = (0.25 * a0s * ms, 0.25 * a0s * mc);
-            let v_t = (mu2 + through * through).sqrt().max(PITT_PETERS_MIN_MASS_FLOW);
+            let v_t = (mu2 + through * through)
+                .sqrt()
+                .max(PITT_PETERS_MIN_MASS_FLOW);
             let v_m = ((mu2 + through * (through + lambda0)) / v_t).max(PITT_PETERS_MIN_MASS_FLOW);
             let x = if through > 0.0 {
                 (mu / ((mu2 + through * through).sqrt() + through)).min(1.0)

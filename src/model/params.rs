@@ -1113,9 +1113,15 @@ impl HelicopterParams {
             ("drive_train.engine_inertia_kg_m2", d.engine_inertia_kg_m2),
             ("drive_train.gearbox_damping_n_m_s", d.gearbox_damping_n_m_s),
             ("drive_train.accessory_power_kw", d.accessory_power_kw),
-            ("drive_train.governor_kp_w_per_rad_s", d.governor_kp_w_per_rad_s),
+            (
+                "drive_train.governor_kp_w_per_rad_s",
+                d.governor_kp_w_per_rad_s,
+            ),
             ("drive_train.governor_ki_w_per_rad", d.governor_ki_w_per_rad),
-            ("drive_train.governor_kd_w_per_rad_s2", d.governor_kd_w_per_rad_s2),
+            (
+                "drive_train.governor_kd_w_per_rad_s2",
+                d.governor_kd_w_per_rad_s2,
+            ),
         ] {
             v.range(k, x, 0.0, 1e12)?;
         }

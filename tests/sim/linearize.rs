@@ -115,21 +115,42 @@ fn hover_modes_of_the_flight_model_include_the_rotor() {
     let lin = linearize(&h, &t, &env);
     assert_eq!(lin.n_states(), 14 + 16, "{:?}", lin.names);
     let named = |n: &str| lin.modes.iter().filter(|m| m.name == n).count();
-    for n in ["coning", "advancing flap", "regressing flap", "inflow", "rotor speed / governor"] {
+    for n in [
+        "coning",
+        "advancing flap",
+        "regressing flap",
+        "inflow",
+        "rotor speed / governor",
+    ] {
         assert!(named(n) >= 1, "no {n} mode: {:#?}", lin.modes);
     }
     for m in lin.modes.iter().filter(|m| m.name != "heading (neutral)") {
         if m.name.contains("flap") || m.name == "coning" || m.name == "inflow" {
-            assert!(m.eigenvalue.re < -1.0, "rotor mode {m:?} must be well damped");
+            assert!(
+                m.eigenvalue.re < -1.0,
+                "rotor mode {m:?} must be well damped"
+            );
         }
     }
     let omega = h.params().main_rotor.omega;
-    let advancing = lin.modes.iter().filter(|m| m.name == "advancing flap").map(|m| m.eigenvalue.im.abs()).fold(0.0, f64::max);
-    assert!(advancing > 1.5 * omega && advancing < 2.2 * omega, "advancing flap at {advancing} rad/s");
+    let advancing = lin
+        .modes
+        .iter()
+        .filter(|m| m.name == "advancing flap")
+        .map(|m| m.eigenvalue.im.abs())
+        .fold(0.0, f64::max);
+    assert!(
+        advancing > 1.5 * omega && advancing < 2.2 * omega,
+        "advancing flap at {advancing} rad/s"
+    );
     let servo = lin
         .modes
         .iter()
         .filter(|m| m.name == "actuator" && (m.natural_frequency() - 29.6).abs() < 0.5)
         .count();
-    assert!(servo >= 4, "three servos at 29.6 rad/s, ζ 0.70: {:#?}", lin.modes);
+    assert!(
+        servo >= 4,
+        "three servos at 29.6 rad/s, ζ 0.70: {:#?}",
+        lin.modes
+    );
 }

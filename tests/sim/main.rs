@@ -6,6 +6,7 @@ mod assets;
 mod cli;
 mod common;
 mod determinism;
+mod drive;
 mod gear;
 mod hq;
 mod laws;

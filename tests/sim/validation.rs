@@ -104,13 +104,15 @@ fn a_condition_moves_the_cg_and_sets_the_weight() {
         cg_fs_in: 360.4,
         cg_wl_in: Some(247.2),
         density_altitude_ft: 0.0,
+        sas_fps_off: false,
+        stabilator_fixed_deg: None,
     };
     let fwd = Condition {
         cg_fs_in: 350.4,
         ..base
     };
-    let a = base.helicopter(UH60A_TOML, "uh60a").expect("model");
-    let b = fwd.helicopter(UH60A_TOML, "uh60a").expect("model");
+    let a = base.helicopter(UH60A_TOML, "uh60a", None).expect("model");
+    let b = fwd.helicopter(UH60A_TOML, "uh60a", None).expect("model");
     // Body x is forward: a CG 10 in further forward puts the hub 10 in further aft of it.
     let dx = b.params().main_rotor.hub_body.x - a.params().main_rotor.hub_body.x;
     assert!((dx + 10.0 * 0.0254).abs() < 1e-9, "{dx}");
@@ -121,7 +123,7 @@ fn a_condition_moves_the_cg_and_sets_the_weight() {
 
 #[test]
 fn the_model_meets_the_flight_test_criteria_it_is_held_to() {
-    let rep = ValidationReport::run(UH60A_TOML, "uh60a.toml", &mut |_| {}).expect("data");
+    let rep = ValidationReport::run(UH60A_TOML, "uh60a.toml", None, &mut |_| {}).expect("data");
     for r in &rep.frequency_responses {
         let e = r.as_ref().expect("response compared");
         eprintln!(
@@ -141,7 +143,28 @@ fn the_model_meets_the_flight_test_criteria_it_is_held_to() {
             e.response,
             e.mean_gain_error_db
         );
+        // Issue 10's criterion: the worst phase error over the same band within 20°. The
+        // digitised flight phase is good to a few degrees and the Pitt–Peters/multiblade
+        // model's own approximations to about ±5–10° (design study), so 20° separates a rotor
+        // with its flap and inflow lag from one without (the quasi-steady rotor misses by
+        // 32° on p and 47° on q).
+        assert!(
+            e.worst_phase_error_deg <= 20.0,
+            "{}: worst phase error {:.1} deg at {:.2} rad/s",
+            e.response,
+            e.worst_phase_error_deg,
+            e.worst_phase_at_rad_s
+        );
     }
+    // Roll in hover (ADS-33E-PRF §3.3.2.1 metrics of the same p/δlat): phase delay between
+    // 0.05 and 0.12 s, bandwidth within 25 % of 3.5 rad/s (flight: 0.080 s, 3.51 rad/s from
+    // the data by the same code, checked here too).
+    let r = rep.roll_hq.as_ref().expect("roll bandwidth");
+    eprintln!("roll: {r:?}");
+    assert!((0.075..0.085).contains(&r.flight_phase_delay_s), "{r:?}");
+    assert!((3.4..3.6).contains(&r.flight_bandwidth_rad_s), "{r:?}");
+    assert!((0.05..=0.12).contains(&r.model_phase_delay_s), "{r:?}");
+    assert!((r.model_bandwidth_rad_s / 3.5 - 1.0).abs() <= 0.25, "{r:?}");
     let trims = rep.level_trims.as_ref().expect("trims");
     for t in trims {
         eprintln!(
