@@ -50,6 +50,10 @@ pub struct HudFrame {
     pub roll_deg: f64,
     /// Main-rotor shaft power (kW).
     pub main_rotor_power_kw: f64,
+    /// Rotor speed NR (% of the reference).
+    pub rotor_speed_pct: f64,
+    /// Engine torque (% of 100 % torque), engines 1 and 2.
+    pub engine_torque_pct: [f64; 2],
     /// Controls (collective, lon, lat, pedal) in % of travel.
     pub controls_pct: [f64; 4],
     /// MTE status, when a course is active.
@@ -83,6 +87,8 @@ impl HudFrame {
             pitch_deg: pitch.to_degrees(),
             roll_deg: roll.to_degrees(),
             main_rotor_power_kw: eval.main_rotor.power / crate::io::units::W_PER_KW,
+            rotor_speed_pct: eval.drive.rotor_speed_pct,
+            engine_torque_pct: eval.drive.engine_torque_pct,
             controls_pct: inputs.to_array(),
             mte: None,
             alerts: Vec::new(),
@@ -253,6 +259,10 @@ pub fn draw(c: &mut Canvas, h: &HudFrame) {
             h.roll_deg
         ),
         format!("MR POWER {:6.0} KW", h.main_rotor_power_kw),
+        format!(
+            "NR {:5.1}%  TQ {:5.1}% {:5.1}%",
+            h.rotor_speed_pct, h.engine_torque_pct[0], h.engine_torque_pct[1]
+        ),
     ];
     let w = lines.iter().map(|l| text_width(l, s)).max().unwrap_or(0) + 2 * pad;
     let bottom = line * lines.len() as i64 + 2 * pad;
@@ -393,6 +403,8 @@ mod tests {
             pitch_deg: 5.0,
             roll_deg: -2.0,
             main_rotor_power_kw: 1200.0,
+            rotor_speed_pct: 100.0,
+            engine_torque_pct: [60.0, 60.0],
             controls_pct: [60.0, 50.0, 50.0, 50.0],
             mte: rating.map(|rating| MteStatus {
                 title: "Vertical remask".into(),

@@ -14,14 +14,22 @@ const DT: f64 = rotorsim::session::DEFAULT_DT;
 fn benches(c: &mut Criterion) {
     let heli = Helicopter::uh60a();
     let env = Environment::default();
-    for kt in [0.0, 100.0] {
-        let t = trim(&heli, &TrimRequest::level(kt * MPS_PER_KT), &env).expect("trim");
-        c.bench_function(&format!("rk4_step_{kt}kt"), |b| {
-            b.iter(|| {
-                heli.step(black_box(&t.state), black_box(&t.inputs), &env, DT)
-                    .expect("step")
-            })
-        });
+    // The default (flight) model, every option on (flap, inflow, servo and rotor-speed
+    // states), against the thesis preset, same run.
+    let thesis = Helicopter::new(
+        rotorsim::model::HelicopterParams::uh60a()
+            .with_preset(rotorsim::model::ModelPreset::Thesis),
+    );
+    for (name, h) in [("", &heli), ("_thesis", &thesis)] {
+        for kt in [0.0, 100.0] {
+            let t = trim(h, &TrimRequest::level(kt * MPS_PER_KT), &env).expect("trim");
+            c.bench_function(&format!("rk4_step_{kt}kt{name}"), |b| {
+                b.iter(|| {
+                    h.step(black_box(&t.state), black_box(&t.inputs), &env, DT)
+                        .expect("step")
+                })
+            });
+        }
     }
     // The same steps in the solid airfield of a course (160 reference shapes + the markers),
     // and on the ground (wheels in contact), as `fly` and `autopilot` run them.

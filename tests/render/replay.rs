@@ -202,9 +202,9 @@ fn the_hud_is_burned_in_and_can_be_left_out() {
         "HUD panel changed only {changed} of 4800 pixels"
     );
     // ... the middle of the frame (the aircraft) is untouched ...
-    // (At 320×240 the MTE panel sits below the flight-data panel, down to y ≈ 116; the
-    // controls panel starts at y = 182.)
-    for y in 125..180 {
+    // (At 320×240 the MTE panel sits below the flight-data panel, which ends with the NR and
+    // torque line, down to y ≈ 126; the controls panel starts at y = 182.)
+    for y in 135..180 {
         for x in 80..240 {
             assert_eq!(with.get_pixel(x, y), without.get_pixel(x, y), "({x}, {y})");
         }
