@@ -106,8 +106,15 @@ pub struct Conditions {
     pub weight_kg: Option<f64>,
     /// Density altitude (ft) of the air at the start condition (ISA); default: sea level at
     /// the airfield.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, conflicts_with_all = ["altitude_ft", "temperature_c"])]
     pub density_altitude_ft: Option<f64>,
+    /// Pressure altitude (ft) of the start condition, with `--temperature-c`: the density
+    /// altitude is computed from them (the model uses the air's density only).
+    #[arg(long, allow_negative_numbers = true, requires = "temperature_c")]
+    pub altitude_ft: Option<f64>,
+    /// Outside air temperature (°C) at `--altitude-ft`.
+    #[arg(long, allow_negative_numbers = true, requires = "altitude_ft")]
+    pub temperature_c: Option<f64>,
     /// CG fuselage station (in, + aft); default: the file's (360.4).
     #[arg(long)]
     pub cg_fs_in: Option<f64>,
@@ -137,7 +144,7 @@ pub struct ConditionError {
 }
 
 /// Recording metadata keys of a condition, with their accepted ranges and units.
-const CONDITION_KEYS: [(&str, &str, f64, f64, &str); 4] = [
+const CONDITION_KEYS: [(&str, &str, f64, f64, &str); 6] = [
     ("weight_kg", "--weight-kg", 1000.0, 12_000.0, "kg"),
     (
         "density_altitude_ft",
@@ -148,16 +155,37 @@ const CONDITION_KEYS: [(&str, &str, f64, f64, &str); 4] = [
     ),
     ("cg_fs_in", "--cg-fs-in", 300.0, 420.0, "in"),
     ("cg_wl_in", "--cg-wl-in", 180.0, 320.0, "in"),
+    ("altitude_ft", "--altitude-ft", -1500.0, 20_000.0, "ft"),
+    ("temperature_c", "--temperature-c", -60.0, 55.0, "degC"),
 ];
 
 impl Conditions {
-    fn values(&self) -> [Option<f64>; 4] {
+    fn values(&self) -> [Option<f64>; 6] {
         [
             self.weight_kg,
             self.density_altitude_ft,
             self.cg_fs_in,
             self.cg_wl_in,
+            self.altitude_ft,
+            self.temperature_c,
         ]
+    }
+
+    /// The density altitude (ft): `--density-altitude-ft`, or computed from `--altitude-ft`
+    /// and `--temperature-c`; `None`: sea level ISA.
+    pub fn effective_density_altitude_ft(&self) -> Option<f64> {
+        use crate::io::units::M_PER_FT;
+        match (
+            self.density_altitude_ft,
+            self.altitude_ft,
+            self.temperature_c,
+        ) {
+            (Some(d), _, _) => Some(d),
+            (None, Some(h), Some(t)) => {
+                Some(crate::model::density_altitude(h * M_PER_FT, t + 273.15) / M_PER_FT)
+            }
+            _ => None,
+        }
     }
 
     /// Checks every given value is finite and in range.
@@ -174,6 +202,19 @@ impl Conditions {
                     value,
                 });
             }
+        }
+        // The density altitude from pressure altitude and temperature must itself be in range.
+        if let Some(value) = self.effective_density_altitude_ft()
+            && self.density_altitude_ft.is_none()
+            && !(-2000.0..=20_000.0).contains(&value)
+        {
+            return Err(ConditionError {
+                option: "--altitude-ft with --temperature-c (density altitude)",
+                lo: -2000.0,
+                hi: 20_000.0,
+                unit: "ft",
+                value,
+            });
         }
         Ok(())
     }
@@ -204,7 +245,7 @@ impl Conditions {
     pub fn field_elevation_m(&self, height_m: f64) -> Result<f64, ConditionError> {
         self.validate()?;
         Ok(self
-            .density_altitude_ft
+            .effective_density_altitude_ft()
             .map_or(0.0, |ft| ft * crate::io::units::M_PER_FT - height_m))
     }
 
@@ -239,6 +280,8 @@ impl Conditions {
             density_altitude_ft: get("density_altitude_ft"),
             cg_fs_in: get("cg_fs_in"),
             cg_wl_in: get("cg_wl_in"),
+            altitude_ft: get("altitude_ft"),
+            temperature_c: get("temperature_c"),
             model: meta.extra_value("model"),
         }
     }
@@ -250,6 +293,8 @@ impl Conditions {
             density_altitude_ft: self.density_altitude_ft.or(other.density_altitude_ft),
             cg_fs_in: self.cg_fs_in.or(other.cg_fs_in),
             cg_wl_in: self.cg_wl_in.or(other.cg_wl_in),
+            altitude_ft: self.altitude_ft.or(other.altitude_ft),
+            temperature_c: self.temperature_c.or(other.temperature_c),
             model: self.model.or(other.model),
         }
     }

@@ -36,9 +36,42 @@ pub fn isa(altitude: f64) -> Air {
     }
 }
 
+/// Density altitude (m): the ISA altitude whose density is that of air at pressure altitude
+/// `pressure_altitude` (m, ISA pressure) and temperature `temperature` (K). Bisection over the
+/// troposphere (−500…11,000 m; clamped there).
+pub fn density_altitude(pressure_altitude: f64, temperature: f64) -> f64 {
+    let rho = isa(pressure_altitude).pressure / (R_AIR * temperature);
+    let (mut lo, mut hi) = (-500.0f64, 11_000.0f64);
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        // ISA density falls with altitude.
+        if isa(mid).density > rho {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn density_altitude_of_standard_air_is_the_altitude() {
+        for h in [0.0, 1000.0, 1600.2] {
+            let t = isa(h).temperature;
+            assert!((density_altitude(h, t) - h).abs() < 1e-6, "{h}");
+        }
+        // Hot day: 5,000 ft pressure altitude at 25 °C: p = 84,307 Pa, ρ = 0.98505 kg/m³,
+        // σ = 0.8041, so by the closed-form troposphere 44,331 m (1 − σ^0.235) = 7,260 ft
+        // (the pilot's rule of thumb, 120 ft per °C above standard, says about 7,400).
+        let hp = 5000.0 * 0.3048;
+        let da = density_altitude(hp, 298.15) / 0.3048;
+        assert!((da - 7_260.0).abs() < 15.0, "{da}");
+    }
+
     #[test]
     fn isa_reference_points() {
         // ISO 2533 table (geometric altitude): ρ(0) = 1.2250, ρ(1000 m) = 1.1117,

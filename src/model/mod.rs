@@ -19,7 +19,7 @@ mod trim;
 
 use ground::{gear, terrain};
 
-pub use atmosphere::{Air, G0, RHO0, isa};
+pub use atmosphere::{Air, G0, RHO0, density_altitude, isa};
 pub use controls::{BladePitch, FlightControls, InputError, PilotInputs, StickInches};
 pub use empennage::{Empennage, EmpennageInputs, EmpennageOutput};
 pub use fuselage::{Fuselage, FuselageOutput};

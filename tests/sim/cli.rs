@@ -413,6 +413,48 @@ fn flight_conditions_are_applied_recorded_and_replayed() {
     }
 }
 
+/// `--altitude-ft` with `--temperature-c` sets the same air as the density altitude they
+/// make: 5,000 ft at 25 °C (ISA + 19.9 °C) is 7,260 ft density altitude (by hand: p = 84,307
+/// Pa, ρ = p/(R T) = 0.98505 kg/m³, σ = 0.8041, h = 44,331 m (1 − σ^0.235) = 2,213 m; the
+/// pilot's rule of thumb, 120 ft per °C, gives about 7,400).
+#[test]
+fn pressure_altitude_and_temperature_give_the_density_altitude() {
+    let trim_csv = |extra: &[&str]| {
+        let mut args = vec!["trim", "--speeds", "60", "--format", "csv"];
+        args.extend_from_slice(extra);
+        let (ok, out, err) = rotorsim(&args);
+        assert!(ok, "{err}");
+        out
+    };
+    let da = rotorsim::model::density_altitude(5000.0 * 0.3048, 298.15) / 0.3048;
+    assert!((da - 7260.0).abs() < 15.0, "{da}");
+    let hot = trim_csv(&["--altitude-ft", "5000", "--temperature-c", "25"]);
+    let same = trim_csv(&["--density-altitude-ft", &da.to_string()]);
+    assert_eq!(hot, same);
+    assert_ne!(hot, trim_csv(&[]));
+    // One without the other, or with a density altitude too, is refused by name.
+    for bad in [
+        vec!["--altitude-ft", "5000"],
+        vec!["--temperature-c", "25"],
+        vec![
+            "--altitude-ft",
+            "5000",
+            "--temperature-c",
+            "25",
+            "--density-altitude-ft",
+            "0",
+        ],
+    ] {
+        let mut args = vec!["trim", "--speeds", "0"];
+        args.extend_from_slice(&bad);
+        let (ok, _, err) = rotorsim(&args);
+        assert!(
+            !ok && err.contains("--") && !err.contains("panicked"),
+            "{err}"
+        );
+    }
+}
+
 #[test]
 fn validate_writes_its_report_and_names_a_bad_output() {
     let d = scratch("validate");
