@@ -616,7 +616,8 @@ impl Helicopter {
         let accessory = d.accessory_power * (1.0 + 0.1 * (omega / omega_ref - 1.0));
         let power_required = mr.power + tr.power + d.gearbox_damping * omega * omega + accessory;
         let n = d.engines;
-        let torque_pct = |pw: f64| 100.0 * pw / omega / d.torque_100pct;
+        let pct_per_w = 100.0 / (omega * d.torque_100pct);
+        let torque_pct = |pw: f64| pw * pct_per_w;
         if !governed {
             let share = power_required / n as f64;
             let mut engine_power = [0.0; 2];
@@ -700,10 +701,16 @@ impl Helicopter {
             return Err(StepError::NonFinite { time: state.time });
         }
         let x0 = state.to_vector();
+        // The thesis preset integrates no rotor states (their derivatives are zero): skip them.
+        let n = if self.params.dynamics.is_thesis() {
+            ROTOR_STATE_OFFSET
+        } else {
+            STATE_LEN
+        };
         let e1 = self.evaluate(state, &u, env);
         let stage = |k: &StateVector, h: f64| -> State {
             let mut x = x0;
-            for i in 0..STATE_LEN {
+            for i in 0..n {
                 x[i] += h * k[i];
             }
             let mut s = state.with_vector(&x);
@@ -716,7 +723,7 @@ impl Helicopter {
         let e4 = self.evaluate(&stage(&k3, dt), &u, env);
         let k4 = e4.derivative;
         let mut x = x0;
-        for i in 0..STATE_LEN {
+        for i in 0..n {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
         let mut next = state.with_vector(&x); // renormalises the quaternion
