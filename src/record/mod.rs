@@ -269,15 +269,13 @@ pub enum RecordError {
     },
 }
 
-fn num(x: f64) -> String {
-    format!("{x}")
-}
-
 /// Streams rows to a writer.
 pub struct Recorder<W: Write> {
     out: W,
     rows_since_flush: usize,
     wheel_offset: f64,
+    /// The row being formatted (reused).
+    line: Vec<u8>,
 }
 
 impl<W: Write> std::fmt::Debug for Recorder<W> {
@@ -308,6 +306,7 @@ impl<W: Write> Recorder<W> {
             out,
             rows_since_flush: 0,
             wheel_offset: heli.params().gear.cg_above_wheels,
+            line: Vec::with_capacity(2048),
         })
     }
 
@@ -328,7 +327,10 @@ impl<W: Write> Recorder<W> {
         let q = state.world_from_body.quaternion();
         let b = state.blade_pitch;
         let (roll, pitch, yaw) = state.euler();
-        let mut v = vec![
+        let l = &eval.loads;
+        let d = &eval.drive;
+        let failed = &env.engines_failed;
+        let head = [
             state.time,
             inputs.collective_pct,
             inputs.lon_cyclic_pct,
@@ -368,33 +370,51 @@ impl<W: Write> Recorder<W> {
             eval.main_rotor.power / W_PER_KW,
             eval.tail_rotor.power / W_PER_KW,
         ];
-        let l = &eval.loads;
-        for c in [
+        let tail = [
+            d.rotor_speed_pct,
+            d.engine_torque_pct[0],
+            d.engine_torque_pct[1],
+            f64::from(u8::from(failed[0]) + 2 * u8::from(failed[1])),
+            if env.wheel_brake { 1.0 } else { 0.0 },
+        ];
+        let loads = [
             &l.main_rotor,
             &l.tail_rotor,
             &l.fuselage,
             &l.tailplane,
             &l.fin,
             &l.gear,
-        ] {
-            let c: &Loads = c;
-            v.extend(c.force.iter().chain(c.moment.iter()));
+        ];
+        let rotor = state.rotor.to_array();
+        let values = head
+            .iter()
+            .chain(
+                loads
+                    .iter()
+                    .flat_map(|c: &&Loads| c.force.iter().chain(c.moment.iter())),
+            )
+            .chain(rotor.iter())
+            .chain(tail.iter());
+        // One reused buffer, shortest round-trip digits (zmij: parsing them gives the same
+        // f64 bit for bit), one write per row: no allocation per value or row.
+        let line = &mut self.line;
+        line.clear();
+        let mut digits = zmij::Buffer::new();
+        for v in values {
+            line.extend_from_slice(digits.format(*v).as_bytes());
+            line.push(b',');
         }
-        v.extend(state.rotor.to_array());
-        let d = &eval.drive;
-        v.extend([
-            d.rotor_speed_pct,
-            d.engine_torque_pct[0],
-            d.engine_torque_pct[1],
-        ]);
-        let failed = &env.engines_failed;
-        v.push(f64::from(u8::from(failed[0]) + 2 * u8::from(failed[1])));
-        v.push(if env.wheel_brake { 1.0 } else { 0.0 });
-        let clean = |s: &str| s.replace([',', '\n', '\r'], " ");
-        let mut line: Vec<String> = v.into_iter().map(num).collect();
-        line.push(clean(phase));
-        line.push(events.to_string());
-        writeln!(self.out, "{}", line.join(","))?;
+        line.extend(phase.bytes().map(|c| {
+            if matches!(c, b',' | b'\n' | b'\r') {
+                b' '
+            } else {
+                c
+            }
+        }));
+        line.push(b',');
+        write!(line, "{events}")?;
+        line.push(b'\n');
+        self.out.write_all(line)?;
         self.rows_since_flush += 1;
         if self.rows_since_flush >= FLUSH_EVERY {
             self.out.flush()?;
