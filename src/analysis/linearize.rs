@@ -38,24 +38,7 @@ pub const STATE_NAMES: [&str; N_BODY] = [
     "pitch_bias_pct",
 ];
 /// Names of the rotor states, in [`RotorStates::to_array`] order.
-pub const ROTOR_STATE_NAMES: [&str; ROTOR_STATE_LEN] = [
-    "flap_beta0_rad",
-    "flap_beta1c_rad",
-    "flap_beta1s_rad",
-    "flap_beta0_rate_rad_s",
-    "flap_beta1c_rate_rad_s",
-    "flap_beta1s_rate_rad_s",
-    "inflow_v0_m_s",
-    "inflow_v1s_m_s",
-    "inflow_v1c_m_s",
-    "servo_theta0_rate_rad_s",
-    "servo_theta1s_rate_rad_s",
-    "servo_theta1c_rate_rad_s",
-    "rotor_speed_rad_s",
-    "engine1_power_w",
-    "engine2_power_w",
-    "governor_integral_rad",
-];
+pub const ROTOR_STATE_NAMES: [&str; ROTOR_STATE_LEN] = crate::model::ROTOR_STATE_NAMES;
 /// Input names with units, in order.
 pub const INPUT_NAMES: [&str; N_INPUTS] = [
     "collective_pct",

@@ -35,8 +35,8 @@ pub use params::{
     WheelParams,
 };
 pub use state::{
-    ROTOR_STATE_LEN, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, State, StateVector,
-    attitude_from_euler,
+    ROTOR_STATE_LEN, ROTOR_STATE_NAMES, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, State,
+    StateVector, attitude_from_euler, join_names,
 };
 pub use tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
 pub use terrain::{

@@ -87,6 +87,46 @@ impl RotorStates {
 
 /// Number of [`RotorStates`] numbers.
 pub const ROTOR_STATE_LEN: usize = 16;
+
+/// Names with units of the [`RotorStates`] numbers, in [`RotorStates::to_array`] order (the
+/// recording's column names).
+pub const ROTOR_STATE_NAMES: [&str; ROTOR_STATE_LEN] = [
+    "flap_beta0_rad",
+    "flap_beta1c_rad",
+    "flap_beta1s_rad",
+    "flap_beta0_rate_rad_s",
+    "flap_beta1c_rate_rad_s",
+    "flap_beta1s_rate_rad_s",
+    "inflow_v0_m_s",
+    "inflow_v1s_m_s",
+    "inflow_v1c_m_s",
+    "servo_theta0_rate_rad_s",
+    "servo_theta1s_rate_rad_s",
+    "servo_theta1c_rate_rad_s",
+    "rotor_speed_rad_s",
+    "engine1_power_w",
+    "engine2_power_w",
+    "governor_integral_rad",
+];
+
+/// `N` names: the slices of `parts` one after another (for column lists built from shared
+/// parts at compile time; fails to compile if the lengths do not add up to `N`).
+pub const fn join_names<const N: usize>(parts: &[&[&'static str]]) -> [&'static str; N] {
+    let mut out = [""; N];
+    let mut k = 0;
+    let mut i = 0;
+    while i < parts.len() {
+        let mut j = 0;
+        while j < parts[i].len() {
+            out[k] = parts[i][j];
+            k += 1;
+            j += 1;
+        }
+        i += 1;
+    }
+    assert!(k == N, "the parts do not add up to N names");
+    out
+}
 /// Where the rotor states start in the integration vector.
 pub const ROTOR_STATE_OFFSET: usize = STATE_LEN - ROTOR_STATE_LEN;
 

@@ -29,7 +29,13 @@ pub const FLUSH_EVERY: usize = 256;
 /// The columns, in order. The first 28, the rotor states (`flap_beta0_rad` …
 /// `governor_integral_rad`), `engines_failed` and `wheel_brake` are the exact simulation state
 /// and inputs; the rest are derived values for people and tools.
-pub const COLUMNS: [&str; 97] = [
+pub const COLUMNS: [&str; 97] = crate::model::join_names(&[
+    &HEAD_COLUMNS,
+    &crate::model::ROTOR_STATE_NAMES,
+    &TAIL_COLUMNS,
+]);
+/// The columns before the rotor states.
+const HEAD_COLUMNS: [&str; 74] = [
     "time_s",
     "collective_pct",
     "lon_cyclic_pct",
@@ -104,22 +110,9 @@ pub const COLUMNS: [&str; 97] = [
     "gear_mx_nm",
     "gear_my_nm",
     "gear_mz_nm",
-    "flap_beta0_rad",
-    "flap_beta1c_rad",
-    "flap_beta1s_rad",
-    "flap_beta0_rate_rad_s",
-    "flap_beta1c_rate_rad_s",
-    "flap_beta1s_rate_rad_s",
-    "inflow_v0_m_s",
-    "inflow_v1s_m_s",
-    "inflow_v1c_m_s",
-    "servo_theta0_rate_rad_s",
-    "servo_theta1s_rate_rad_s",
-    "servo_theta1c_rate_rad_s",
-    "rotor_speed_rad_s",
-    "engine1_power_w",
-    "engine2_power_w",
-    "governor_integral_rad",
+];
+/// The columns after the rotor states.
+const TAIL_COLUMNS: [&str; 7] = [
     "rotor_speed_pct",
     "engine1_torque_pct",
     "engine2_torque_pct",
@@ -131,7 +124,7 @@ pub const COLUMNS: [&str; 97] = [
 /// Number of numeric columns (all but `phase` and `event`).
 const NUMERIC: usize = COLUMNS.len() - 2;
 /// Index of the first rotor-state column.
-const ROTOR_COLUMN: usize = 74;
+const ROTOR_COLUMN: usize = HEAD_COLUMNS.len();
 
 /// Metadata at the head of a recording.
 #[derive(Debug, Clone, PartialEq, Default)]
