@@ -27,7 +27,7 @@ use super::ModelArgs;
 pub const BINDINGS: &str = "\
 Keys: arrows cyclic (centre-returning) | Z/X pedals | W/S or PgUp/PgDn collective
       T (hold) force-trim release: fly the stick, let go = new neutral | I/K/J/L beep trim
-      B wheel brakes | P pause | R reset to start | C camera | F force arrows
+      B wheel brakes | E engine failure | P pause | R reset | C camera | F force arrows
       [ / ] time scale slower / faster | H help | Esc quit";
 
 /// Arguments of `rotorsim fly`.
@@ -218,6 +218,10 @@ impl App {
             KeyCode::KeyC => self.sim.camera = next_camera(self.sim.camera),
             KeyCode::KeyF => self.sim.forces = !self.sim.forces,
             KeyCode::KeyH | KeyCode::F1 => self.sim.help = !self.sim.help,
+            KeyCode::KeyE => {
+                let words = self.sim.session.cycle_engine_failure();
+                self.sim.alert(words);
+            }
             KeyCode::KeyB => {
                 let on = !self.sim.session.wheel_brake();
                 self.sim.session.set_wheel_brake(on);

@@ -361,6 +361,18 @@ impl Session {
         self.engines_failed
     }
 
+    /// The failure-training cycle of a piloted session: all engines running → engine 1 failed
+    /// → both failed (autorotation) → all running. Returns the new setting in words.
+    pub fn cycle_engine_failure(&mut self) -> &'static str {
+        let (next, words) = match self.engines_failed {
+            [false, false] => ([true, false], "ENGINE 1 FAILED"),
+            [true, false] => ([true, true], "BOTH ENGINES FAILED"),
+            _ => ([false, false], "ENGINES RESTORED"),
+        };
+        self.engines_failed = next;
+        words
+    }
+
     /// The model's environment at this wind, with the session's brakes and engine failures.
     fn env(&self, wind_ned: Vector3<f64>) -> Environment<'_> {
         let mut env = self.scenario.environment(wind_ned, self.wheel_brake);
@@ -591,6 +603,7 @@ impl Session {
         self.live = LiveDetector::default();
         self.events = Events::NONE;
         self.failed = None;
+        self.engines_failed = [false; 2];
     }
 
     /// Ends the session: finishes every sink (flush, close), all of them even if one fails;

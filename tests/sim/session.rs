@@ -218,3 +218,52 @@ fn start_conditions_parse_and_resolve() {
         "{v}"
     );
 }
+
+/// Engine failures through the session (the `fly` E key): the cycle none → engine 1 → both →
+/// none, recorded in the `engines_failed` column, re-simulated bit for bit (so the failure
+/// is part of the replayed run), the rotor speed falls once both are out, and a reset brings
+/// the engines back.
+#[test]
+fn engine_failures_are_recorded_replayed_and_reset() {
+    let heli = Helicopter::uh60a();
+    let mut session =
+        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
+    let buf = Shared::default();
+    let meta = Meta {
+        format_version: rotorsim::record::FORMAT_VERSION,
+        dt_s: DEFAULT_DT,
+        course: "none".into(),
+        ..Default::default()
+    };
+    session.attach(Box::new(
+        Recorder::new(buf.clone(), &meta, &heli).expect("header"),
+    ));
+    session.set_inputs(session.start().inputs);
+    let steps = |s: &mut Session, n: usize| {
+        for _ in 0..n {
+            s.step().expect("step");
+        }
+    };
+    steps(&mut session, 256);
+    assert_eq!(session.cycle_engine_failure(), "ENGINE 1 FAILED");
+    steps(&mut session, 256);
+    assert_eq!(session.cycle_engine_failure(), "BOTH ENGINES FAILED");
+    steps(&mut session, 512);
+    assert_eq!(session.engines_failed(), [true, true]);
+    let nr = 100.0 * session.state().rotor.omega / heli.params().main_rotor.omega;
+    assert!(nr < 95.0, "NR {nr} % two seconds after both engines failed");
+    session.finish().expect("finish");
+    let text = String::from_utf8(buf.0.lock().expect("buffer").clone()).expect("utf8");
+    let rec = parse(&text, "engines.csv").expect("parse");
+    let masks: Vec<[bool; 2]> = [0, 300, 600]
+        .iter()
+        .map(|&k| rec.rows[k].engines_failed)
+        .collect();
+    assert_eq!(masks, [[false, false], [true, false], [true, true]]);
+    rec.verify(&heli).expect("the failures replay bit for bit");
+    session.reset();
+    assert_eq!(session.engines_failed(), [false, false]);
+    assert_eq!(session.cycle_engine_failure(), "ENGINE 1 FAILED");
+    assert_eq!(session.cycle_engine_failure(), "BOTH ENGINES FAILED");
+    assert_eq!(session.cycle_engine_failure(), "ENGINES RESTORED");
+}
