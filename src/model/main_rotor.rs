@@ -1,4 +1,6 @@
-//! Main rotor: quasi-steady flapping, Newton–Raphson uniform inflow, ground effect, hub loads.
+//! Main rotor: flapping (quasi-steady closed form, or multiblade flap states with their
+//! accelerations), inflow (Newton–Raphson uniform inflow, or Pitt–Peters states with their
+//! rates), ground effect, hub loads.
 //!
 //! Thesis section 2-3 (after Padfield, *Helicopter Flight Dynamics*, ch. 3). Conventions:
 //! hub axes are body axes rotated by the forward shaft tilt γs about y; hub/wind axes are hub

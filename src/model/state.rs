@@ -1,4 +1,5 @@
-//! Vehicle state: rigid body, actuator positions and the inflow warm start.
+//! Vehicle state: rigid body, actuator positions, the inflow warm start and the rotor, servo
+//! and drive-train states of the flight model.
 //!
 //! World frame: NED (x north, y east, z down, m) with the origin at the airfield origin on the
 //! ground (ground at z = 0 on flat terrain). Body axes: x forward along the fuselage reference
