@@ -133,8 +133,7 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
             row += 1;
         }
         let r = &rec.rows[row];
-        let mut env = scenario.environment(r.wind_ned, r.wheel_brake);
-        env.engines_failed = r.engines_failed;
+        let env = scenario.environment(r.wind_ned, r.wheel_brake, r.engines_failed);
         let eval = heli.evaluate(&states[row], &r.inputs.clamped()?, &env);
         let scene = scene_of(
             &heli,

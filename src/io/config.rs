@@ -204,15 +204,16 @@ impl Conditions {
             }
         }
         // The density altitude from pressure altitude and temperature must itself be in range.
+        let (_, _, lo, hi, unit) = CONDITION_KEYS[1];
         if let Some(value) = self.effective_density_altitude_ft()
             && self.density_altitude_ft.is_none()
-            && !(-2000.0..=20_000.0).contains(&value)
+            && !(lo..=hi).contains(&value)
         {
             return Err(ConditionError {
                 option: "--altitude-ft with --temperature-c (density altitude)",
-                lo: -2000.0,
-                hi: 20_000.0,
-                unit: "ft",
+                lo,
+                hi,
+                unit,
                 value,
             });
         }

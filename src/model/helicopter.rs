@@ -378,19 +378,19 @@ impl Helicopter {
             let Some(dv) = jac.lu().solve(&Vector3::new(-r[0], -r[1], -r[2])) else {
                 break;
             };
-            // Backtrack until the rates shrink.
+            // Backtrack until the rates shrink (keeping the rates of the step taken).
             let mut t = 1.0;
-            let mut next = v;
+            let (mut next, mut r_next) = (v, r);
             for _ in 0..10 {
                 next = [v[0] + t * dv[0], v[1] + t * dv[1], v[2] + t * dv[2]];
-                if norm(&rates(next)) < norm(&r) {
+                r_next = rates(next);
+                if norm(&r_next) < norm(&r) {
                     break;
                 }
                 t *= 0.5;
             }
             let step = (t * dv.norm()) / omega_r;
-            v = next;
-            r = rates(v);
+            (v, r) = (next, r_next);
             if step < 1e-13 || norm(&r) < 1e-12 {
                 break;
             }
@@ -550,7 +550,7 @@ impl Helicopter {
         if dy.inflow == InflowModel::PittPeters {
             rotor_dot[6..9].copy_from_slice(&mr.inflow_rate);
         }
-        let drive = self.drive(state, env, &mr, &tr, rho, &mut rotor_dot);
+        let drive = self.drive(state, env, &mr, &tr, rho, omega, &mut rotor_dot);
         let mut derivative: StateVector = [0.0; STATE_LEN];
         derivative[..ROTOR_STATE_OFFSET].copy_from_slice(&[
             pos_dot.x, pos_dot.y, pos_dot.z, v_dot.x, v_dot.y, v_dot.z, q_dot[0], q_dot[1],
@@ -586,7 +586,8 @@ impl Helicopter {
         }
     }
 
-    /// Rotor speed, engines and governor: fills Ω̇, the engine-power and governor-integral
+    /// Rotor speed, engines and governor at rotor speed `omega` (the state's, or the reference
+    /// when it is constant): fills Ω̇, the engine-power and governor-integral
     /// rates in `rotor_dot` (governed rotor speed only) and reports torque and power.
     ///
     /// I_R Ω̇ = Σ P_e/Ω − Q_MR − (P_TR + P_acc)/Ω − D Ω, with I_R the rotor and drive inertia
@@ -602,17 +603,13 @@ impl Helicopter {
         mr: &MainRotorOutput,
         tr: &TailRotorOutput,
         rho: f64,
+        omega: f64,
         rotor_dot: &mut [f64; ROTOR_STATE_LEN],
     ) -> DriveOutput {
         let p = &self.params;
         let d = &p.drive_train;
         let omega_ref = p.main_rotor.omega;
         let governed = p.dynamics.rotor_speed == RotorSpeedModel::Governed;
-        let omega = if governed {
-            state.rotor.omega
-        } else {
-            omega_ref
-        };
         let accessory = d.accessory_power * (1.0 + 0.1 * (omega / omega_ref - 1.0));
         let power_required = mr.power + tr.power + d.gearbox_damping * omega * omega + accessory;
         let n = d.engines;

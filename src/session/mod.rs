@@ -71,14 +71,19 @@ impl Scenario {
         &self.world
     }
 
-    /// The environment for the model with this wind and brake setting.
-    pub fn environment(&self, wind_ned: Vector3<f64>, wheel_brake: bool) -> Environment<'_> {
+    /// The environment for the model with this wind, brake setting and engine failures.
+    pub fn environment(
+        &self,
+        wind_ned: Vector3<f64>,
+        wheel_brake: bool,
+        engines_failed: [bool; 2],
+    ) -> Environment<'_> {
         Environment {
             ground: &self.world,
             wind_ned,
             field_elevation: self.field_elevation_m,
             wheel_brake,
-            engines_failed: [false; 2],
+            engines_failed,
         }
     }
 }
@@ -247,7 +252,7 @@ impl Session {
         scenario: Scenario,
         start: StartCondition,
     ) -> Result<Self, SessionError> {
-        let env = scenario.environment(Vector3::zeros(), true);
+        let env = scenario.environment(Vector3::zeros(), true, [false; 2]);
         let s = start.resolve(&heli, scenario.course(), &env)?;
         Ok(Self {
             heli,
@@ -373,13 +378,6 @@ impl Session {
         words
     }
 
-    /// The model's environment at this wind, with the session's brakes and engine failures.
-    fn env(&self, wind_ned: Vector3<f64>) -> Environment<'_> {
-        let mut env = self.scenario.environment(wind_ned, self.wheel_brake);
-        env.engines_failed = self.engines_failed;
-        env
-    }
-
     /// The current state.
     pub fn state(&self) -> &State {
         &self.state
@@ -452,7 +450,9 @@ impl Session {
 
     /// Everything displays and outputs read at the current state (evaluates the model once).
     pub fn outputs(&self) -> Outputs<'_> {
-        let env = self.env(self.wind_ned);
+        let env = self
+            .scenario
+            .environment(self.wind_ned, self.wheel_brake, self.engines_failed);
         let inputs = self.applied.clamped().unwrap_or(self.applied);
         Outputs {
             model: &self.heli,
@@ -495,8 +495,9 @@ impl Session {
             u = PilotInputs::from_array(arr);
         }
         let wind = self.step_wind();
-        let mut env = self.scenario.environment(wind, self.wheel_brake);
-        env.engines_failed = self.engines_failed;
+        let env = self
+            .scenario
+            .environment(wind, self.wheel_brake, self.engines_failed);
         let out = match self.heli.step(&self.state, &u, &env, dt) {
             Ok(o) => o,
             Err(e) => {

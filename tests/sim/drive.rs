@@ -47,8 +47,8 @@ fn nr_pct(s: &State) -> f64 {
 }
 
 /// Issue 10: a 10 % collective step in hover droops the rotor by more than 0.5 % and the
-/// governor brings it back within 1 % of its reference inside 10 s (the design study of this
-/// governor predicts 1.1 % droop, recovered in under 1 s; the real aircraft droops more).
+/// governor brings it back within 1 % of its reference inside 10 s (a reduced hover model of
+/// this governor, the design study, predicted 1.1 % droop recovered in 0.75 s).
 #[test]
 fn a_collective_step_droops_the_rotor_and_the_governor_recovers_it() {
     let states = fly_drive(
@@ -70,10 +70,10 @@ fn a_collective_step_droops_the_rotor_and_the_governor_recovers_it() {
 }
 
 /// One engine failed at 80 kt: the rotor droops while the other engine spools up; the one
-/// engine is not power limited there (≈ 700 kW needed, 1,163 kW available at sea level), so
-/// the isochronous governor brings NR back, and the running engine carries all the power.
-/// In hover at 14,350 lb+ (≈ 1,400 kW needed) the one engine is at its limit: NR settles
-/// lower and stays there.
+/// engine is not power limited there (it settles at about 775 kW against its 1,130 kW limit
+/// at 300 m), so the isochronous governor brings NR back, and the running engine carries all
+/// the power. In hover at 16,400 lb (MR 1,208 + TR 95 kW plus gearbox and accessories, about
+/// 1,380 kW) the one engine is at its limit: NR settles lower and stays there.
 #[test]
 fn one_engine_failed_droops_the_rotor_and_it_stays_finite() {
     let states = fly_drive(80.0, 20.0, |_, c| c, |t| [t >= 1.0, false]);

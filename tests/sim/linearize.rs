@@ -103,10 +103,11 @@ fn hover_modes_of_the_thesis_model_have_the_expected_structure() {
     );
 }
 
-/// The flight model's rotor modes (design: Padfield ch. 3 multiblade flap with λβ² 1.0716,
-/// γ 8.19; Pitt–Peters inflow; GenHel servo ωn 29.6 rad/s, ζ 0.70): the coning mode, the
-/// advancing flap mode near Ω(1 + νβ) − … and a regressing flap mode well below Ω must all
-/// be present and stable, and the servos must sit at their own ωn and ζ.
+/// The flight model's rotor modes (Padfield ch. 3 multiblade flap with λβ² 1.0716, γ 8.19;
+/// Pitt–Peters inflow; GenHel servo ωn 29.6 rad/s, ζ 0.70): coning, inflow, rotor speed, a
+/// regressing flap mode and an advancing flap mode, whose frequency for the body held is
+/// Ω(1 + √(λβ² − (γ/16)²)) ≈ 1.9 Ω (the band 1.5–2.2 Ω leaves room for the body and
+/// inflow coupling), must all be present and well damped, and the servos must sit at ωn 29.6.
 #[test]
 fn hover_modes_of_the_flight_model_include_the_rotor() {
     let h = heli();
