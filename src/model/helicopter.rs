@@ -550,7 +550,7 @@ impl Helicopter {
         if dy.inflow == InflowModel::PittPeters {
             rotor_dot[6..9].copy_from_slice(&mr.inflow_rate);
         }
-        let drive = self.drive(state, env, &mr, &tr, rho, omega, &mut rotor_dot);
+        let drive = self.drive(state, env, mr.power + tr.power, rho, omega, &mut rotor_dot);
         let mut derivative: StateVector = [0.0; STATE_LEN];
         derivative[..ROTOR_STATE_OFFSET].copy_from_slice(&[
             pos_dot.x, pos_dot.y, pos_dot.z, v_dot.x, v_dot.y, v_dot.z, q_dot[0], q_dot[1],
@@ -587,7 +587,7 @@ impl Helicopter {
     }
 
     /// Rotor speed, engines and governor at rotor speed `omega` (the state's, or the reference
-    /// when it is constant): fills Ω̇, the engine-power and governor-integral
+    /// when it is constant), with the main and tail rotors taking `rotor_power` (W): fills Ω̇, the engine-power and governor-integral
     /// rates in `rotor_dot` (governed rotor speed only) and reports torque and power.
     ///
     /// I_R Ω̇ = Σ P_e/Ω − Q_MR − (P_TR + P_acc)/Ω − D Ω, with I_R the rotor and drive inertia
@@ -600,8 +600,7 @@ impl Helicopter {
         &self,
         state: &State,
         env: &Environment<'_>,
-        mr: &MainRotorOutput,
-        tr: &TailRotorOutput,
+        rotor_power: f64,
         rho: f64,
         omega: f64,
         rotor_dot: &mut [f64; ROTOR_STATE_LEN],
@@ -611,7 +610,7 @@ impl Helicopter {
         let omega_ref = p.main_rotor.omega;
         let governed = p.dynamics.rotor_speed == RotorSpeedModel::Governed;
         let accessory = d.accessory_power * (1.0 + 0.1 * (omega / omega_ref - 1.0));
-        let power_required = mr.power + tr.power + d.gearbox_damping * omega * omega + accessory;
+        let power_required = rotor_power + d.gearbox_damping * omega * omega + accessory;
         let n = d.engines;
         let pct_per_w = 100.0 / (omega * d.torque_100pct);
         let torque_pct = |pw: f64| pw * pct_per_w;
