@@ -16,7 +16,8 @@
 //!   the step events; per-step outputs attach as [`session::Sink`]s (the recorder is one).
 //!   Every front end — `fly`, `autopilot`, `simulate`, `replay`'s verification, the benches
 //!   and any host — drives it.
-//! - [`record`]: flight recordings — the writer (a sink), the one reader
+//! - [`record`]: flight recordings — the writer (a sink; [`record::RecordingFile`] writes
+//!   beside the target and renames it into place, with an end marker), the one reader
 //!   ([`record::Recording::read`]), metadata, ratings and bit-for-bit verification
 //!   ([`record::Recording::verify`]).
 //! - [`scoring`]: automatic ADS-33 MTE scoring (phase detection, desired/adequate), driven by
@@ -30,7 +31,8 @@
 //! - `render` (feature `render`): the wgpu renderer; one entry point
 //!   (`render::Renderer::render`) draws a `render::SceneSnapshot` into any texture view, used
 //!   by the off-screen PNG path and the window.
-//! - [`io`]: parameter files with errors naming the file and key, and unit conversions.
+//! - [`io`]: parameter files with errors naming the file and key, bounded reads and outputs
+//!   that never replace an earlier file unasked ([`io::files`]), and unit conversions.
 //!
 //! The `rotorsim` binary (`src/main.rs`, `src/cli/`) parses arguments, calls these and
 //! writes files; `fly` adds only the winit window and the gilrs/keyboard adapters.
@@ -50,6 +52,25 @@
 //! assert!(s.state().altitude() > 3.0);
 //! # Ok::<(), rotorsim::session::SessionError>(())
 //! ```
+
+/// `println!` that returns the write's error (a closed pipe: `rotorsim trim | head -1`)
+/// instead of panicking.
+#[macro_export]
+macro_rules! outln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($t)*)
+    }};
+}
+
+/// `print!` that returns the write's error instead of panicking (see [`outln!`]).
+#[macro_export]
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($t)*)
+    }};
+}
 
 pub mod analysis;
 pub mod io;

@@ -2,12 +2,44 @@
 
 mod cli;
 
-use clap::Parser;
+use clap::{CommandFactory, FromArgMatches};
 
 fn main() -> std::process::ExitCode {
-    let args = cli::Cli::parse();
+    let argv: Vec<String> = std::env::args().collect();
+    if let Some(msg) = rotorsim::io::units::non_finite_argument(&argv) {
+        eprintln!("error: {msg}");
+        return std::process::ExitCode::from(2);
+    }
+    // Negative numbers are values (`--climb-fpm -500`), not unknown flags, on every option.
+    let mut command = cli::Cli::command();
+    let names: Vec<String> = command
+        .get_subcommands()
+        .map(|s| s.get_name().to_string())
+        .collect();
+    for n in names {
+        command = command.mut_subcommand(n, |s| {
+            s.mut_args(|a| {
+                // A list (`--speeds -10,0`) is not one number: let it start with a hyphen.
+                let list = a.get_value_delimiter().is_some();
+                a.allow_negative_numbers(true).allow_hyphen_values(list)
+            })
+        });
+    }
+    let args = match cli::Cli::from_arg_matches(&command.get_matches_from(argv)) {
+        Ok(a) => a,
+        Err(e) => e.exit(),
+    };
     match cli::run(args) {
         Ok(()) => std::process::ExitCode::SUCCESS,
+        // The reader went away (`rotorsim trim | head -1`): stop quietly, as Unix tools do.
+        Err(e)
+            if e.chain().any(|c| {
+                c.downcast_ref::<std::io::Error>()
+                    .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+            }) =>
+        {
+            std::process::ExitCode::SUCCESS
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             std::process::ExitCode::FAILURE

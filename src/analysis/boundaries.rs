@@ -146,7 +146,7 @@ impl BandwidthBoundaries {
     pub fn parse(text: &str, name: &str) -> Result<Self, BoundaryError> {
         let b: Self = toml::from_str(text).map_err(|e| BoundaryError {
             name: name.into(),
-            message: e.to_string(),
+            message: crate::io::files::excerpt(&e.to_string(), 600),
         })?;
         for c in &b.chart {
             let ok = |k: &BandwidthCorner| {

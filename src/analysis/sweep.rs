@@ -46,6 +46,9 @@ impl Default for SweepConfig {
 #[error("invalid sweep: {0}")]
 pub struct SweepError(pub String);
 
+/// Longest sweep record (s, trims included) the analysis accepts.
+pub const MAX_RECORD_S: f64 = 1200.0;
+
 impl SweepConfig {
     /// Checks the numbers: frequencies ordered and positive, the long periods shorter than the
     /// record, finite amplitude.
@@ -66,6 +69,12 @@ impl SweepConfig {
             return Err(SweepError(format!(
                 "need 0 < w_min < w_max, got {} and {} rad/s",
                 self.w_min_rad_s, self.w_max_rad_s
+            )));
+        }
+        if self.record_s() > MAX_RECORD_S {
+            return Err(SweepError(format!(
+                "a {} s record is longer than {MAX_RECORD_S} s: ADS-33 sweeps take 60-120 s (the analysis holds every record in memory)",
+                self.record_s()
             )));
         }
         if self.long_periods < 0.0 || self.trim_s < 0.0 || self.fade_s < 0.0 {

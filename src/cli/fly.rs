@@ -8,7 +8,7 @@ use anyhow::Context;
 use rotorsim::pilot::autopilot::Targets;
 use rotorsim::pilot::input::{InputMapping, InputShaper, Keys};
 use rotorsim::pilot::joystick::{Joysticks, validate_names};
-use rotorsim::record::{RatingScale, Recorder, append_rating, prompt_rating};
+use rotorsim::record::{RatingScale, RecordingFile, append_rating, prompt_rating};
 use rotorsim::render::window::WindowGraphics;
 use rotorsim::render::{AdapterChoice, CameraKind, SceneSnapshot, scene_of};
 use rotorsim::session::{DEFAULT_DT, Outputs, Scenario, ScriptedPilot, Session, StartCondition};
@@ -47,6 +47,9 @@ pub struct FlyArgs {
     /// Record every physics step to this CSV (recording format of `autopilot`/`simulate`).
     #[arg(long)]
     pub record: Option<PathBuf>,
+    /// Replace an existing recording.
+    #[arg(long)]
+    pub force: bool,
     /// Window width (px).
     #[arg(long, default_value_t = 1280)]
     pub width: u32,
@@ -108,7 +111,9 @@ impl Sim {
     }
 
     fn reset(&mut self) {
-        self.session.reset();
+        if let Err(e) = self.session.reset() {
+            self.alert(format!("RESET: {e}"));
+        }
         let u = self.session.start().inputs;
         self.shaper = InputShaper::new(self.shaper.mapping().clone(), &u);
         self.alert("RESET TO START");
@@ -377,7 +382,16 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     }
     session = session.with_turbulence(a.turbulence.dryden());
     session.clock_mut().set_time_scale(a.time_scale);
-    // Open the recording before the window, so an unwritable path fails at once.
+    // Refuse an existing recording before the window; open it only once the window can be.
+    let check = |p: &PathBuf| rotorsim::io::files::Output::check(p, a.force);
+    a.record.as_ref().map(check).transpose()?;
+    let event_loop = EventLoop::new().map_err(|e| {
+        anyhow::anyhow!(
+            "cannot open a window ({e}): no display? Run it under a virtual display \
+             (`xvfb-run -a rotorsim fly ...`), or render off-screen with `rotorsim render` / `rotorsim replay`"
+        )
+    })?;
+    let mut target = None;
     if let Some(p) = &a.record {
         let mut meta = a.model.recording_meta(
             DEFAULT_DT,
@@ -386,22 +400,14 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
             "fly",
             session.scenario().field_elevation_m,
         )?;
+        if let Some(c) = session.scenario().course() {
+            meta.set_course(c);
+        }
         a.turbulence.record(&mut meta);
-        let file = std::fs::File::create(p).with_context(|| {
-            format!(
-                "cannot write the recording {}: check the directory exists and is writable",
-                p.display()
-            )
-        })?;
-        let rec = Recorder::new(std::io::BufWriter::new(file), &meta, session.model())?;
+        let (t, rec) = RecordingFile::create(p, a.force, &meta, session.model())?;
         session.attach(Box::new(rec));
+        target = Some(t);
     }
-    let event_loop = EventLoop::new().map_err(|e| {
-        anyhow::anyhow!(
-            "cannot open a window ({e}): no display? Run it under a virtual display \
-             (`xvfb-run -a rotorsim fly ...`), or render off-screen with `rotorsim render` / `rotorsim replay`"
-        )
-    })?;
     let (joysticks, joy_msg) = Joysticks::open();
     let shaper = InputShaper::new(mapping, &session.start().inputs);
     let mut sim = Sim {
@@ -434,10 +440,11 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     };
     let run = event_loop.run_app(&mut app);
     // Whatever happened, keep the recorded data.
-    app.sim.session.finish().context("flushing the recording")?;
-    if let Some(p) = &app.args.record {
-        eprintln!("recording -> {}", p.display());
+    let finished = app.sim.session.finish().context("flushing the recording");
+    if let Some(t) = target {
+        eprintln!("recording -> {}", t.commit()?.display());
     }
+    finished?;
     if let Some(e) = app.error {
         return Err(e);
     }
@@ -446,7 +453,7 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         if let Some((v, comment)) = prompt_rating(scale, &mut stdin.lock(), &mut std::io::stderr())?
         {
             append_rating(p, scale, v, &comment)?;
-            println!("rated {}: {} {v}", p.display(), scale.as_str());
+            rotorsim::outln!("rated {}: {} {v}", p.display(), scale.as_str())?;
         }
     }
     run.context("the window's event loop failed")?;
@@ -454,17 +461,12 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         && let Some(t0) = app.started
     {
         let wall = t0.elapsed().as_secs_f64();
-        let clock = app.sim.session.clock();
-        let steps = clock.steps();
-        println!(
-            "fly: {} frames in {wall:.2} s = {:.1} frames/s; {steps} physics steps = {:.0} steps/s ({:.2}x real time at {} steps/s); {:.2} s of catch-up dropped",
-            app.frames,
-            app.frames as f64 / wall,
-            steps as f64 / wall,
-            steps as f64 * DEFAULT_DT / wall,
-            (1.0 / DEFAULT_DT) as u32,
-            clock.dropped_s()
-        );
+        let summary = app
+            .sim
+            .session
+            .clock()
+            .bench_summary(app.frames as u64, wall);
+        rotorsim::outln!("{summary}")?;
     }
     Ok(())
 }

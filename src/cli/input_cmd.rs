@@ -36,15 +36,15 @@ pub fn run(a: &InputArgs) -> anyhow::Result<()> {
     validate_names(&mapping, &name)?;
     let (mut joy, msg) = Joysticks::open();
     if let Some(m) = msg {
-        println!("{m}");
+        rotorsim::outln!("{m}")?;
     }
     let names = joy.names();
-    println!("mapping: {name}");
+    rotorsim::outln!("mapping: {name}")?;
     if names.is_empty() {
-        println!("no joystick connected: `fly` uses the keyboard");
+        rotorsim::outln!("no joystick connected: `fly` uses the keyboard")?;
     } else {
         for (i, n) in names.iter().enumerate() {
-            println!("device {i}: {n}");
+            rotorsim::outln!("device {i}: {n}")?;
         }
     }
     let mut shaper = InputShaper::new(mapping.clone(), &PilotInputs::default());
@@ -53,13 +53,13 @@ pub fn run(a: &InputArgs) -> anyhow::Result<()> {
     loop {
         let (msgs, _) = joy.poll();
         for m in msgs {
-            println!("{m}");
+            rotorsim::outln!("{m}")?;
         }
         let r = joy.readings(&mapping);
         let (u, missing) = shaper.update(r, false, [0.0; 2], last.elapsed().as_secs_f64());
         last = Instant::now();
         for line in joy.describe() {
-            println!("{line}");
+            rotorsim::outln!("{line}")?;
         }
         let mapped: Vec<String> = CONTROLS
             .iter()
@@ -67,7 +67,7 @@ pub fn run(a: &InputArgs) -> anyhow::Result<()> {
             .zip(missing)
             .map(|((c, v), m)| format!("{c} {v:5.1}%{}", if m { " (device missing)" } else { "" }))
             .collect();
-        println!("mapped: {}", mapped.join("  "));
+        rotorsim::outln!("mapped: {}", mapped.join("  "))?;
         if t0.elapsed().as_secs_f64() >= a.seconds {
             break;
         }

@@ -33,8 +33,10 @@ pub fn run(a: &LinearizeArgs) -> anyhow::Result<()> {
     let t = trim(&heli, &TrimRequest::level(a.speed * MPS_PER_KT), &env)?;
     let lin = linearize(&heli, &t, &env);
     match a.format {
-        Format::Json => println!("{}", serde_json::to_string_pretty(&lin.to_json(a.speed))?),
-        Format::Table | Format::Csv => print!("{}", lin.to_table(a.speed)),
+        Format::Json => {
+            rotorsim::outln!("{}", serde_json::to_string_pretty(&lin.to_json(a.speed))?)?
+        }
+        Format::Table | Format::Csv => rotorsim::out!("{}", lin.to_table(a.speed))?,
     }
     Ok(())
 }

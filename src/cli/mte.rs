@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use rotorsim::record::{RatingScale, Recorder, Recording, append_rating};
+use rotorsim::record::{RatingScale, Recording, RecordingFile, append_rating, check_size};
 use rotorsim::scoring::{Score, score};
 use rotorsim::session::{DEFAULT_DT, Scenario, ScriptedPilot, Session, StartCondition};
 use rotorsim::world::course::Course;
@@ -26,6 +26,9 @@ pub struct AutopilotArgs {
     /// Output recording (CSV).
     #[arg(long)]
     pub out: PathBuf,
+    /// Replace an existing output file.
+    #[arg(long)]
+    pub force: bool,
     #[command(flatten)]
     pub turbulence: TurbulenceOptions,
     #[command(flatten)]
@@ -63,14 +66,10 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         "autopilot",
         field,
     )?;
-    let file = std::fs::File::create(&a.out).with_context(|| {
-        format!(
-            "cannot create {} (check the directory exists and is writable)",
-            a.out.display()
-        )
-    })?;
+    meta.set_course(&course);
     a.turbulence.record(&mut meta);
-    let rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
+    check_size(a.max_duration_s + 30.0, DEFAULT_DT, "--max-duration-s")?;
+    let (target, rec) = RecordingFile::create(&a.out, a.force, &meta, &heli)?;
     // Flown in the solid airfield: ground contact, the mask and poles, ground effect over them.
     let mut scenario = Scenario::new(Some(course.clone()));
     scenario.field_elevation_m = field;
@@ -80,16 +79,16 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     session = session.with_pilot(pilot);
     session = session.with_turbulence(a.turbulence.dryden());
     session.attach(Box::new(rec));
-    let finished_at = session.fly_route(a.max_duration_s)?;
-    session.finish()?;
-    println!(
+    let run = session.fly_route(a.max_duration_s);
+    let finished_at = target.end_run(&mut session, run)?;
+    rotorsim::outln!(
         "recorded {:.2} s of '{}' -> {}",
         session.time(),
         course.name,
         a.out.display()
-    );
+    )?;
     if finished_at.is_none() {
-        println!("the route was not completed within {} s", a.max_duration_s);
+        rotorsim::outln!("the route was not completed within {} s", a.max_duration_s)?;
     }
     if course.detection.is_some() {
         let r = read_recording(&a.out)?;
@@ -101,11 +100,8 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
 /// Reads a recording file; notes a cut-off last line.
 pub fn read_recording(path: &Path) -> anyhow::Result<Recording> {
     let r = Recording::read(path)?;
-    if r.truncated {
-        eprintln!(
-            "note: {} ends with an incomplete line (recording cut off); it was ignored",
-            path.display()
-        );
+    for w in r.warnings() {
+        eprintln!("warning: {}: {w}", path.display());
     }
     Ok(r)
 }
@@ -129,13 +125,17 @@ pub struct ScoreArgs {
 /// Runs `score`.
 pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
     let r = read_recording(&a.run)?;
-    let name = a.course.clone().unwrap_or_else(|| r.meta.course.clone());
-    anyhow::ensure!(
-        !name.is_empty() && name != "none",
-        "{}: no course recorded; pass --course",
-        a.run.display()
-    );
-    let c = Course::by_name_or_file(&name)?;
+    let c = match (&a.course, r.course()?) {
+        (Some(name), flown) => {
+            let c = Course::by_name_or_file(name)?;
+            if flown.is_some_and(|f| f.source_text != c.source_text) {
+                eprintln!("note: scoring against {name}, not the course the run was flown on");
+            }
+            c
+        }
+        (None, Some(flown)) => flown,
+        (None, None) => anyhow::bail!("{}: no course recorded; pass --course", a.run.display()),
+    };
     let samples = r.samples();
     let s = score(&c, &samples).with_context(|| format!("scoring {}", a.run.display()))?;
     if let Some(dir) = &a.plot {
@@ -150,16 +150,10 @@ pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
 }
 
 fn print_score(s: &Score, r: &Recording, format: Format) -> anyhow::Result<()> {
-    let ratings = r.ratings();
-    match format {
-        Format::Json => {
-            let mut v = serde_json::to_value(s)?;
-            v["pilot_ratings"] = serde_json::json!(ratings);
-            println!("{}", serde_json::to_string_pretty(&v)?);
-        }
-        Format::Table | Format::Csv => print!("{}", s.to_table(&ratings)),
-    }
-    Ok(())
+    Ok(rotorsim::out!(
+        "{}",
+        s.report(format, &r.ratings(), r.incomplete().as_deref())?
+    )?)
 }
 
 /// Arguments of `rotorsim rate`.
@@ -181,11 +175,11 @@ pub struct RateArgs {
 /// Runs `rate`: appends, never rewrites, so no recorded data can be lost.
 pub fn run_rate(a: &RateArgs) -> anyhow::Result<()> {
     append_rating(&a.run, a.scale, a.value, &a.comment)?;
-    println!(
+    rotorsim::outln!(
         "rated {}: {} {}",
         a.run.display(),
         a.scale.as_str(),
         a.value
-    );
+    )?;
     Ok(())
 }

@@ -71,13 +71,13 @@ pub fn run(a: &RenderArgs) -> anyhow::Result<()> {
     gpu.check_size(a.width, a.height)?;
     let img = render_to_image(&gpu, &scene, a.width, a.height).context("rendering")?;
     save_png(&img, &a.out)?;
-    println!(
+    rotorsim::outln!(
         "rendered {}x{} {} view on {} -> {}",
         a.width,
         a.height,
         camera,
         gpu.adapter_info(),
         a.out.display()
-    );
+    )?;
     Ok(())
 }

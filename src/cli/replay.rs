@@ -2,14 +2,12 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context;
 use rotorsim::record::config_hash;
 use rotorsim::render::offscreen::Msaa;
 use rotorsim::render::sequence::{FrameWriter, Overlay};
 use rotorsim::render::{AdapterChoice, CameraKind, Gpu, Offscreen, scene_of};
 use rotorsim::session::Scenario;
 use rotorsim::viz::hud::{HudFrame, burn_in, recent_alerts};
-use rotorsim::world::course::Course;
 
 use super::mte::read_recording;
 use super::{ModelArgs, Progress};
@@ -43,6 +41,9 @@ pub struct ReplayArgs {
     /// Render the recorded states as they are, without re-simulating and verifying.
     #[arg(long)]
     pub from_states: bool,
+    /// Delete the frames of an earlier run in `--out` first (else they are refused).
+    #[arg(long)]
+    pub force: bool,
     /// Draw the per-component force arrows.
     #[arg(long)]
     pub forces: bool,
@@ -87,7 +88,7 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         );
         v.states
     };
-    let scenario = Scenario::new(Course::builtin(&rec.meta.course).ok());
+    let scenario = Scenario::new(rec.course()?);
     let course = scenario.course().cloned();
     let alert_events: Vec<(f64, String)> = rec
         .rows
@@ -118,8 +119,13 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         "the span {t0}..{t1} s holds no frame at {} fps",
         a.fps
     );
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("cannot create {}", a.out.display()))?;
+    match rotorsim::io::files::prepare_frame_dir(&a.out, a.force)? {
+        0 => {}
+        n => eprintln!(
+            "deleted {n} frames of an earlier run in {}",
+            a.out.display()
+        ),
+    }
     let adapter = AdapterChoice::or_env(a.adapter)?;
     let gpu = Gpu::new(adapter)?;
     let msaa = a.msaa;
@@ -161,7 +167,7 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         progress.update((k + 1) as f64 / n as f64, &format!("{}/{n} frames", k + 1));
     }
     let stats = writer.finish(&gpu)?;
-    println!(
+    rotorsim::outln!(
         "rendered {} frames ({}x{}, {} fps of sim time, {:.1} frames/s wall) -> {}",
         stats.frames,
         a.width,
@@ -169,6 +175,6 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         a.fps,
         stats.frames_per_second(),
         a.out.display()
-    );
+    )?;
     Ok(())
 }

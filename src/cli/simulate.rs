@@ -3,13 +3,12 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::Context;
 use clap::ValueEnum;
 use rotorsim::io::units::MPS_PER_KT;
 use rotorsim::model::TrimRequest;
 use rotorsim::pilot::autopilot::Targets;
 use rotorsim::pilot::signals::{Axis, Shape, TestInput};
-use rotorsim::record::Recorder;
+use rotorsim::record::{RecordingFile, check_size};
 use rotorsim::session::{Scenario, ScriptedPilot, Session, StartCondition};
 use rotorsim::world::turbulence::TurbulenceOptions;
 
@@ -62,6 +61,9 @@ pub struct SimulateArgs {
     /// Output CSV.
     #[arg(long)]
     pub out: PathBuf,
+    /// Replace an existing output file.
+    #[arg(long)]
+    pub force: bool,
     #[command(flatten)]
     pub turbulence: TurbulenceOptions,
     #[command(flatten)]
@@ -119,14 +121,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         ),
         field,
     )?;
-    let file = std::fs::File::create(&a.out).with_context(|| {
-        format!(
-            "cannot create {} (check the directory exists and is writable)",
-            a.out.display()
-        )
-    })?;
     a.turbulence.record(&mut meta);
-    let rec = Recorder::new(std::io::BufWriter::new(file), &meta, &heli)?;
+    check_size(a.duration, a.dt, "--duration / --dt")?;
+    let (target, rec) = RecordingFile::create(&a.out, a.force, &meta, &heli)?;
     let mut scenario = Scenario::new(None);
     scenario.field_elevation_m = field;
     let mut session = Session::new(heli, scenario, StartCondition::Trim(req))?
@@ -159,22 +156,21 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     session.attach(Box::new(rec));
     let n = (a.duration / a.dt).round() as u64;
     let started = Instant::now();
-    for _ in 0..n {
+    let run = (0..n).try_for_each(|_| {
         let events = session.step()?;
         if !events.is_empty() {
             eprintln!("t = {:.2} s: {events}", session.time());
         }
-    }
-    session
-        .finish()
-        .with_context(|| format!("writing {}", a.out.display()))?;
+        anyhow::Ok(())
+    });
+    target.end_run(&mut session, run)?;
     let wall = started.elapsed().as_secs_f64();
-    println!(
+    rotorsim::outln!(
         "simulated {:.2} s in {n} steps ({} steps/s, real-time factor {:.1}) -> {}",
         n as f64 * a.dt,
         (n as f64 / wall).round(),
         n as f64 * a.dt / wall,
         a.out.display()
-    );
+    )?;
     Ok(())
 }

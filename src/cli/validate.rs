@@ -40,8 +40,8 @@ pub fn run(a: &ValidateArgs) -> anyhow::Result<()> {
     write("summary.md", md.as_bytes())?;
     write("results.json", json.as_bytes())?;
     match a.format {
-        Format::Json => println!("{json}"),
-        Format::Table | Format::Csv => print!("{md}"),
+        Format::Json => rotorsim::outln!("{json}")?,
+        Format::Table | Format::Csv => rotorsim::out!("{md}")?,
     }
     Ok(())
 }

@@ -2,19 +2,15 @@
 
 use std::path::Path;
 
+use crate::io::files::{FileError, TEXT_FILE_LIMIT, excerpt, read_text_limited};
 use crate::model::{HelicopterParams, ParamsError};
 
 /// A configuration file that could not be read or is invalid.
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
-    /// The file could not be read.
-    #[error("cannot read {path}: {source} (check the path and permissions)")]
-    Read {
-        /// The path.
-        path: String,
-        /// The I/O error.
-        source: std::io::Error,
-    },
+    /// The file could not be read (or is too large, or not text).
+    #[error(transparent)]
+    Read(#[from] FileError),
     /// The helicopter file is invalid.
     #[error(transparent)]
     Params(#[from] ParamsError),
@@ -31,12 +27,13 @@ pub enum ConfigError {
     },
 }
 
-/// Reads a text file, with an error naming it.
+/// Reads a text file (at most [`TEXT_FILE_LIMIT`] bytes, no binary), with an error naming it.
 pub fn read_text(path: &Path) -> Result<String, ConfigError> {
-    std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
-        path: path.display().to_string(),
-        source,
-    })
+    Ok(read_text_limited(
+        path,
+        "a parameter file",
+        TEXT_FILE_LIMIT,
+    )?)
 }
 
 /// Loads helicopter parameters from `path`, or the bundled UH-60A when `None`.
@@ -57,7 +54,7 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(
 ) -> Result<T, ConfigError> {
     toml::from_str(text).map_err(|e| ConfigError::Parse {
         path: source_name.to_string(),
-        message: e.to_string(),
+        message: excerpt(&e.to_string(), 600),
     })
 }
 

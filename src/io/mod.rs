@@ -3,5 +3,6 @@
 //! there ([`units`]).
 
 pub mod config;
+pub mod files;
 pub mod table;
 pub mod units;

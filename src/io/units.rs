@@ -8,3 +8,30 @@ pub const M_PER_FT: f64 = 0.3048;
 pub const W_PER_KW: f64 = 1000.0;
 /// Metres per second per (foot per minute).
 pub const MPS_PER_FPM: f64 = M_PER_FT / 60.0;
+
+/// The first command-line argument that is a non-finite number (`nan`, `inf`, `-inf`, also
+/// as `--flag=nan`), as an error message naming its option; `None` when there is none. No
+/// option of rotorsim takes one, and a NaN would otherwise pass range checks silently.
+pub fn non_finite_argument(args: &[String]) -> Option<String> {
+    let mut prev = "";
+    for a in args.iter().skip(1) {
+        let (name, value) = match a.split_once('=') {
+            Some((n, v)) if a.starts_with("--") => (n, v),
+            _ => (prev, a.as_str()),
+        };
+        // Free text may say anything.
+        let text = name == "--comment";
+        if !text && value.parse::<f64>().is_ok_and(|x| !x.is_finite()) {
+            let name = if name.starts_with("--") {
+                name
+            } else {
+                "an argument"
+            };
+            return Some(format!(
+                "{name} {value}: not a finite number (NaN and infinity are not accepted)"
+            ));
+        }
+        prev = a.as_str();
+    }
+    None
+}

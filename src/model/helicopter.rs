@@ -153,6 +153,33 @@ pub enum StepError {
     /// The step size is not a positive finite number.
     #[error("time step must be a positive finite number of seconds, got {0}")]
     BadStep(f64),
+    /// The state left the model's validity envelope (`[envelope]` in the parameter file).
+    #[error("{0}")]
+    Envelope(EnvelopeExit),
+}
+
+/// Where and how a state left the validity envelope.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnvelopeExit {
+    /// Simulation time of the state (s).
+    pub time: f64,
+    /// The quantity, with its unit.
+    pub quantity: &'static str,
+    /// Its value there (in the quantity's unit).
+    pub value: f64,
+    /// The limit it passed (same unit).
+    pub limit: f64,
+}
+
+impl std::fmt::Display for EnvelopeExit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the model left its validity envelope at t = {:.4} s: {} = {:.4} beyond the limit {:.4} \
+             ([envelope] in the parameter file); the run stops there, the data up to it is kept",
+            self.time, self.quantity, self.value, self.limit
+        )
+    }
 }
 
 /// Result of one integration step.
@@ -239,6 +266,68 @@ impl Helicopter {
     /// The flight-control system (gearings, percent ↔ inches).
     pub fn controls(&self) -> &FlightControls {
         &self.controls
+    }
+
+    /// The first way `state` (with `eval`, the model evaluated there or at the start of the
+    /// step into it) is outside the validity envelope (`[envelope]`), if any: body rates,
+    /// rotor speed (governed model), inflow, CT/σ, main-rotor power, airspeed.
+    pub fn envelope_exit(&self, state: &State, eval: &Evaluation) -> Option<EnvelopeExit> {
+        let e = &self.params.envelope;
+        let mr = &self.params.main_rotor;
+        let omega_ratio = state.rotor.omega / mr.omega;
+        let checks = [
+            (
+                "body angular rate (deg/s)",
+                state.angular_velocity_body.norm(),
+                e.max_angular_rate,
+                180.0 / std::f64::consts::PI,
+            ),
+            (
+                "rotor speed (%)",
+                omega_ratio,
+                e.rotor_speed_ratio[1],
+                100.0,
+            ),
+            (
+                "rotor speed (%)",
+                -omega_ratio,
+                -e.rotor_speed_ratio[0],
+                -100.0,
+            ),
+            (
+                "main-rotor inflow (m/s)",
+                (eval.main_rotor.lambda0 * mr.omega * mr.radius).abs(),
+                e.max_inflow,
+                1.0,
+            ),
+            (
+                "main-rotor CT/sigma",
+                (eval.main_rotor.ct / mr.solidity).abs(),
+                e.max_ct_over_sigma,
+                1.0,
+            ),
+            (
+                "main-rotor power (kW)",
+                eval.main_rotor.power.abs(),
+                e.max_main_rotor_power,
+                1e-3,
+            ),
+            (
+                "airspeed (kt)",
+                eval.air.airspeed,
+                e.max_airspeed,
+                1.0 / crate::io::units::MPS_PER_KT,
+            ),
+        ];
+        checks
+            .into_iter()
+            .find(|(_, x, limit, _)| x.is_nan() || x > limit)
+            .map(|(quantity, x, limit, unit)| EnvelopeExit {
+                time: state.time,
+                quantity,
+                value: x * unit,
+                limit: limit * unit,
+            })
     }
 
     /// Height of the wheels above flat ground at `state` (m): the CG's altitude less the

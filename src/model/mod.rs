@@ -25,14 +25,15 @@ pub use empennage::{Empennage, EmpennageInputs, EmpennageOutput};
 pub use fuselage::{Fuselage, FuselageOutput};
 pub use gear::{ContactEvents, GearMemory, GearOutput, LandingGear, WheelMemory, WheelOutput};
 pub use helicopter::{
-    AirData, ComponentLoads, Environment, Evaluation, Helicopter, StepError, StepOutput,
+    AirData, ComponentLoads, EnvelopeExit, Environment, Evaluation, Helicopter, StepError,
+    StepOutput,
 };
 pub use loads::Loads;
 pub use main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 pub use params::{
-    DriveTrainParams, DynamicsParams, FlapModel, GearParams, HelicopterParams, InflowModel,
-    ModelPreset, ParamsError, ParamsFile, RotorSpeedModel, ServoModel, Table1, UH60A_TOML,
-    WheelParams,
+    DriveTrainParams, DynamicsParams, EnvelopeParams, FlapModel, GearParams, HelicopterParams,
+    InflowModel, ModelPreset, ParamsError, ParamsFile, RotorSpeedModel, ServoModel, Table1,
+    UH60A_TOML, WheelParams,
 };
 pub use state::{
     ROTOR_STATE_LEN, ROTOR_STATE_NAMES, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, State,

@@ -144,6 +144,33 @@ file_section!(
     }
 );
 
+file_section!(
+    /// `[envelope]`: where the model is valid; a session stops when a state leaves it.
+    EnvelopeFile {
+        max_angular_rate_deg_s: f64, rotor_speed_min_pct: f64, rotor_speed_max_pct: f64,
+        max_inflow_m_s: f64, max_thrust_coefficient_over_solidity: f64,
+        max_main_rotor_power_kw: f64, max_airspeed_kt: f64,
+    }
+);
+
+/// The model's validity envelope (SI): a session stops within a step of leaving it
+/// ([`crate::model::Helicopter::envelope_exit`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnvelopeParams {
+    /// Largest body angular rate magnitude (rad/s).
+    pub max_angular_rate: f64,
+    /// Rotor speed range, as fractions of the reference speed.
+    pub rotor_speed_ratio: [f64; 2],
+    /// Largest magnitude of the uniform inflow λ0 ΩR (m/s).
+    pub max_inflow: f64,
+    /// Largest magnitude of the main rotor's CT/σ.
+    pub max_ct_over_sigma: f64,
+    /// Largest magnitude of the main-rotor shaft power (W).
+    pub max_main_rotor_power: f64,
+    /// Largest airspeed (m/s).
+    pub max_airspeed: f64,
+}
+
 /// A named set of model choices (`[dynamics] model`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -317,6 +344,7 @@ pub struct ParamsFile {
     pub gear: GearFile,
     pub dynamics: DynamicsFile,
     pub drive_train: DriveTrainFile,
+    pub envelope: EnvelopeFile,
 }
 
 /// A 1-D table for linear interpolation, breakpoints in radians.
@@ -615,6 +643,8 @@ pub struct HelicopterParams {
     pub dynamics: DynamicsParams,
     /// Drive train and engines.
     pub drive_train: DriveTrainParams,
+    /// Validity envelope.
+    pub envelope: EnvelopeParams,
 }
 
 /// The bundled UH-60A parameter file (TM-85890 configuration).
@@ -644,7 +674,7 @@ impl HelicopterParams {
     ) -> Result<Self, ParamsError> {
         let mut file: ParamsFile = toml::from_str(text).map_err(|e| ParamsError::Parse {
             source_name: source_name.to_string(),
-            message: e.to_string(),
+            message: crate::io::files::excerpt(&e.to_string(), 600),
         })?;
         if let Some(s) = cg_station_in {
             file.cg.station_in = s;
@@ -1152,6 +1182,42 @@ impl HelicopterParams {
             servo_a1: d.primary_servo_s,
         };
         let dy = &f.dynamics;
+        let e = &f.envelope;
+        for (k, x) in [
+            ("envelope.max_angular_rate_deg_s", e.max_angular_rate_deg_s),
+            ("envelope.max_inflow_m_s", e.max_inflow_m_s),
+            (
+                "envelope.max_thrust_coefficient_over_solidity",
+                e.max_thrust_coefficient_over_solidity,
+            ),
+            (
+                "envelope.max_main_rotor_power_kw",
+                e.max_main_rotor_power_kw,
+            ),
+            ("envelope.max_airspeed_kt", e.max_airspeed_kt),
+        ] {
+            v.positive(k, x)?;
+        }
+        v.range(
+            "envelope.rotor_speed_min_pct",
+            e.rotor_speed_min_pct,
+            0.0,
+            100.0,
+        )?;
+        v.range(
+            "envelope.rotor_speed_max_pct",
+            e.rotor_speed_max_pct,
+            100.0,
+            1000.0,
+        )?;
+        let envelope = EnvelopeParams {
+            max_angular_rate: e.max_angular_rate_deg_s.to_radians(),
+            rotor_speed_ratio: [e.rotor_speed_min_pct / 100.0, e.rotor_speed_max_pct / 100.0],
+            max_inflow: e.max_inflow_m_s,
+            max_ct_over_sigma: e.max_thrust_coefficient_over_solidity,
+            max_main_rotor_power: e.max_main_rotor_power_kw * 1e3,
+            max_airspeed: e.max_airspeed_kt * crate::io::units::MPS_PER_KT,
+        };
         let pre = DynamicsParams::preset(dy.model);
         let dynamics = DynamicsParams {
             preset: dy.model,
@@ -1164,6 +1230,7 @@ impl HelicopterParams {
             gear,
             dynamics,
             drive_train,
+            envelope,
             mass: MassParams {
                 mass: m.mass_kg,
                 ixx: m.ixx_kg_m2,

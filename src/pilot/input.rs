@@ -232,7 +232,7 @@ impl InputMapping {
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, MappingError> {
         let m: InputMapping = toml::from_str(text).map_err(|e| MappingError::Parse {
             file: file.into(),
-            reason: e.to_string().trim_end().replace('\n', " "),
+            reason: crate::io::files::excerpt(&e.to_string().trim_end().replace('\n', " "), 600),
         })?;
         let bad = |key: String, value: f64, reason: &str| MappingError::Value {
             file: file.into(),
@@ -303,7 +303,12 @@ impl InputMapping {
 
     /// Reads and validates a mapping file.
     pub fn load(path: &Path) -> Result<Self, MappingError> {
-        let text = std::fs::read_to_string(path).map_err(|e| MappingError::Io {
+        let text = crate::io::files::read_text_limited(
+            path,
+            "an input mapping",
+            crate::io::files::TEXT_FILE_LIMIT,
+        )
+        .map_err(|e| MappingError::Io {
             file: path.display().to_string(),
             reason: format!("{e}; the bundled mappings are in assets/input/"),
         })?;

@@ -6,13 +6,16 @@
 //! round-trip form, so the recorded state re-creates the simulation state bit for bit.
 //! The writer flushes every [`FLUSH_EVERY`] rows (1 s at the default step), so a crash or
 //! kill loses at most the last second; the reader accepts a file cut off mid-line and keeps
-//! every complete line.
+//! every complete line. The header carries the course flown (its whole text and hash); the
+//! last line is an end marker (`# end = complete rows=N` or `# end = stopped rows=N: why`),
+//! so a run cut short is always reported as such; a host's reset is a `# reset` line.
 
 use std::io::Write;
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use crate::io::config::ConfigSource;
+use crate::io::files::{FileError, Output, RECORDING_LIMIT, excerpt, read_text_limited};
 use crate::io::units::W_PER_KW;
 use crate::model::{BladePitch, Environment, Evaluation, Helicopter, Loads, PilotInputs, State};
 use crate::session::{Events, Sink, SinkError, StepData};
@@ -22,7 +25,7 @@ mod verify;
 pub use verify::{Divergence, FIELD_NAMES, Verified, state_bits};
 
 /// Recording format version written and accepted.
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 /// Rows between flushes.
 pub const FLUSH_EVERY: usize = 256;
 
@@ -141,6 +144,9 @@ pub struct Meta {
     pub dt_s: f64,
     /// Course name, or `none`.
     pub course: String,
+    /// The course file's text, as flown (empty without a course): `score` and `replay` rebuild
+    /// the course from it, so a run flown on an edited course file is scored against that.
+    pub course_toml: String,
     /// Start condition in words.
     pub start: String,
     /// Seed of any random inputs (0 if none).
@@ -177,12 +183,47 @@ impl Meta {
             model_config: config.name.clone(),
             dt_s,
             course: course.into(),
+            course_toml: String::new(),
             start: start.into(),
             seed: 0,
             source: source.into(),
             extra: Vec::new(),
         }
     }
+}
+
+impl Meta {
+    /// Records the course flown: its name and its whole text.
+    pub fn set_course(&mut self, course: &crate::world::course::Course) {
+        self.course = course.name.clone();
+        self.course_toml = course.source_text.clone();
+    }
+}
+
+/// One line for a header value: `\\`, `\n` and `\r` escaped (undone by [`unescape`]).
+fn escape(text: &str) -> String {
+    text.replace('\\', "\\\\")
+        .replace('\n', "\\n")
+        .replace('\r', "\\r")
+}
+
+/// Inverse of [`escape`]; `None` for a stray backslash.
+fn unescape(line: &str) -> Option<String> {
+    let mut out = String::with_capacity(line.len());
+    let mut chars = line.chars();
+    while let Some(c) = chars.next() {
+        if c != '\\' {
+            out.push(c);
+            continue;
+        }
+        out.push(match chars.next()? {
+            '\\' => '\\',
+            'n' => '\n',
+            'r' => '\r',
+            _ => return None,
+        });
+    }
+    Some(out)
 }
 
 /// FNV-1a 64-bit hash, as `fnv1a64:<16 hex digits>` (stable across platforms and versions).
@@ -229,6 +270,11 @@ pub struct Recording {
     pub rows: Vec<Row>,
     /// Whether the last line was incomplete (the writer was killed) and dropped.
     pub truncated: bool,
+    /// The end marker (`complete rows=N` or `stopped rows=N: why`); `None` when the writer
+    /// never finished (a crash or kill).
+    pub end: Option<String>,
+    /// How many `# reset` lines the run held: `rows` is the attempt after the last one.
+    pub resets: usize,
 }
 
 /// A recording that cannot be read.
@@ -252,6 +298,9 @@ pub enum RecordError {
         /// What failed and what to do.
         reason: String,
     },
+    /// The output file cannot be reserved or read (exists, too large, not text, ...).
+    #[error(transparent)]
+    Output(#[from] FileError),
     /// The file has no data.
     #[error("{file}: {reason}")]
     File {
@@ -265,6 +314,11 @@ pub enum RecordError {
 /// Streams rows to a writer.
 pub struct Recorder<W: Write> {
     out: W,
+    rows: u64,
+    bytes: u64,
+    /// Why the run stopped early ([`Sink::stopped`]), for the end marker.
+    stopped: Option<String>,
+    ended: bool,
     rows_since_flush: usize,
     wheel_offset: f64,
     /// The row being formatted (reused).
@@ -287,6 +341,10 @@ impl<W: Write> Recorder<W> {
         writeln!(out, "# model_config = {}", meta.model_config)?;
         writeln!(out, "# dt_s = {}", meta.dt_s)?;
         writeln!(out, "# course = {}", meta.course)?;
+        if !meta.course_toml.is_empty() {
+            writeln!(out, "# course_hash = {}", config_hash(&meta.course_toml))?;
+            writeln!(out, "# course_toml = \"{}\"", escape(&meta.course_toml))?;
+        }
         writeln!(out, "# start = {}", meta.start)?;
         writeln!(out, "# seed = {}", meta.seed)?;
         writeln!(out, "# source = {}", meta.source)?;
@@ -297,6 +355,10 @@ impl<W: Write> Recorder<W> {
         out.flush()?;
         Ok(Self {
             out,
+            rows: 0,
+            bytes: 0,
+            stopped: None,
+            ended: false,
             rows_since_flush: 0,
             wheel_offset: heli.params().gear.cg_above_wheels,
             line: Vec::with_capacity(2048),
@@ -407,7 +469,15 @@ impl<W: Write> Recorder<W> {
         line.push(b',');
         write!(line, "{events}")?;
         line.push(b'\n');
+        self.bytes += line.len() as u64;
+        if self.bytes > RECORDING_LIMIT {
+            return Err(std::io::Error::other(format!(
+                "the recording reached {} MB, the most rotorsim reads back; the run stops here",
+                RECORDING_LIMIT / 1_000_000
+            )));
+        }
         self.out.write_all(line)?;
+        self.rows += 1;
         self.rows_since_flush += 1;
         if self.rows_since_flush >= FLUSH_EVERY {
             self.out.flush()?;
@@ -416,24 +486,41 @@ impl<W: Write> Recorder<W> {
         Ok(())
     }
 
-    /// Flushes and returns the writer.
+    /// Writes the end marker (once) and flushes: `# end = complete rows=N`, or `# end =
+    /// stopped rows=N: why` after [`Sink::stopped`]. A file without it was cut off.
+    fn end(&mut self) -> std::io::Result<()> {
+        if !self.ended {
+            self.ended = true;
+            match &self.stopped {
+                None => writeln!(self.out, "# end = complete rows={}", self.rows)?,
+                Some(why) => writeln!(self.out, "# end = stopped rows={}: {why}", self.rows)?,
+            }
+        }
+        self.out.flush()
+    }
+
+    /// Writes the end marker, flushes and returns the writer.
     pub fn finish(mut self) -> std::io::Result<W> {
-        self.out.flush()?;
+        self.end()?;
         Ok(self.out)
     }
 }
 
 /// Parses a recording; `file` names it in errors.
 pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
+    // Reasons quote file content: keep them short, whatever the file holds.
     let err = |line: usize, reason: String| RecordError::Line {
         file: file.to_string(),
         line,
-        reason,
+        reason: excerpt(&reason, 300),
     };
     let mut meta = Meta::default();
     let mut header: Option<(usize, Vec<&str>)> = None;
     let mut rows = Vec::new();
     let mut truncated = false;
+    let mut course_hash = None;
+    let mut end = None;
+    let mut resets = 0;
     let ends_with_newline = text.ends_with('\n');
     let lines: Vec<&str> = text.lines().collect();
     let mut version_seen = false;
@@ -442,6 +529,12 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
         let line = raw.trim_end_matches('\r');
         if line.trim().is_empty() {
             continue;
+        }
+        let is_last = i == lines.len() - 1;
+        if is_last && !ends_with_newline && line.starts_with('#') {
+            // A header or end line cut off mid-write.
+            truncated = true;
+            break;
         }
         if let Some(rest) = line.strip_prefix('#') {
             if let Some((k, v)) = rest.split_once('=') {
@@ -475,6 +568,25 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                             })?
                     }
                     "course" => meta.course = v.into(),
+                    "course_hash" => course_hash = Some(v.to_string()),
+                    "course_toml" => {
+                        meta.course_toml = v
+                            .strip_prefix('"')
+                            .and_then(|v| v.strip_suffix('"'))
+                            .and_then(unescape)
+                            .ok_or_else(|| {
+                                err(line_no, "course_toml is not a quoted, escaped text".into())
+                            })?
+                    }
+                    // The host reset the run (fly's R): the last attempt is the recording;
+                    // the earlier ones stay in the file.
+                    "reset" if header.is_some() => {
+                        resets += 1;
+                        rows.clear();
+                    }
+                    "end" if v.starts_with("complete") || v.starts_with("stopped") => {
+                        end = Some(v.to_string())
+                    }
                     "start" => meta.start = v.into(),
                     "seed" => {
                         meta.seed = v
@@ -507,7 +619,6 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             header = Some((line_no, fields));
             continue;
         };
-        let is_last = i == lines.len() - 1;
         if fields.len() != cols.len() {
             if is_last && !ends_with_newline {
                 truncated = true;
@@ -620,10 +731,22 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             reason: "the recording holds no complete data row".into(),
         });
     }
+    if course_hash.as_deref()
+        != (!meta.course_toml.is_empty())
+            .then(|| config_hash(&meta.course_toml))
+            .as_deref()
+    {
+        return Err(RecordError::File {
+            file: file.into(),
+            reason: "the recorded course text does not match its course_hash: the header was edited or damaged".into(),
+        });
+    }
     Ok(Recording {
         meta,
         rows,
         truncated,
+        end,
+        resets,
     })
 }
 
@@ -637,10 +760,99 @@ impl<W: Write> Sink for Recorder<W> {
             .map_err(|e| format!("writing the recording failed: {e}").into())
     }
 
+    fn reset(&mut self) -> Result<(), SinkError> {
+        writeln!(self.out, "# reset = after row {}", self.rows)
+            .and_then(|()| self.out.flush())
+            .map_err(|e| format!("writing the recording failed: {e}").into())
+    }
+
+    fn stopped(&mut self, why: &str) {
+        self.stopped = Some(why.replace(['\n', '\r'], " "));
+    }
+
     fn finish(&mut self) -> Result<(), SinkError> {
-        self.out
-            .flush()
-            .map_err(|e| format!("flushing the recording failed: {e}").into())
+        self.end()
+            .map_err(|e| format!("finishing the recording failed: {e}").into())
+    }
+}
+
+/// Bytes a recording row takes at most, for estimates (97 columns of shortest round-trip
+/// floats are about 1,000 bytes).
+pub const ROW_BYTES_ESTIMATE: u64 = 1200;
+
+/// Refuses a run whose recording would be larger than rotorsim reads back
+/// ([`RECORDING_LIMIT`]): `duration_s` at step `dt_s`, set by `what` (the option to change).
+pub fn check_size(duration_s: f64, dt_s: f64, what: &str) -> Result<(), RecordError> {
+    let rows = (duration_s / dt_s).ceil() as u64;
+    let bytes = rows.saturating_mul(ROW_BYTES_ESTIMATE);
+    if bytes > RECORDING_LIMIT {
+        return Err(RecordError::File {
+            file: what.into(),
+            reason: format!(
+                "{rows} rows would make a recording of about {} MB, beyond the {} MB rotorsim reads back: shorten the run or lengthen the step",
+                bytes / 1_000_000,
+                RECORDING_LIMIT / 1_000_000
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// A recording being written to a file: it never replaces an existing file without `force`,
+/// goes to `NAME.partial` while the run lasts, and is renamed into place by
+/// [`RecordingFile::commit`] (a run that dies leaves its data in the `.partial` file).
+#[derive(Debug)]
+pub struct RecordingFile {
+    out: Output,
+}
+
+impl RecordingFile {
+    /// Reserves `path` and returns the recorder to attach to the session.
+    pub fn create(
+        path: &std::path::Path,
+        force: bool,
+        meta: &Meta,
+        heli: &Helicopter,
+    ) -> Result<(Self, Recorder<std::io::BufWriter<std::fs::File>>), RecordError> {
+        let (out, f) = Output::create(path, force)?;
+        let rec =
+            Recorder::new(std::io::BufWriter::new(f), meta, heli).map_err(|e| RecordError::Io {
+                file: out.partial().display().to_string(),
+                reason: format!("cannot write the header: {e}"),
+            })?;
+        Ok((Self { out }, rec))
+    }
+
+    /// Renames the recording into place (call after the session's `finish`, also when the
+    /// run failed: its end marker says so).
+    pub fn commit(self) -> Result<std::path::PathBuf, RecordError> {
+        Ok(self.out.commit()?)
+    }
+
+    /// Removes the partial file (the run never started).
+    pub fn discard(self) {
+        self.out.discard();
+    }
+
+    /// Ends a recorded run whatever its outcome `run`: finishes the session's sinks (the end
+    /// marker), renames the recording into place, then returns the run's own failure first
+    /// (naming the file that holds the data up to it).
+    pub fn end_run<T, E>(
+        self,
+        session: &mut crate::session::Session,
+        run: Result<T, E>,
+    ) -> anyhow::Result<T>
+    where
+        E: Into<anyhow::Error>,
+    {
+        use anyhow::Context;
+        let finished = session.finish();
+        let path = self.commit()?;
+        let value = run
+            .map_err(Into::into)
+            .with_context(|| format!("{} holds the run up to there", path.display()))?;
+        finished.with_context(|| format!("writing {}", path.display()))?;
+        Ok(value)
     }
 }
 
@@ -690,17 +902,23 @@ pub fn append_rating(
             reason: format!("a rating must be an integer from 1 to 10, got {value}"),
         });
     }
-    let text = std::fs::read_to_string(path).map_err(|e| io("cannot read it", e))?;
+    let text = read_text_limited(path, "a recording", RECORDING_LIMIT)?;
     parse(&text, &file)?;
     let comment = comment.replace(['\n', '\r'], " ");
     let mut f = std::fs::OpenOptions::new()
         .append(true)
         .open(path)
         .map_err(|e| io("cannot open it for appending", e))?;
-    let sep = if text.ends_with('\n') { "" } else { "\n" };
+    // A line cut off by a crash is unreadable anyway: drop it, so the rating starts a line and
+    // the file stays readable (the reader ignored that line too).
+    let whole = text.rfind('\n').map_or(0, |i| i + 1);
+    if whole < text.len() {
+        f.set_len(whole as u64)
+            .map_err(|e| io("cannot drop the cut-off last line", e))?;
+    }
     writeln!(
         f,
-        "{sep}# rating = scale={} value={value} comment={comment}",
+        "# rating = scale={} value={value} comment={comment}",
         scale.as_str()
     )
     .map_err(|e| io("cannot append the rating", e))
@@ -742,11 +960,54 @@ impl Recording {
     /// Reads and parses the recording at `path` (the only reader of recordings).
     pub fn read(path: &std::path::Path) -> Result<Recording, RecordError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| RecordError::Io {
-            file: file.clone(),
-            reason: format!("cannot read it: {e}"),
-        })?;
+        let text = read_text_limited(path, "a recording", RECORDING_LIMIT)?;
         parse(&text, &file)
+    }
+
+    /// Why the recording is not a whole run, in words; `None` when it is complete.
+    pub fn incomplete(&self) -> Option<String> {
+        match self.end.as_deref() {
+            Some(e) if e.starts_with("complete") && !self.truncated => None,
+            Some(e) if e.starts_with("complete") => Some("its last line is cut off".into()),
+            Some(e) => Some(format!("the run {e}")),
+            None => Some(
+                "it has no end marker: the writer was killed or crashed, so the run may be cut short"
+                    .into(),
+            ),
+        }
+    }
+
+    /// What a reader must be told before using the recording: that it is incomplete, that
+    /// it was reset (only its last attempt is read).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w: Vec<String> = self
+            .incomplete()
+            .map(|i| format!("incomplete: {i}"))
+            .into_iter()
+            .collect();
+        if self.resets > 0 {
+            w.push(format!("reset {} times during the run: its last attempt is used (the earlier ones stay in the file)", self.resets));
+        }
+        w
+    }
+
+    /// The course the run was flown on: the recorded course text, else the built-in course
+    /// of the recorded name (`None` for `none`).
+    pub fn course(
+        &self,
+    ) -> Result<Option<crate::world::course::Course>, crate::world::course::CourseError> {
+        use crate::world::course::Course;
+        if !self.meta.course_toml.is_empty() {
+            return Course::from_toml_str(
+                &self.meta.course_toml,
+                &format!("the course recorded in the run ({})", self.meta.course),
+            )
+            .map(Some);
+        }
+        match self.meta.course.as_str() {
+            "" | "none" => Ok(None),
+            name => Course::builtin(name).map(Some),
+        }
     }
 
     /// The `# rating = ...` lines, in file order.

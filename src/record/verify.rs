@@ -3,7 +3,6 @@
 
 use crate::model::{Helicopter, State, StepError};
 use crate::session::{Scenario, Session, SessionError, StartCondition};
-use crate::world::course::Course;
 
 use super::Recording;
 
@@ -95,7 +94,9 @@ impl Recording {
     /// state with its recorded inputs, wind and brakes, and checks every state bit for bit.
     pub fn verify(&self, heli: &Helicopter) -> Result<Verified, Divergence> {
         let first = &self.rows[0];
-        let course = Course::builtin(&self.meta.course).ok();
+        let course = self
+            .course()
+            .map_err(|e| Divergence::Setup(format!("the recorded course: {e}")))?;
         let start = StartCondition::Exact {
             state: Box::new(first.state),
             inputs: first.inputs,

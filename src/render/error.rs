@@ -46,6 +46,20 @@ pub enum RenderError {
         /// The device's `max_texture_dimension_2d`.
         max: u32,
     },
+    /// More pixels than a frame may have (colour, depth, MSAA and readback must fit memory).
+    #[error(
+        "image size {width}x{height} is {megapixels:.1} megapixels: at most {max_megapixels:.1} (7680x4320) are rendered; make it smaller"
+    )]
+    TooManyPixels {
+        /// Requested width (px).
+        width: u32,
+        /// Requested height (px).
+        height: u32,
+        /// Its size (Mpx).
+        megapixels: f64,
+        /// The limit (Mpx).
+        max_megapixels: f64,
+    },
     /// Reading the rendered image back from the GPU failed.
     #[error("reading the frame back from the GPU failed: {0}")]
     Readback(String),

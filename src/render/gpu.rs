@@ -182,11 +182,24 @@ impl Gpu {
     }
 }
 
-/// Width and height must be 1..=`max_texture_dimension_2d`.
+/// Most pixels a frame may have: 8K UHD (7680×4320). With 4× MSAA, depth and readback that is
+/// about 1.2 GB; beyond it the adapter's allocation fails inside wgpu (an abort, not an error).
+pub const MAX_PIXELS: u64 = 7680 * 4320;
+
+/// Width and height must be 1..=`max_texture_dimension_2d`, and at most [`MAX_PIXELS`] in all.
 pub fn check_size(device: &wgpu::Device, width: u32, height: u32) -> Result<(), RenderError> {
     let max = device.limits().max_texture_dimension_2d;
     if width == 0 || height == 0 || width > max || height > max {
         return Err(RenderError::InvalidSize { width, height, max });
+    }
+    let pixels = u64::from(width) * u64::from(height);
+    if pixels > MAX_PIXELS {
+        return Err(RenderError::TooManyPixels {
+            width,
+            height,
+            megapixels: pixels as f64 / 1e6,
+            max_megapixels: MAX_PIXELS as f64 / 1e6,
+        });
     }
     Ok(())
 }

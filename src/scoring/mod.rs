@@ -340,6 +340,53 @@ impl Score {
     }
 }
 
+impl Score {
+    /// The score as `format` shows it, with the pilot `ratings` and, when the recording is
+    /// not a whole run, why (`incomplete`: in the JSON as `recording_incomplete`).
+    pub fn report(
+        &self,
+        format: crate::io::table::Format,
+        ratings: &[&str],
+        incomplete: Option<&str>,
+    ) -> Result<String, serde_json::Error> {
+        use crate::io::table::Format;
+        let warning = incomplete.map(|w| format!("warning: the recording is incomplete: {w}\n"));
+        Ok(match format {
+            Format::Json => {
+                let mut v = serde_json::to_value(self)?;
+                v["pilot_ratings"] = serde_json::json!(ratings);
+                v["recording_incomplete"] = serde_json::json!(incomplete);
+                serde_json::to_string_pretty(&v)? + "\n"
+            }
+            Format::Table => warning.unwrap_or_default() + &self.to_table(ratings),
+            Format::Csv => self.to_csv(),
+        })
+    }
+
+    /// One CSV row per criterion (header first), then an `overall` row: the criteria columns
+    /// of [`Score::to_table`], machine-readable.
+    pub fn to_csv(&self) -> String {
+        use std::fmt::Write;
+        let mut t = String::from("criterion,desired,adequate,worst,at_s,result,unit\n");
+        let clean = |s: &str| s.replace([',', '\n', '\r'], " ");
+        for c in &self.criteria {
+            let _ = writeln!(
+                t,
+                "{},{},{},{},{},{},{}",
+                clean(&c.name),
+                c.limit_desired,
+                c.limit_adequate,
+                c.worst,
+                c.at_s,
+                c.result,
+                clean(&c.unit)
+            );
+        }
+        let _ = writeln!(t, "overall,,,,,{},", self.overall);
+        t
+    }
+}
+
 /// Scores `samples` (in time order) against `course`.
 pub fn score(course: &Course, samples: &[Sample]) -> Result<Score, ScoreError> {
     let d = course

@@ -110,6 +110,20 @@ impl FixedStepClock {
         self.steps
     }
 
+    /// A one-line throughput report after `frames` frames in `wall` seconds of wall time
+    /// (`fly --bench`).
+    pub fn bench_summary(&self, frames: u64, wall: f64) -> String {
+        let steps = self.steps;
+        format!(
+            "fly: {frames} frames in {wall:.2} s = {:.1} frames/s; {steps} physics steps = {:.0} steps/s ({:.2}x real time at {} steps/s); {:.2} s of catch-up dropped",
+            frames as f64 / wall,
+            steps as f64 / wall,
+            steps as f64 * self.dt / wall,
+            (1.0 / self.dt).round() as u32,
+            self.dropped_s
+        )
+    }
+
     /// Restarts the accumulator and counters (after a reset to the start).
     pub fn reset(&mut self) {
         self.accumulator = 0.0;

@@ -494,13 +494,26 @@ impl Session {
             arr[ti.axis.index()] += ti.value(self.state.time);
             u = PilotInputs::from_array(arr);
         }
+        // Beyond travel is clamped here, so sinks record what the model applies (a
+        // non-finite input is left for the model to refuse).
+        if let Ok(c) = u.clamped() {
+            u = c;
+        }
         let wind = self.step_wind();
         let env = self
             .scenario
             .environment(wind, self.wheel_brake, self.engines_failed);
-        let out = match self.heli.step(&self.state, &u, &env, dt) {
+        let out = match self.heli.step(&self.state, &u, &env, dt).and_then(|o| {
+            match self.heli.envelope_exit(&o.state, &o.at_start) {
+                Some(exit) => Err(StepError::Envelope(exit)),
+                None => Ok(o),
+            }
+        }) {
             Ok(o) => o,
             Err(e) => {
+                for s in &mut self.sinks {
+                    s.stopped(&e.to_string());
+                }
                 self.failed = Some(e.clone());
                 return Err(e.into());
             }
@@ -591,8 +604,19 @@ impl Session {
     }
 
     /// Back to the start: state, inputs, scripted pilot, clock, live MTE detector. Sinks
-    /// stay attached.
-    pub fn reset(&mut self) {
+    /// stay attached and are told ([`Sink::reset`]); the first sink failure is returned.
+    pub fn reset(&mut self) -> Result<(), SessionError> {
+        let mut first = None;
+        for s in &mut self.sinks {
+            if let Err(source) = s.reset()
+                && first.is_none()
+            {
+                first = Some(SessionError::Sink {
+                    name: s.name().to_string(),
+                    source,
+                });
+            }
+        }
         self.state = self.start.state;
         self.inputs = self.start.inputs;
         self.applied = self.start.inputs;
@@ -605,6 +629,7 @@ impl Session {
         self.events = Events::NONE;
         self.failed = None;
         self.engines_failed = [false; 2];
+        first.map_or(Ok(()), Err)
     }
 
     /// Ends the session: finishes every sink (flush, close), all of them even if one fails;

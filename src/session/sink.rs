@@ -38,6 +38,14 @@ pub trait Sink {
     fn name(&self) -> &str;
     /// Called once per fixed step, in attachment order, after the step succeeded.
     fn on_step(&mut self, step: &StepData<'_>) -> Result<(), SinkError>;
+    /// Called when the host resets the run to its start ([`Session::reset`](super::Session::reset)):
+    /// time starts again (the recorder marks it, so times never silently go backwards).
+    fn reset(&mut self) -> Result<(), SinkError> {
+        Ok(())
+    }
+    /// Called once when the run stops early (the model failed or left its validity envelope),
+    /// with why; [`Sink::finish`] still follows.
+    fn stopped(&mut self, _why: &str) {}
     /// Called when the host ends the session (flush, close). Must keep what was written.
     fn finish(&mut self) -> Result<(), SinkError> {
         Ok(())

@@ -51,6 +51,9 @@ pub struct Course {
     /// Things to draw.
     #[serde(default)]
     pub markers: Vec<Marker>,
+    /// The TOML text it was read from (recorded with every run flown on it).
+    #[serde(skip)]
+    pub source_text: String,
 }
 
 /// Suggested initial condition for the MTE.
@@ -346,14 +349,9 @@ fn default_cone_height() -> f64 {
 /// Why a course could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum CourseError {
-    /// The file could not be read.
-    #[error("cannot read course file {path}: {source} (check the path and its permissions)")]
-    Read {
-        /// The path.
-        path: String,
-        /// The IO error.
-        source: std::io::Error,
-    },
+    /// The file could not be read (or is too large, or not text).
+    #[error("cannot read the course file: {0} (check the path and its permissions)")]
+    Read(#[from] crate::io::files::FileError),
     /// The TOML was malformed or did not match the schema.
     #[error("invalid course file {source_name}: {message}")]
     Parse {
@@ -434,19 +432,32 @@ impl Course {
     }
 
     fn load_file(path: &Path) -> Result<Course, CourseError> {
-        let text = std::fs::read_to_string(path).map_err(|source| CourseError::Read {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = crate::io::files::read_text_limited(
+            path,
+            "a course file",
+            crate::io::files::TEXT_FILE_LIMIT,
+        )?;
         Course::from_toml_str(&text, &path.display().to_string())
     }
 
     /// Parse a course from TOML text; `source_name` names the file in error messages.
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Course, CourseError> {
-        let course: Course = toml::from_str(text).map_err(|e| CourseError::Parse {
+        // Every number at once, before the schema: finite and of airfield size.
+        if let Ok(table) = toml::from_str::<toml::Table>(text)
+            && let Some((key, x)) = bad_number(&toml::Value::Table(table), "")
+        {
+            return Err(CourseError::Invalid {
+                source_name: source_name.to_owned(),
+                message: format!(
+                    "{key} = {x}: every number in a course file must be finite and within ±{MAX_COURSE_NUMBER} (m, s, deg)"
+                ),
+            });
+        }
+        let mut course: Course = toml::from_str(text).map_err(|e| CourseError::Parse {
             source_name: source_name.to_owned(),
-            message: e.to_string(),
+            message: crate::io::files::excerpt(&e.to_string(), 600),
         })?;
+        course.source_text = text.to_owned();
         course.validate().map_err(|message| CourseError::Invalid {
             source_name: source_name.to_owned(),
             message,
@@ -515,6 +526,36 @@ impl Marker {
             .iter()
             .find(|(_, v)| !(*v > 0.0 && v.is_finite()))
             .map(|(k, _)| *k)
+    }
+}
+
+/// Largest magnitude of any number in a course file (m, s or deg): 100 km, far beyond any
+/// course, and small enough for the obstacle grid.
+pub const MAX_COURSE_NUMBER: f64 = 1e5;
+
+/// The first number in `v` (key path `at`) that is not finite or beyond
+/// [`MAX_COURSE_NUMBER`].
+fn bad_number(v: &toml::Value, at: &str) -> Option<(String, f64)> {
+    match v {
+        toml::Value::Float(x) if x.is_nan() || x.abs() > MAX_COURSE_NUMBER => {
+            Some((at.to_owned(), *x))
+        }
+        toml::Value::Integer(i) if i.unsigned_abs() > MAX_COURSE_NUMBER as u64 => {
+            Some((at.to_owned(), *i as f64))
+        }
+        toml::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| bad_number(x, &format!("{at}[{i}]"))),
+        toml::Value::Table(t) => t.iter().find_map(|(k, x)| {
+            let key = if at.is_empty() {
+                k.clone()
+            } else {
+                format!("{at}.{k}")
+            };
+            bad_number(x, &key)
+        }),
+        _ => None,
     }
 }
 

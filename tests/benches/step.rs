@@ -78,7 +78,7 @@ fn benches(c: &mut Criterion) {
     let mut session = Session::new(heli.clone(), Scenario::new(None), trimmed).expect("trim");
     c.bench_function("session_step_0kt_airfield", |b| {
         b.iter(|| {
-            session.reset();
+            session.reset().expect("reset");
             black_box(session.step().expect("step"))
         })
     });

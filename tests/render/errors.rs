@@ -60,6 +60,15 @@ fn zero_or_huge_sizes_are_rejected() {
 }
 
 #[test]
+fn frames_beyond_8k_are_an_error_not_an_abort() {
+    // Issue 12: 12000x12000 passed the per-side limit and aborted inside wgpu (out of memory).
+    let g = gpu();
+    let err = Offscreen::new(g, 12000, 12000).unwrap_err();
+    assert!(matches!(err, RenderError::TooManyPixels { .. }), "{err}");
+    assert!(err.to_string().contains("7680x4320"), "{err}");
+}
+
+#[test]
 fn the_test_adapter_is_software() {
     let g = gpu();
     assert!(

@@ -19,7 +19,8 @@ fn rotorsim(args: &[&str]) -> (bool, String, String) {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("rotorsim-replay-{}", std::process::id()));
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("rotorsim-replay-{}", std::process::id()));
     std::fs::create_dir_all(&d).expect("tmp");
     d.join(name)
 }
@@ -138,6 +139,47 @@ fn autopilot_score_replay_end_to_end() {
     args.extend(common);
     let (ok, _, err) = rotorsim(&args);
     assert!(ok, "{err}");
+}
+
+#[test]
+fn replay_never_leaves_stale_frames() {
+    // Issue 12: a shorter replay into a folder of older frames left them there silently.
+    let run = tmp("stale.csv");
+    let run_s = run.to_str().expect("utf8");
+    let (ok, out, err) = rotorsim(&["simulate", "--duration", "1", "--out", run_s]);
+    assert!(ok, "{out}{err}");
+    let dir = tmp("stale_frames");
+    let dir_s = dir.to_str().expect("utf8");
+    let args = |end: &'static str| {
+        [
+            "replay",
+            run_s,
+            "--out",
+            dir_s,
+            "--fps",
+            "10",
+            "--end",
+            end,
+            "--width",
+            "32",
+            "--height",
+            "24",
+            "--from-states",
+        ]
+    };
+    let (ok, _, err) = rotorsim(&args("0.5"));
+    assert!(ok, "{err}");
+    assert_eq!(frames(&dir).len(), 5);
+    let (ok, _, err) = rotorsim(&args("0.2"));
+    assert!(
+        !ok && err.contains("earlier run") && err.contains("--force"),
+        "{err}"
+    );
+    let mut forced = args("0.2").to_vec();
+    forced.push("--force");
+    let (ok, _, err) = rotorsim(&forced);
+    assert!(ok && err.contains("deleted 5 frames"), "{err}");
+    assert_eq!(frames(&dir).len(), 2);
 }
 
 #[test]

@@ -9,7 +9,8 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("rotorsim-window-{}", std::process::id()));
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("rotorsim-window-{}", std::process::id()));
     std::fs::create_dir_all(&d).expect("tmp");
     d.join(name)
 }
@@ -128,6 +129,27 @@ fn a_missing_device_falls_back_to_the_keyboard_with_a_message() {
         out.contains("NOT FOUND - KEYBOARD") || out.contains("joysticks unavailable"),
         "{out}"
     );
+}
+
+#[test]
+fn no_display_never_destroys_an_earlier_recording() {
+    // Issue 12: `fly --record run.csv` used to truncate the file before the window opened.
+    let run = tmp("earlier.csv");
+    std::fs::write(&run, "an earlier run\n").expect("write");
+    let p = run.to_str().expect("utf8");
+    let no_display = [("DISPLAY", None), ("WAYLAND_DISPLAY", None)];
+    let (ok, out) = rotorsim(&["fly", "--record", p], &no_display);
+    assert!(
+        !ok && out.contains("exists") && out.contains("--force"),
+        "{out}"
+    );
+    let (ok, out) = rotorsim(&["fly", "--record", p, "--force"], &no_display);
+    assert!(!ok && out.contains("xvfb-run"), "{out}");
+    assert_eq!(
+        std::fs::read_to_string(&run).expect("read"),
+        "an earlier run\n"
+    );
+    assert!(!tmp("earlier.csv.partial").exists());
 }
 
 #[test]

@@ -92,6 +92,6 @@ fn nan_and_out_of_range_values_name_the_key() {
 fn missing_file_is_a_clear_error() {
     let e =
         load_helicopter(Some(std::path::Path::new("/nonexistent/heli.toml"))).expect_err("missing");
-    assert!(matches!(e, ConfigError::Read { .. }));
+    assert!(matches!(e, ConfigError::Read(_)));
     assert!(e.to_string().contains("/nonexistent/heli.toml"));
 }

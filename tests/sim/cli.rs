@@ -82,7 +82,8 @@ fn bad_arguments_are_clear_errors() {
 
 #[test]
 fn a_bad_config_file_names_its_key() {
-    let dir = std::env::temp_dir().join(format!("rotorsim-cli-{}", std::process::id()));
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("rotorsim-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
     let path = dir.join("bad.toml");
     std::fs::write(
@@ -105,7 +106,8 @@ fn a_bad_config_file_names_its_key() {
 
 #[test]
 fn simulate_writes_one_row_per_step_and_reports_speed() {
-    let path = std::env::temp_dir().join(format!("rotorsim-sim-{}.csv", std::process::id()));
+    let path = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("rotorsim-sim-{}.csv", std::process::id()));
     let (ok, stdout, err) = rotorsim(&[
         "simulate",
         "--speed",
@@ -155,7 +157,8 @@ fn linearize_json_lists_named_eigenvalues() {
 }
 
 fn scratch(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("rotorsim-cli-{}-{name}", std::process::id()));
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("rotorsim-cli-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).expect("tmp");
     d

@@ -8,6 +8,7 @@ mod common;
 mod determinism;
 mod drive;
 mod gear;
+mod hostile;
 mod hq;
 mod laws;
 mod linearize;

@@ -70,11 +70,16 @@ fn a_file_cut_anywhere_keeps_every_complete_line() {
     for cut in (header_end + 1..text.len()).step_by(97) {
         let part = &text[..cut];
         let r = parse(part, "cut.csv");
-        let complete = part[header_end..].matches('\n').count();
+        let complete = part[header_end..]
+            .split_inclusive('\n')
+            .filter(|l| l.ends_with('\n') && !l.starts_with('#'))
+            .count();
         match r {
             Ok(r) => {
                 assert_eq!(r.rows.len(), complete, "cut at {cut}");
                 assert_eq!(r.truncated, !part.ends_with('\n'));
+                // Whole only with the whole end marker.
+                assert_eq!(r.incomplete().is_none(), cut == text.len(), "cut at {cut}");
             }
             Err(e) => assert!(complete == 0, "cut at {cut}: {e}"),
         }

@@ -128,7 +128,7 @@ fn advance_runs_the_owed_steps_with_a_bounded_catch_up() {
     s.clock_mut().set_paused(true);
     assert_eq!(s.advance(1.0).expect("advance").steps, 0);
     // Reset: back to the start state, bit for bit.
-    s.reset();
+    s.reset().expect("reset");
     assert_eq!(s.state().to_vector(), s.start().state.to_vector());
     assert_eq!(s.time(), s.start().state.time);
 }
@@ -154,7 +154,7 @@ fn a_model_stop_is_reported_once_and_cleared_by_reset() {
     );
     assert!(s.stopped().is_some());
     assert!(matches!(s.step(), Err(SessionError::Model(_))));
-    s.reset();
+    s.reset().expect("reset");
     s.set_inputs(s.start().inputs);
     assert!(s.stopped().is_none());
     assert!(s.step().is_ok());
@@ -261,9 +261,45 @@ fn engine_failures_are_recorded_replayed_and_reset() {
         .collect();
     assert_eq!(masks, [[false, false], [true, false], [true, true]]);
     rec.verify(&heli).expect("the failures replay bit for bit");
-    session.reset();
+    session.reset().expect("reset");
     assert_eq!(session.engines_failed(), [false, false]);
     assert_eq!(session.cycle_engine_failure(), "ENGINE 1 FAILED");
     assert_eq!(session.cycle_engine_failure(), "BOTH ENGINES FAILED");
     assert_eq!(session.cycle_engine_failure(), "ENGINES RESTORED");
+}
+
+/// Issue 12: a reset while recording (fly's R) used to write times that go backwards, which
+/// made the whole file unreadable. The recorder marks the reset; the reader keeps the last
+/// attempt (the earlier one stays in the file), says so, and it still replays bit for bit.
+#[test]
+fn a_reset_while_recording_keeps_the_file_readable() {
+    let heli = Helicopter::uh60a();
+    let mut session =
+        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
+    let buf = Shared::default();
+    let meta = Meta {
+        format_version: rotorsim::record::FORMAT_VERSION,
+        dt_s: DEFAULT_DT,
+        course: "none".into(),
+        ..Default::default()
+    };
+    session.attach(Box::new(
+        Recorder::new(buf.clone(), &meta, &heli).expect("header"),
+    ));
+    for _ in 0..100 {
+        session.step().expect("step");
+    }
+    session.reset().expect("reset");
+    for _ in 0..40 {
+        session.step().expect("step");
+    }
+    session.finish().expect("finish");
+    let text = String::from_utf8(buf.0.lock().expect("buffer").clone()).expect("utf8");
+    assert_eq!(text.matches("\n# reset = after row 100\n").count(), 1);
+    let rec = parse(&text, "reset.csv").expect("a reset file reads");
+    assert_eq!((rec.rows.len(), rec.resets), (40, 1));
+    assert!(rec.incomplete().is_none());
+    assert!(rec.warnings()[0].contains("reset 1 times"));
+    rec.verify(&heli)
+        .expect("the last attempt replays bit for bit");
 }

@@ -212,7 +212,8 @@ impl ContactWorld {
         let hi = w.obstacles.iter().fold([f64::NEG_INFINITY; 2], |a, o| {
             [a[0].max(o.aabb.1.x), a[1].max(o.aabb.1.y)]
         });
-        let n = |i: usize| (((hi[i] - lo[i]) / GRID_CELL_M).floor() as usize + 1).min(4096);
+        // At most 4096 cells a side, whatever the extent (a non-finite one included).
+        let n = |i: usize| ((hi[i] - lo[i]) / GRID_CELL_M).floor().clamp(0.0, 4095.0) as usize + 1;
         w.grid_origin = lo;
         w.grid_size = [n(0), n(1)];
         w.cells = vec![Vec::new(); w.grid_size[0] * w.grid_size[1]];

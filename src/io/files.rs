@@ -1,0 +1,233 @@
+//! Files at the boundary: bounded text reads (a size limit, no binary), short excerpts for
+//! error messages, and outputs that never destroy what is already there — a new file is
+//! written beside its target as `NAME.partial` and renamed into place only when it is whole;
+//! an existing file is replaced only when the caller says so (`--force`).
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// Largest parameter, course, mapping or data file read (bytes).
+pub const TEXT_FILE_LIMIT: u64 = 4 << 20;
+/// Largest recording read (bytes): about 4.5 hours at the default step.
+pub const RECORDING_LIMIT: u64 = 2 << 30;
+
+/// A file that cannot be read or written as asked.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FileError {
+    /// The operating system refused.
+    #[error("{path}: {what}: {reason}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What was being done.
+        what: String,
+        /// The system's reason.
+        reason: String,
+    },
+    /// Larger than the reader accepts.
+    #[error(
+        "{path}: larger than {limit} bytes, the most rotorsim reads for {what}: is it the right file?"
+    )]
+    TooLarge {
+        /// The file.
+        path: String,
+        /// What it was read as.
+        what: String,
+        /// The limit (bytes).
+        limit: u64,
+    },
+    /// Not text.
+    #[error(
+        "{path}: not a text file (NUL byte at byte {offset}, or invalid UTF-8): {what} must be text"
+    )]
+    Binary {
+        /// The file.
+        path: String,
+        /// What it was read as.
+        what: String,
+        /// Where the first bad byte is.
+        offset: usize,
+    },
+    /// The output exists and may not be replaced.
+    #[error("{path} exists: pass --force to replace it, or choose another path")]
+    Exists {
+        /// The file.
+        path: String,
+    },
+}
+
+fn io_error(path: &Path, what: &str, e: &std::io::Error) -> FileError {
+    FileError::Io {
+        path: path.display().to_string(),
+        what: what.into(),
+        reason: e.to_string(),
+    }
+}
+
+/// Reads the text file at `path` (read as `what`, e.g. "a course file"), refusing more than
+/// `limit` bytes (it reads at most `limit + 1`, so `/dev/zero` is safe) and binary data.
+pub fn read_text_limited(path: &Path, what: &str, limit: u64) -> Result<String, FileError> {
+    let f = std::fs::File::open(path).map_err(|e| io_error(path, "cannot open it", &e))?;
+    let too_large = || FileError::TooLarge {
+        path: path.display().to_string(),
+        what: what.into(),
+        limit,
+    };
+    // A regular file says its size: refuse it unread (a sparse 2 GB file costs nothing).
+    if f.metadata().is_ok_and(|m| m.is_file() && m.len() > limit) {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::new();
+    f.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| io_error(path, "cannot read it", &e))?;
+    if bytes.len() as u64 > limit {
+        return Err(too_large());
+    }
+    let binary = |offset| FileError::Binary {
+        path: path.display().to_string(),
+        what: what.into(),
+        offset,
+    };
+    if let Some(i) = bytes.iter().position(|&b| b == 0) {
+        return Err(binary(i));
+    }
+    String::from_utf8(bytes).map_err(|e| binary(e.utf8_error().valid_up_to()))
+}
+
+/// At most `max_chars` characters of `text` for an error message, control characters
+/// shown as `?`, with `…` when cut.
+pub fn excerpt(text: &str, max_chars: usize) -> String {
+    let mut out: String = text
+        .chars()
+        .take(max_chars)
+        .map(|c| if c.is_control() && c != '\n' { '?' } else { c })
+        .collect();
+    if text.chars().nth(max_chars).is_some() {
+        out.push('…');
+    }
+    out
+}
+
+/// An output being written: the bytes go to `NAME.partial` beside the target, which
+/// [`Output::commit`] renames into place. A run that dies leaves the target as it was and
+/// its data in the `.partial` file.
+#[derive(Debug)]
+pub struct Output {
+    target: PathBuf,
+    partial: PathBuf,
+}
+
+impl Output {
+    /// Reserves `target`: refuses an existing one unless `force`, and creates the partial file
+    /// (so an unwritable directory fails now, before any work). Returns the open file.
+    pub fn create(target: &Path, force: bool) -> Result<(Self, std::fs::File), FileError> {
+        if target.is_dir() {
+            return Err(FileError::Io {
+                path: target.display().to_string(),
+                what: "cannot write it".into(),
+                reason: "it is a directory; give a file name".into(),
+            });
+        }
+        if target.exists() && !force {
+            return Err(FileError::Exists {
+                path: target.display().to_string(),
+            });
+        }
+        let mut name = target.file_name().unwrap_or_default().to_os_string();
+        name.push(".partial");
+        let partial = target.with_file_name(name);
+        let file = std::fs::File::create(&partial).map_err(|e| {
+            io_error(
+                &partial,
+                "cannot create it (check the directory exists and is writable)",
+                &e,
+            )
+        })?;
+        Ok((
+            Self {
+                target: target.to_path_buf(),
+                partial,
+            },
+            file,
+        ))
+    }
+
+    /// What [`Output::create`] would refuse, checked now without keeping a file: the target
+    /// exists (without `force`), is a directory, or cannot be written beside.
+    pub fn check(target: &Path, force: bool) -> Result<(), FileError> {
+        Self::create(target, force).map(|(out, _)| out.discard())
+    }
+
+    /// The file being written.
+    pub fn partial(&self) -> &Path {
+        &self.partial
+    }
+
+    /// The target.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+
+    /// Renames the finished file into place.
+    pub fn commit(self) -> Result<PathBuf, FileError> {
+        std::fs::rename(&self.partial, &self.target).map_err(|e| {
+            io_error(
+                &self.partial,
+                &format!(
+                    "cannot rename it to {} (the data is kept in it)",
+                    self.target.display()
+                ),
+                &e,
+            )
+        })?;
+        Ok(self.target)
+    }
+
+    /// Removes the partial file (nothing worth keeping was written).
+    pub fn discard(self) {
+        let _ = std::fs::remove_file(&self.partial);
+    }
+}
+
+/// Writes `bytes` to `path` whole or not at all (through a `.partial` file), replacing it.
+pub fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
+    use std::io::Write;
+    let (out, mut f) = Output::create(path, true)?;
+    if let Err(e) = f.write_all(bytes).and_then(|()| f.sync_data()) {
+        let err = io_error(out.partial(), "cannot write it", &e);
+        out.discard();
+        return Err(err);
+    }
+    out.commit().map(|_| ())
+}
+
+/// Makes `dir` ready for a new numbered frame sequence (`frame_00000.png`, …): creates it,
+/// and refuses if it holds frames of an earlier run, unless `force`, which deletes them first
+/// (so no stale frame is left after the new ones). Returns how many were deleted.
+pub fn prepare_frame_dir(dir: &Path, force: bool) -> Result<usize, FileError> {
+    std::fs::create_dir_all(dir).map_err(|e| io_error(dir, "cannot create it", &e))?;
+    let old: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| io_error(dir, "cannot list it", &e))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with("frame_") && n.ends_with(".png"))
+        })
+        .collect();
+    if old.is_empty() {
+        return Ok(0);
+    }
+    if !force {
+        return Err(FileError::Io {
+            path: dir.display().to_string(),
+            what: format!("holds {} frames (frame_*.png) of an earlier run", old.len()),
+            reason: "pass --force to delete them first, or choose another --out".into(),
+        });
+    }
+    for p in &old {
+        std::fs::remove_file(p).map_err(|e| io_error(p, "cannot delete the old frame", &e))?;
+    }
+    Ok(old.len())
+}

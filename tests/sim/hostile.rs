@@ -1,0 +1,405 @@
+//! The hostile-input pass (issue 12): one test per class of fault and per instance found —
+//! data loss, silent wrong results, physics outside the model's validity, panics, unbounded
+//! resources, messages, set-up. Each failed before its fix; each runs the real binary or the
+//! library as a user would. No tolerance here: every check is exact.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use rotorsim::record::Recording;
+
+fn rotorsim(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+        .args(args)
+        .output()
+        .expect("run rotorsim");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+/// A fresh scratch directory under cargo's target/tmp (never the system /tmp).
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("hostile-{name}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("scratch dir");
+    d
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+fn simulate(out: &Path, extra: &[&str]) -> (bool, String, String) {
+    let mut args = vec!["simulate", "--out", s(out)];
+    if !extra.contains(&"--duration") {
+        args.extend(["--duration", "1"]);
+    }
+    args.extend_from_slice(extra);
+    rotorsim(&args)
+}
+
+// --- 1. Data loss -------------------------------------------------------------------------
+
+#[test]
+fn a_recording_is_never_replaced_without_force() {
+    let d = scratch("overwrite");
+    let run = d.join("run.csv");
+    std::fs::write(&run, "an earlier run\n").expect("write");
+    let (ok, _, err) = simulate(&run, &[]);
+    assert!(!ok);
+    assert!(err.contains("exists") && err.contains("--force"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(&run).expect("read"),
+        "an earlier run\n"
+    );
+    let (ok, _, err) = simulate(&run, &["--force"]);
+    assert!(ok, "{err}");
+    assert!(
+        Recording::read(&run)
+            .expect("readable")
+            .incomplete()
+            .is_none()
+    );
+    // Written beside it and renamed into place: no partial file is left behind.
+    assert!(!d.join("run.csv.partial").exists());
+}
+
+#[test]
+fn rating_a_recording_cut_mid_line_keeps_it_readable() {
+    let d = scratch("rate-cut");
+    let run = d.join("run.csv");
+    assert!(simulate(&run, &[]).0);
+    // A crash: the file ends inside a data row (cut 1,000 bytes before the end marker).
+    let text = std::fs::read_to_string(&run).expect("read");
+    let cut = text.rfind("# end").expect("end marker") - 1000;
+    std::fs::write(&run, &text[..cut]).expect("cut");
+    let rows_before = Recording::read(&run).expect("cut file reads").rows.len();
+    let (ok, _, err) = rotorsim(&[
+        "rate",
+        s(&run),
+        "--scale",
+        "iai",
+        "--value",
+        "3",
+        "--comment",
+        "nan",
+    ]);
+    assert!(ok, "{err}");
+    let r = Recording::read(&run).expect("still readable after the rating");
+    assert_eq!(r.rows.len(), rows_before);
+    assert_eq!(r.ratings(), vec!["scale=iai value=3 comment=nan"]);
+}
+
+// --- 2. Silent wrong results --------------------------------------------------------------
+
+#[test]
+fn a_run_flown_on_a_course_file_is_scored_against_that_file() {
+    let d = scratch("course-file");
+    // The bundled remask with a heading tolerance no flight meets (0.01°/0.02°).
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/courses/vertical_remask.toml"
+    ))
+    .expect("course");
+    let tight = text.replacen(
+        "desired = 10.0\nadequate = 15.0",
+        "desired = 0.01\nadequate = 0.02",
+        1,
+    );
+    assert_ne!(
+        tight, text,
+        "the heading tolerance moved in the course file"
+    );
+    let course = d.join("tight.toml");
+    std::fs::write(&course, &tight).expect("write");
+    let run = d.join("run.csv");
+    let (ok, flown, err) = rotorsim(&["autopilot", "--course", s(&course), "--out", s(&run)]);
+    assert!(ok, "{err}");
+    assert!(flown.contains("overall: not_adequate"), "{flown}");
+    // Later, with the course file gone: the score comes from the course recorded in the run.
+    std::fs::remove_file(&course).expect("rm");
+    let (ok, later, err) = rotorsim(&["score", s(&run)]);
+    assert!(ok, "{err}");
+    assert!(later.contains("overall: not_adequate"), "{later}");
+    // Against the bundled course on purpose: allowed, and said.
+    let (ok, bundled, err) = rotorsim(&["score", s(&run), "--course", "vertical-remask"]);
+    assert!(ok, "{err}");
+    assert!(err.contains("not the course the run was flown on"), "{err}");
+    assert!(!bundled.contains("overall: not_adequate"), "{bundled}");
+    // And the replay's verification rebuilds the same airfield: no false divergence.
+    let r = Recording::read(&run).expect("read");
+    r.verify(&rotorsim::model::Helicopter::uh60a())
+        .expect("bit-for-bit on the recorded course");
+}
+
+#[test]
+fn a_recording_without_its_end_marker_is_reported_incomplete() {
+    let d = scratch("no-end");
+    let run = d.join("run.csv");
+    assert!(simulate(&run, &[]).0);
+    let text = std::fs::read_to_string(&run).expect("read");
+    // Killed at a line end: every row whole, the end marker missing.
+    std::fs::write(&run, &text[..text.rfind("# end").expect("end")]).expect("cut");
+    let r = Recording::read(&run).expect("reads");
+    assert!(
+        r.incomplete()
+            .expect("incomplete")
+            .contains("no end marker")
+    );
+    let (_, _, err) = rotorsim(&["score", s(&run)]);
+    assert!(err.contains("incomplete"), "{err}");
+}
+
+#[test]
+fn inputs_beyond_travel_are_recorded_as_applied() {
+    let d = scratch("clamp");
+    let run = d.join("run.csv");
+    let (ok, _, err) = simulate(
+        &run,
+        &[
+            "--input",
+            "step",
+            "--axis",
+            "collective",
+            "--amplitude-pct",
+            "1000",
+            "--input-start-s",
+            "0.1",
+        ],
+    );
+    assert!(ok, "{err}");
+    let r = Recording::read(&run).expect("read");
+    let top = r
+        .rows
+        .iter()
+        .map(|row| row.inputs.collective_pct)
+        .fold(0.0, f64::max);
+    assert_eq!(
+        top, 100.0,
+        "the model clamps at 100 %; the recording must say 100 %"
+    );
+}
+
+#[test]
+fn non_finite_numbers_are_refused_on_every_option() {
+    for args in [
+        &["replay", "run.csv", "--out", "x", "--start", "nan"][..],
+        &["replay", "run.csv", "--out", "x", "--end=NaN"][..],
+        &["trim", "--speeds", "inf"][..],
+        &["simulate", "--out", "x.csv", "--duration", "-inf"][..],
+    ] {
+        let (ok, _, err) = rotorsim(args);
+        assert!(!ok, "{args:?}");
+        assert!(err.contains("not a finite number"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn score_csv_is_csv() {
+    let d = scratch("score-csv");
+    let run = d.join("run.csv");
+    let (ok, _, err) = rotorsim(&["autopilot", "--out", s(&run)]);
+    assert!(ok, "{err}");
+    let (ok, out, err) = rotorsim(&["score", s(&run), "--format", "csv"]);
+    assert!(ok, "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(
+        lines[0],
+        "criterion,desired,adequate,worst,at_s,result,unit"
+    );
+    assert!(lines.iter().all(|l| l.split(',').count() == 7), "{out}");
+    assert!(lines.last().expect("rows").starts_with("overall,"));
+}
+
+// --- 3. Physics outside the model's validity ----------------------------------------------
+
+#[test]
+fn a_run_that_leaves_the_validity_envelope_stops_there_and_keeps_its_data() {
+    let d = scratch("envelope");
+    let run = d.join("run.csv");
+    // The issue's case: the bare airframe diverges after an 80 kt longitudinal doublet.
+    let (ok, _, err) = rotorsim(&[
+        "simulate",
+        "--model",
+        "thesis",
+        "--speed",
+        "80",
+        "--input",
+        "doublet",
+        "--axis",
+        "lon",
+        "--amplitude-pct",
+        "10",
+        "--duration",
+        "600",
+        "--out",
+        s(&run),
+    ]);
+    assert!(!ok);
+    assert!(err.contains("validity envelope at t = "), "{err}");
+    let r = Recording::read(&run).expect("the data up to the exit is kept");
+    let end = r.end.clone().expect("end marker");
+    assert!(end.starts_with("stopped"), "{end}");
+    let last = r.rows.last().expect("rows").state.time;
+    assert!(last > 5.0 && last < 600.0, "stopped at {last} s");
+    // Every recorded state is inside the envelope: yaw rates stay physical.
+    let worst = r
+        .rows
+        .iter()
+        .map(|row| row.state.angular_velocity_body.norm())
+        .fold(0.0, f64::max);
+    assert!(worst <= 200f64.to_radians(), "{worst} rad/s recorded");
+}
+
+// --- 4. Panics ----------------------------------------------------------------------------
+
+#[test]
+fn a_closed_stdout_ends_quietly() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+        .args(["trim", "--format", "csv"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    // `| head -0`: the reader goes away before anything is read.
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("wait");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(out.status.success(), "{err}");
+}
+
+#[test]
+fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
+    let d = scratch("inf-marker");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/courses/vertical_remask.toml"
+    ))
+    .expect("course");
+    let i = text.find("[[markers]]").expect("a marker");
+    let j = i + text[i..].find("ground_ned_m = [").expect("marker position") + 16;
+    let bad = format!("{}inf, {}", &text[..j], &text[j..]);
+    let course = d.join("inf.toml");
+    std::fs::write(&course, bad).expect("write");
+    let (ok, _, err) = rotorsim(&[
+        "autopilot",
+        "--course",
+        s(&course),
+        "--out",
+        s(&d.join("r.csv")),
+    ]);
+    assert!(!ok);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        err.contains("markers[") && err.contains("must be finite"),
+        "{err}"
+    );
+}
+
+// --- 5. Unbounded resources ---------------------------------------------------------------
+
+#[test]
+fn oversized_and_binary_files_are_refused_unread() {
+    let d = scratch("big");
+    // A 2 GB sparse "recording" costs no disk and must cost no memory either.
+    let big = d.join("big.csv");
+    std::fs::File::create(&big)
+        .and_then(|f| f.set_len(rotorsim::io::files::RECORDING_LIMIT + 1))
+        .expect("sparse file");
+    let (ok, _, err) = rotorsim(&["score", s(&big)]);
+    assert!(!ok);
+    assert!(err.contains("larger than") && err.len() < 400, "{err}");
+    // A 4 kB NUL file as a parameter file: named as binary, not echoed.
+    let nul = d.join("nul.toml");
+    std::fs::write(&nul, vec![0u8; 4096]).expect("write");
+    let (ok, _, err) = rotorsim(&["trim", "--config", s(&nul)]);
+    assert!(!ok);
+    assert!(err.contains("not a text file") && err.len() < 400, "{err}");
+    // /dev/zero as a course: read at most the limit, then refused.
+    let (ok, _, err) = rotorsim(&[
+        "autopilot",
+        "--course",
+        "/dev/zero",
+        "--out",
+        s(&d.join("r.csv")),
+    ]);
+    assert!(!ok);
+    assert!(err.contains("/dev/zero") && err.len() < 400, "{err}");
+}
+
+#[test]
+fn a_recording_header_never_names_a_file_to_read() {
+    let d = scratch("header-course");
+    let run = d.join("run.csv");
+    assert!(simulate(&run, &[]).0);
+    let text = std::fs::read_to_string(&run).expect("read");
+    std::fs::write(
+        &run,
+        text.replacen("# course = none", "# course = /dev/zero", 1),
+    )
+    .expect("write");
+    let (ok, _, err) = rotorsim(&["score", s(&run)]);
+    assert!(!ok);
+    assert!(err.contains("/dev/zero") && err.len() < 600, "{err}");
+}
+
+#[test]
+fn runs_beyond_what_can_be_read_back_are_refused_up_front() {
+    let d = scratch("huge");
+    let run = d.join("run.csv");
+    let (ok, _, err) = simulate(&run, &["--duration", "1e5"]);
+    assert!(!ok);
+    assert!(err.contains("MB") && err.contains("shorten"), "{err}");
+    assert!(!run.exists() && !d.join("run.csv.partial").exists());
+    let (ok, _, err) = rotorsim(&[
+        "analyze",
+        "--axis",
+        "roll",
+        "--out",
+        s(&d.join("a")),
+        "--sweep-s",
+        "1e6",
+    ]);
+    assert!(!ok);
+    assert!(err.contains("longer than"), "{err}");
+}
+
+// --- 6. Messages --------------------------------------------------------------------------
+
+#[test]
+fn negative_numbers_are_values() {
+    let (ok, _, err) = rotorsim(&["trim", "--speeds", "-10,0"]);
+    assert!(!ok);
+    assert!(err.contains("-10") && err.contains("0..150"), "{err}");
+    let (ok, out, err) = rotorsim(&["trim", "--speeds", "0", "--climb-fpm", "-500"]);
+    assert!(ok, "{err}");
+    assert_eq!(out.lines().count(), 2);
+}
+
+// --- 7. Set-up ----------------------------------------------------------------------------
+
+#[test]
+fn no_test_writes_to_the_system_temp_dir() {
+    // Every test scratch lives under target/tmp (CARGO_TARGET_TMPDIR), removed with target.
+    let mut offenders = Vec::new();
+    for dir in [
+        "tests/sim",
+        "tests/render",
+        "tests/benches",
+        "tests/examples",
+    ] {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+        for e in std::fs::read_dir(&dir).expect("tests dir") {
+            let p = e.expect("entry").path();
+            let text = std::fs::read_to_string(&p).unwrap_or_default();
+            if text.contains(concat!("env::", "temp_dir")) || text.contains(concat!("\"/", "tmp")) {
+                offenders.push(p);
+            }
+        }
+    }
+    assert!(offenders.is_empty(), "{offenders:?}");
+}
