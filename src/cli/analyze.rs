@@ -77,7 +77,7 @@ pub struct AnalyzeArgs {
 }
 
 fn write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    std::fs::write(path, bytes).with_context(|| format!("cannot write {}", path.display()))
+    Ok(rotorsim::io::files::write_whole(path, bytes)?)
 }
 
 /// Runs the subcommand.

@@ -103,9 +103,13 @@ impl ModelArgs {
 
     /// Fills the options not given from a recording's metadata (replay rebuilds the run).
     pub fn or_recorded(&self, meta: &Meta) -> Self {
+        let recorded = Conditions::from_meta(meta);
+        for d in self.conditions.differences(&recorded) {
+            eprintln!("note: {d}: the replay re-simulates another flight and will diverge");
+        }
         Self {
             config: self.config.clone(),
-            conditions: self.conditions.or(&Conditions::from_meta(meta)),
+            conditions: self.conditions.or(&recorded),
         }
     }
 }

@@ -142,8 +142,7 @@ pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let path = dir.join("score.png");
         let png = rotorsim::viz::figures::score_figure(&c, &samples, &s).to_png()?;
-        std::fs::write(&path, png)
-            .with_context(|| format!("cannot write {} (check it is writable)", path.display()))?;
+        rotorsim::io::files::write_whole(&path, &png)?;
         eprintln!("plot -> {}", path.display());
     }
     print_score(&s, &r, a.format)

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::ValueEnum;
+use rotorsim::io::table::title;
 use rotorsim::io::units::MPS_PER_KT;
 use rotorsim::model::TrimRequest;
 use rotorsim::pilot::autopilot::Targets;
@@ -68,17 +69,6 @@ pub struct SimulateArgs {
     pub turbulence: TurbulenceOptions,
     #[command(flatten)]
     pub model: ModelArgs,
-}
-
-/// A value's CLI name with a capital first letter (`lat` → `Lat`), as recordings name it.
-fn title(v: impl ValueEnum) -> String {
-    let name = v
-        .to_possible_value()
-        .map(|p| p.get_name().to_string())
-        .unwrap_or_default();
-    let mut c = name.chars();
-    c.next()
-        .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
 }
 
 /// Runs the subcommand.

@@ -31,7 +31,7 @@ pub fn run(a: &ValidateArgs) -> anyhow::Result<()> {
     })?;
     let write = |name: &str, bytes: &[u8]| {
         let p = a.out.join(name);
-        std::fs::write(&p, bytes).with_context(|| format!("cannot write {}", p.display()))
+        rotorsim::io::files::write_whole(&p, bytes)
     };
     for (name, fig) in rep.figures() {
         write(&name, &fig.to_png()?)?;

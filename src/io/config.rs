@@ -284,6 +284,41 @@ impl Conditions {
         }
     }
 
+    /// The options given here that differ from `recorded` (a run's [`Conditions::from_meta`]),
+    /// in words: a replay with them re-simulates another flight.
+    pub fn differences(&self, recorded: &Conditions) -> Vec<String> {
+        let f = |o: Option<f64>| o.map_or("the file's value".to_string(), |v| v.to_string());
+        let mut out = Vec::new();
+        for (name, given, was) in [
+            ("--weight-kg", self.weight_kg, recorded.weight_kg),
+            (
+                "--density-altitude-ft",
+                self.density_altitude_ft,
+                recorded.density_altitude_ft,
+            ),
+            ("--cg-fs-in", self.cg_fs_in, recorded.cg_fs_in),
+            ("--cg-wl-in", self.cg_wl_in, recorded.cg_wl_in),
+            ("--altitude-ft", self.altitude_ft, recorded.altitude_ft),
+            (
+                "--temperature-c",
+                self.temperature_c,
+                recorded.temperature_c,
+            ),
+        ] {
+            if let Some(v) = given
+                && Some(v) != was
+            {
+                out.push(format!("{name} {v} differs from the run's {}", f(was)));
+            }
+        }
+        if let Some(m) = self.model
+            && Some(m) != recorded.model
+        {
+            out.push(format!("--model {} differs from the run's", m.name()));
+        }
+        out
+    }
+
     /// These values, with `other`'s where these are not given.
     pub fn or(&self, other: &Conditions) -> Self {
         Self {

@@ -194,7 +194,9 @@ impl Output {
 pub fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
     use std::io::Write;
     let (out, mut f) = Output::create(path, true)?;
-    if let Err(e) = f.write_all(bytes).and_then(|()| f.sync_data()) {
+    // Whole against a killed process (not a power cut: no fsync, frames are written by the
+    // thousand).
+    if let Err(e) = f.write_all(bytes) {
         let err = io_error(out.partial(), "cannot write it", &e);
         out.discard();
         return Err(err);

@@ -72,6 +72,17 @@ impl Progress {
     }
 }
 
+/// A value's CLI name with a capital first letter (`lat` → `Lat`), as recordings name it.
+pub fn title(v: impl clap::ValueEnum) -> String {
+    let name = v
+        .to_possible_value()
+        .map(|p| p.get_name().to_string())
+        .unwrap_or_default();
+    let mut c = name.chars();
+    c.next()
+        .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
+}
+
 /// Prints `rows` as JSON, CSV (`columns` then `cells`) or aligned text columns.
 pub fn print_table<T: serde::Serialize>(
     format: Format,

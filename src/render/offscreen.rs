@@ -314,8 +314,9 @@ pub fn save_png(img: &RgbaImage, path: &Path) -> Result<(), RenderError> {
         path: path.display().to_string(),
         reason,
     };
-    let file = std::fs::File::create(path).map_err(|e| err(e.to_string()))?;
-    let mut w = std::io::BufWriter::new(file);
-    write_png(img, &mut w).map_err(err)?;
-    std::io::Write::flush(&mut w).map_err(|e| err(e.to_string()))
+    // Encoded in memory, then written whole (a `.partial` renamed into place): a killed run
+    // never leaves a half PNG under the frame's name.
+    let mut bytes = Vec::new();
+    write_png(img, &mut bytes).map_err(err)?;
+    crate::io::files::write_whole(path, &bytes).map_err(|e| err(e.to_string()))
 }

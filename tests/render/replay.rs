@@ -170,6 +170,13 @@ fn replay_never_leaves_stale_frames() {
     let (ok, _, err) = rotorsim(&args("0.5"));
     assert!(ok, "{err}");
     assert_eq!(frames(&dir).len(), 5);
+    // Frames are written whole: no partial file is left beside them.
+    assert!(std::fs::read_dir(&dir).expect("dir").all(|e| {
+        !e.expect("entry")
+            .file_name()
+            .to_string_lossy()
+            .ends_with(".partial")
+    }));
     let (ok, _, err) = rotorsim(&args("0.2"));
     assert!(
         !ok && err.contains("earlier run") && err.contains("--force"),
@@ -180,6 +187,43 @@ fn replay_never_leaves_stale_frames() {
     let (ok, _, err) = rotorsim(&forced);
     assert!(ok && err.contains("deleted 5 frames"), "{err}");
     assert_eq!(frames(&dir).len(), 2);
+}
+
+#[test]
+fn a_replay_under_other_conditions_says_so() {
+    // Issue 12: `replay --weight-kg` other than the run's diverged with no word why.
+    let run = tmp("heavy.csv");
+    let run_s = run.to_str().expect("utf8");
+    let (ok, out, err) = rotorsim(&[
+        "simulate",
+        "--duration",
+        "0.5",
+        "--weight-kg",
+        "7000",
+        "--out",
+        run_s,
+    ]);
+    assert!(ok, "{out}{err}");
+    let dir = tmp("heavy_frames");
+    let (ok, _, err) = rotorsim(&[
+        "replay",
+        run_s,
+        "--out",
+        dir.to_str().expect("utf8"),
+        "--end",
+        "0.1",
+        "--width",
+        "32",
+        "--height",
+        "24",
+        "--weight-kg",
+        "7100",
+    ]);
+    assert!(!ok, "a heavier replay cannot match");
+    assert!(
+        err.contains("--weight-kg 7100 differs from the run's 7000"),
+        "{err}"
+    );
 }
 
 #[test]
