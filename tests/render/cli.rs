@@ -20,8 +20,8 @@ fn rotorsim(args: &[&str]) -> (bool, String) {
 
 #[test]
 fn render_writes_a_png_of_the_requested_size() {
-    let path = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("rotorsim-render-{}.png", std::process::id()));
+    let dir = crate::common::Scratch::new("render-cli");
+    let path = dir.join("render.png");
     let p = path.to_str().expect("utf8");
     let (ok, out) = rotorsim(&[
         "render", "--width", "320", "--height", "200", "--camera", "ground", "--forces", "--out", p,

@@ -2,8 +2,10 @@
 //! at least adequate on every criterion, `replay` re-simulates it bit for bit and renders
 //! duration × fps frames, identical on a second replay; a tampered recording is caught.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
+
+use crate::common::Scratch;
 
 fn rotorsim(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
@@ -16,13 +18,6 @@ fn rotorsim(args: &[&str]) -> (bool, String, String) {
         String::from_utf8_lossy(&out.stdout).into(),
         String::from_utf8_lossy(&out.stderr).into(),
     )
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("rotorsim-replay-{}", std::process::id()));
-    std::fs::create_dir_all(&d).expect("tmp");
-    d.join(name)
 }
 
 fn frames(dir: &Path) -> Vec<Vec<u8>> {
@@ -39,7 +34,8 @@ fn frames(dir: &Path) -> Vec<Vec<u8>> {
 
 #[test]
 fn autopilot_score_replay_end_to_end() {
-    let run = tmp("remask.csv");
+    let dir = Scratch::new("replay-autopilot_score_replay_end_to_end");
+    let run = dir.join("remask.csv");
     let run_s = run.to_str().expect("utf8");
     let (ok, out, err) = rotorsim(&["autopilot", "--course", "vertical-remask", "--out", run_s]);
     assert!(ok, "{out}{err}");
@@ -68,8 +64,8 @@ fn autopilot_score_replay_end_to_end() {
             .contains("recalled")
     );
 
-    let a = tmp("frames_a");
-    let b = tmp("frames_b");
+    let a = dir.join("frames_a");
+    let b = dir.join("frames_b");
     let common = [
         "--fps", "4", "--start", "5", "--end", "7", "--width", "64", "--height", "48",
     ];
@@ -113,9 +109,9 @@ fn autopilot_score_replay_end_to_end() {
     let u: f64 = cells[13].parse().expect("u");
     cells[13] = format!("{}", u + 1e-6);
     lines[target] = cells.join(",");
-    let bad = tmp("tampered.csv");
+    let bad = dir.join("tampered.csv");
     std::fs::write(&bad, lines.join("\n") + "\n").expect("write");
-    let c = tmp("frames_c");
+    let c = dir.join("frames_c");
     let (ok, _, err) = rotorsim(&[
         "replay",
         bad.to_str().expect("utf8"),
@@ -143,12 +139,13 @@ fn autopilot_score_replay_end_to_end() {
 
 #[test]
 fn replay_never_leaves_stale_frames() {
+    let dir = Scratch::new("replay-replay_never_leaves_stale_frames");
     // Issue 12: a shorter replay into a folder of older frames left them there silently.
-    let run = tmp("stale.csv");
+    let run = dir.join("stale.csv");
     let run_s = run.to_str().expect("utf8");
     let (ok, out, err) = rotorsim(&["simulate", "--duration", "1", "--out", run_s]);
     assert!(ok, "{out}{err}");
-    let dir = tmp("stale_frames");
+    let dir = dir.join("stale_frames");
     let dir_s = dir.to_str().expect("utf8");
     let args = |end: &'static str| {
         [
@@ -191,8 +188,9 @@ fn replay_never_leaves_stale_frames() {
 
 #[test]
 fn a_replay_under_other_conditions_says_so() {
+    let dir = Scratch::new("replay-a_replay_under_other_conditions_says_so");
     // Issue 12: `replay --weight-kg` other than the run's diverged with no word why.
-    let run = tmp("heavy.csv");
+    let run = dir.join("heavy.csv");
     let run_s = run.to_str().expect("utf8");
     let (ok, out, err) = rotorsim(&[
         "simulate",
@@ -204,7 +202,7 @@ fn a_replay_under_other_conditions_says_so() {
         run_s,
     ]);
     assert!(ok, "{out}{err}");
-    let dir = tmp("heavy_frames");
+    let dir = dir.join("heavy_frames");
     let (ok, _, err) = rotorsim(&[
         "replay",
         run_s,
@@ -228,13 +226,14 @@ fn a_replay_under_other_conditions_says_so() {
 
 #[test]
 fn replay_rejects_bad_input_clearly() {
-    let bad = tmp("garbage.csv");
+    let dir = Scratch::new("replay-replay_rejects_bad_input_clearly");
+    let bad = dir.join("garbage.csv");
     std::fs::write(&bad, "hello,world\n1,2\n").expect("write");
     let (ok, _, err) = rotorsim(&[
         "replay",
         bad.to_str().expect("utf8"),
         "--out",
-        tmp("x").to_str().expect("utf8"),
+        dir.join("x").to_str().expect("utf8"),
     ]);
     assert!(
         !ok && err.contains("garbage.csv") && err.contains("format_version"),
@@ -246,7 +245,8 @@ fn replay_rejects_bad_input_clearly() {
 
 #[test]
 fn the_hud_is_burned_in_and_can_be_left_out() {
-    let run = tmp("hud.csv");
+    let dir = Scratch::new("replay-the_hud_is_burned_in_and_can_be_left_out");
+    let run = dir.join("hud.csv");
     let run_s = run.to_str().expect("utf8");
     let (ok, out, err) = rotorsim(&["autopilot", "--course", "vertical-remask", "--out", run_s]);
     assert!(ok, "{out}{err}");
@@ -276,8 +276,8 @@ fn the_hud_is_burned_in_and_can_be_left_out() {
             .expect("frame")
             .to_rgba8()
     };
-    let with = render(&tmp("hud_on"), true);
-    let without = render(&tmp("hud_off"), false);
+    let with = render(&dir.join("hud_on"), true);
+    let without = render(&dir.join("hud_off"), false);
     // The flight-data panel (top left) changes the frame ...
     let changed = (0..40)
         .flat_map(|y| (0..120).map(move |x| (x, y)))

@@ -9,12 +9,9 @@ use rotorsim::render::{
 };
 use std::path::{Path, PathBuf};
 
-/// A fresh, empty directory under the test target dir.
-fn fresh_dir(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("sequence-{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create test dir");
-    dir
+/// A fresh, empty directory under the test target dir, removed when the test ends.
+fn fresh_dir(name: &str) -> crate::common::Scratch {
+    crate::common::Scratch::new(&format!("sequence-{name}"))
 }
 
 /// `n` different frames: the rotor turns, the helicopter climbs and the camera changes.

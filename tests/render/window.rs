@@ -5,15 +5,9 @@
 //! Needs `xvfb-run` (package xvfb, installed by `.ci/setup`); without it the windowed tests
 //! fail with that message rather than pass silently.
 
-use std::path::PathBuf;
 use std::process::Command;
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("rotorsim-window-{}", std::process::id()));
-    std::fs::create_dir_all(&d).expect("tmp");
-    d.join(name)
-}
+use crate::common::Scratch;
 
 fn xvfb(args: &[&str]) -> (bool, String) {
     let out = Command::new("xvfb-run")
@@ -47,8 +41,9 @@ fn rotorsim(args: &[&str], envs: &[(&str, Option<&str>)]) -> (bool, String) {
 
 #[test]
 fn fly_120_frames_writes_a_screenshot_and_a_replayable_recording() {
-    let shot = tmp("shot.png");
-    let rec = tmp("fly.csv");
+    let dir = Scratch::new("window-fly_120_frames_writes_a_screenshot_and_a_replayable_recording");
+    let shot = dir.join("shot.png");
+    let rec = dir.join("fly.csv");
     let (ok, out) = xvfb(&[
         "fly",
         "--frames",
@@ -86,7 +81,7 @@ fn fly_120_frames_writes_a_screenshot_and_a_replayable_recording() {
         .map(|row| row.wheel_height_m)
         .fold(f64::MIN, f64::max);
     assert!(max_wheel > 0.5, "never lifted off: {max_wheel} m");
-    let frames = tmp("fly_frames");
+    let frames = dir.join("fly_frames");
     let (ok, out) = rotorsim(
         &[
             "replay",
@@ -107,7 +102,8 @@ fn fly_120_frames_writes_a_screenshot_and_a_replayable_recording() {
 
 #[test]
 fn a_missing_device_falls_back_to_the_keyboard_with_a_message() {
-    let map = tmp("stick.toml");
+    let dir = Scratch::new("window-a_missing_device_falls_back_to_the_keyboard_with_a_message");
+    let map = dir.join("stick.toml");
     std::fs::write(
         &map,
         "[axes.lon_cyclic]\ndevice = \"NoSuchStick\"\naxis = \"LeftStickY\"\n",
@@ -133,8 +129,9 @@ fn a_missing_device_falls_back_to_the_keyboard_with_a_message() {
 
 #[test]
 fn no_display_never_destroys_an_earlier_recording() {
+    let dir = Scratch::new("window-no_display_never_destroys_an_earlier_recording");
     // Issue 12: `fly --record run.csv` used to truncate the file before the window opened.
-    let run = tmp("earlier.csv");
+    let run = dir.join("earlier.csv");
     std::fs::write(&run, "an earlier run\n").expect("write");
     let p = run.to_str().expect("utf8");
     let no_display = [("DISPLAY", None), ("WAYLAND_DISPLAY", None)];
@@ -149,12 +146,13 @@ fn no_display_never_destroys_an_earlier_recording() {
         std::fs::read_to_string(&run).expect("read"),
         "an earlier run\n"
     );
-    assert!(!tmp("earlier.csv.partial").exists());
+    assert!(!dir.join("earlier.csv.partial").exists());
 }
 
 #[test]
 fn bad_input_and_no_display_are_clear_errors() {
-    let bad = tmp("bad.toml");
+    let dir = Scratch::new("window-bad_input_and_no_display_are_clear_errors");
+    let bad = dir.join("bad.toml");
     std::fs::write(&bad, "[axes.pedal]\naxis = \"LeftZ\"\nexpo = 3\n").expect("write");
     let (ok, out) = rotorsim(&["fly", "--input", bad.to_str().expect("utf8")], &[]);
     assert!(
@@ -193,8 +191,9 @@ fn bad_input_and_no_display_are_clear_errors() {
 
 #[test]
 fn a_rating_asked_at_the_end_of_fly_is_attached_to_the_recording() {
+    let dir = Scratch::new("window-a_rating_asked_at_the_end_of_fly_is_attached_to_the_recording");
     use std::io::Write;
-    let rec = tmp("rated.csv");
+    let rec = dir.join("rated.csv");
     let mut child = Command::new("xvfb-run")
         .args(["-a"])
         .arg(env!("CARGO_BIN_EXE_rotorsim"))

@@ -2,6 +2,8 @@
 
 use std::process::Command;
 
+use crate::common::Scratch;
+
 fn rotorsim(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
         .args(args)
@@ -82,9 +84,7 @@ fn bad_arguments_are_clear_errors() {
 
 #[test]
 fn a_bad_config_file_names_its_key() {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("rotorsim-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
+    let dir = Scratch::new("cli-bad-config");
     let path = dir.join("bad.toml");
     std::fs::write(
         &path,
@@ -106,8 +106,8 @@ fn a_bad_config_file_names_its_key() {
 
 #[test]
 fn simulate_writes_one_row_per_step_and_reports_speed() {
-    let path = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("rotorsim-sim-{}.csv", std::process::id()));
+    let dir = Scratch::new("cli-simulate");
+    let path = dir.join("sim.csv");
     let (ok, stdout, err) = rotorsim(&[
         "simulate",
         "--speed",
@@ -156,17 +156,9 @@ fn linearize_json_lists_named_eigenvalues() {
     );
 }
 
-fn scratch(name: &str) -> std::path::PathBuf {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("rotorsim-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("tmp");
-    d
-}
-
 #[test]
 fn score_plot_writes_a_readable_png() {
-    let d = scratch("plot");
+    let d = Scratch::new("plot");
     let run = d.join("hover.csv");
     let run_s = run.to_str().expect("utf8");
     let (ok, _, err) = rotorsim(&["autopilot", "--course", "hover", "--out", run_s]);
@@ -194,7 +186,7 @@ fn score_plot_writes_a_readable_png() {
 
 #[test]
 fn analyze_writes_the_report_plots_records_and_json_keys() {
-    let d = scratch("analyze");
+    let d = Scratch::new("analyze");
     let out = d.join("roll");
     let (ok, json, err) = rotorsim(&[
         "analyze",
@@ -274,7 +266,7 @@ fn analyze_writes_the_report_plots_records_and_json_keys() {
 
 #[test]
 fn analyze_rejects_bad_input_clearly() {
-    let d = scratch("analyze-bad");
+    let d = Scratch::new("analyze-bad");
     let bad = d.join("bad.csv");
     std::fs::write(&bad, "time_s,lat_pct,roll_deg\n0.0,50,0\n0.1,NaN,0\n").expect("write");
     let out = d.join("out");
@@ -334,7 +326,7 @@ fn analyze_rejects_bad_input_clearly() {
 
 #[test]
 fn flight_conditions_are_applied_recorded_and_replayed() {
-    let d = scratch("conditions");
+    let d = Scratch::new("conditions");
     let run = d.join("da.csv");
     let run_s = run.to_str().expect("utf8");
     let args = [
@@ -460,7 +452,7 @@ fn pressure_altitude_and_temperature_give_the_density_altitude() {
 
 #[test]
 fn validate_writes_its_report_and_names_a_bad_output() {
-    let d = scratch("validate");
+    let d = Scratch::new("validate");
     let out = d.join("v");
     let (ok, md, err) = rotorsim(&["validate", "--out", out.to_str().expect("utf8")]);
     assert!(ok, "{err}");

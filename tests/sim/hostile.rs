@@ -3,8 +3,10 @@
 //! resources, messages, set-up. Each failed before its fix; each runs the real binary or the
 //! library as a user would. No tolerance here: every check is exact.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
+
+use crate::common::Scratch;
 
 use rotorsim::record::Recording;
 
@@ -21,12 +23,6 @@ fn rotorsim(args: &[&str]) -> (bool, String, String) {
 }
 
 /// A fresh scratch directory under cargo's target/tmp (never the system /tmp).
-fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("hostile-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch dir");
-    d
-}
 
 fn s(p: &Path) -> &str {
     p.to_str().expect("utf-8 path")
@@ -45,7 +41,7 @@ fn simulate(out: &Path, extra: &[&str]) -> (bool, String, String) {
 
 #[test]
 fn a_recording_is_never_replaced_without_force() {
-    let d = scratch("overwrite");
+    let d = Scratch::new("overwrite");
     let run = d.join("run.csv");
     std::fs::write(&run, "an earlier run\n").expect("write");
     let (ok, _, err) = simulate(&run, &[]);
@@ -69,7 +65,7 @@ fn a_recording_is_never_replaced_without_force() {
 
 #[test]
 fn rating_a_recording_cut_mid_line_keeps_it_readable() {
-    let d = scratch("rate-cut");
+    let d = Scratch::new("rate-cut");
     let run = d.join("run.csv");
     assert!(simulate(&run, &[]).0);
     // A crash: the file ends inside a data row (cut 1,000 bytes before the end marker).
@@ -97,7 +93,7 @@ fn rating_a_recording_cut_mid_line_keeps_it_readable() {
 
 #[test]
 fn a_run_flown_on_a_course_file_is_scored_against_that_file() {
-    let d = scratch("course-file");
+    let d = Scratch::new("course-file");
     // The bundled remask with a heading tolerance no flight meets (0.01°/0.02°).
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -137,7 +133,7 @@ fn a_run_flown_on_a_course_file_is_scored_against_that_file() {
 
 #[test]
 fn a_recording_without_its_end_marker_is_reported_incomplete() {
-    let d = scratch("no-end");
+    let d = Scratch::new("no-end");
     let run = d.join("run.csv");
     assert!(simulate(&run, &[]).0);
     let text = std::fs::read_to_string(&run).expect("read");
@@ -155,7 +151,7 @@ fn a_recording_without_its_end_marker_is_reported_incomplete() {
 
 #[test]
 fn inputs_beyond_travel_are_recorded_as_applied() {
-    let d = scratch("clamp");
+    let d = Scratch::new("clamp");
     let run = d.join("run.csv");
     let (ok, _, err) = simulate(
         &run,
@@ -199,7 +195,7 @@ fn non_finite_numbers_are_refused_on_every_option() {
 
 #[test]
 fn score_csv_is_csv() {
-    let d = scratch("score-csv");
+    let d = Scratch::new("score-csv");
     let run = d.join("run.csv");
     let (ok, _, err) = rotorsim(&["autopilot", "--out", s(&run)]);
     assert!(ok, "{err}");
@@ -218,7 +214,7 @@ fn score_csv_is_csv() {
 
 #[test]
 fn a_run_that_leaves_the_validity_envelope_stops_there_and_keeps_its_data() {
-    let d = scratch("envelope");
+    let d = Scratch::new("envelope");
     let run = d.join("run.csv");
     // The case: the bare airframe diverges after an 80 kt longitudinal doublet.
     let (ok, _, err) = rotorsim(&[
@@ -274,7 +270,7 @@ fn a_closed_stdout_ends_quietly() {
 
 #[test]
 fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
-    let d = scratch("inf-marker");
+    let d = Scratch::new("inf-marker");
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/assets/courses/vertical_remask.toml"
@@ -304,7 +300,7 @@ fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
 
 #[test]
 fn oversized_and_binary_files_are_refused_unread() {
-    let d = scratch("big");
+    let d = Scratch::new("big");
     // A 2 GB sparse "recording" costs no disk and must cost no memory either.
     let big = d.join("big.csv");
     std::fs::File::create(&big)
@@ -333,7 +329,7 @@ fn oversized_and_binary_files_are_refused_unread() {
 
 #[test]
 fn a_recording_header_never_names_a_file_to_read() {
-    let d = scratch("header-course");
+    let d = Scratch::new("header-course");
     let run = d.join("run.csv");
     assert!(simulate(&run, &[]).0);
     let text = std::fs::read_to_string(&run).expect("read");
@@ -349,7 +345,7 @@ fn a_recording_header_never_names_a_file_to_read() {
 
 #[test]
 fn runs_beyond_what_can_be_read_back_are_refused_up_front() {
-    let d = scratch("huge");
+    let d = Scratch::new("huge");
     let run = d.join("run.csv");
     let (ok, _, err) = simulate(&run, &["--duration", "1e5"]);
     assert!(!ok);
@@ -384,7 +380,8 @@ fn negative_numbers_are_values() {
 
 #[test]
 fn no_test_writes_to_the_system_temp_dir() {
-    // Every test scratch lives under target/tmp (CARGO_TARGET_TMPDIR), removed with target.
+    // Every test scratch is a `common::Scratch` under target/tmp (CARGO_TARGET_TMPDIR),
+    // removed when its test passes.
     let mut offenders = Vec::new();
     for dir in [
         "tests/sim",
