@@ -22,8 +22,6 @@ fn rotorsim(args: &[&str]) -> (bool, String, String) {
     )
 }
 
-/// A fresh scratch directory under cargo's target/tmp (never the system /tmp).
-
 fn s(p: &Path) -> &str {
     p.to_str().expect("utf-8 path")
 }
