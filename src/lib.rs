@@ -22,6 +22,8 @@
 //!   ([`record::Recording::verify`]).
 //! - [`scoring`]: automatic ADS-33 MTE scoring (phase detection, desired/adequate), driven by
 //!   the course files only.
+//! - [`motion`]: motion cues at the pilot station, the classical washout onto a hexapod or a
+//!   Cartesian platform (`assets/motion/`), and the RSMO / FlightGear UDP sinks.
 //! - [`analysis`]: linearisation, modes, and the ADS-33 handling-qualities pipeline (sweeps,
 //!   FRF, bandwidth / phase delay, quickness) ending in a serializable
 //!   [`analysis::report::HqReport`], and the model against UH-60A flight test
@@ -75,6 +77,7 @@ macro_rules! out {
 pub mod analysis;
 pub mod io;
 pub mod model;
+pub mod motion;
 pub mod pilot;
 pub mod record;
 #[cfg(feature = "render")]

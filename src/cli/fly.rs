@@ -85,6 +85,8 @@ pub struct FlyArgs {
     #[command(flatten)]
     pub turbulence: TurbulenceOptions,
     #[command(flatten)]
+    pub streams: rotorsim::motion::stream::StreamOptions,
+    #[command(flatten)]
     pub model: ModelArgs,
 }
 
@@ -135,29 +137,14 @@ impl Sim {
     }
 
     fn hud(&self, o: &Outputs<'_>, missing: &[bool; 4]) -> HudFrame {
-        let mut hud = HudFrame::from_outputs(o);
-        let mut alerts: Vec<String> = self
+        let recent = self
             .alerts
             .iter()
-            .filter(|(t, _)| t.elapsed().as_secs_f64() < ALERT_S)
-            .map(|(_, a)| a.clone())
-            .collect();
+            .filter(|(t, _)| t.elapsed().as_secs_f64() < ALERT_S);
+        let mut alerts: Vec<String> = recent.map(|(_, a)| a.clone()).collect();
         alerts.extend(self.shaper.mapping().disconnect_alerts(missing));
-        let clock = self.session.clock();
-        if clock.paused() {
-            alerts.push("PAUSED (P)".into());
-        }
-        if clock.time_scale() != 1.0 {
-            alerts.push(format!("TIME x{:.3}", clock.time_scale()));
-        }
-        if o.wheel_brake && o.eval.gear.wheels.iter().any(|w| w.normal_force > 0.0) {
-            alerts.push("BRAKES".into());
-        }
-        hud.alerts = alerts;
-        if self.help {
-            hud.help = BINDINGS.lines().map(str::to_string).collect();
-        }
-        hud
+        let help = self.help.then_some(BINDINGS);
+        HudFrame::for_window(o, alerts, self.session.clock(), help)
     }
 
     fn scene(&self, o: &Outputs<'_>) -> SceneSnapshot {
@@ -177,14 +164,6 @@ struct App {
     started: Option<Instant>,
     frames: u64,
     error: Option<anyhow::Error>,
-}
-
-fn next_camera(c: CameraKind) -> CameraKind {
-    match c {
-        CameraKind::Chase => CameraKind::Cockpit,
-        CameraKind::Cockpit => CameraKind::Ground,
-        CameraKind::Ground => CameraKind::Chase,
-    }
 }
 
 impl App {
@@ -220,7 +199,7 @@ impl App {
                 c.set_paused(!c.paused());
             }
             KeyCode::KeyR => self.sim.reset(),
-            KeyCode::KeyC => self.sim.camera = next_camera(self.sim.camera),
+            KeyCode::KeyC => self.sim.camera = self.sim.camera.next(),
             KeyCode::KeyF => self.sim.forces = !self.sim.forces,
             KeyCode::KeyH | KeyCode::F1 => self.sim.help = !self.sim.help,
             KeyCode::KeyE => {
@@ -266,7 +245,7 @@ impl App {
             c.set_paused(!c.paused());
         }
         if Joysticks::was_pressed(b.camera.as_ref(), &pressed) {
-            self.sim.camera = next_camera(self.sim.camera);
+            self.sim.camera = self.sim.camera.next();
         }
         let readings = self.joysticks.readings(mapping);
         let k = self.sim.beep_keys;
@@ -369,7 +348,6 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         "none" => None,
         name => Some(Course::builtin(name)?),
     };
-    let course_name = course.as_ref().map_or("none".into(), |c| c.name.clone());
     let mut scenario = Scenario::new(course);
     scenario.field_elevation_m = a.model.conditions.field_elevation_m(0.0)?;
     let mut session = Session::new(heli, scenario, a.start.clone())?;
@@ -393,21 +371,15 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     })?;
     let mut target = None;
     if let Some(p) = &a.record {
-        let mut meta = a.model.recording_meta(
-            DEFAULT_DT,
-            &course_name,
-            &format!("fly --start {}", a.start),
-            "fly",
-            session.scenario().field_elevation_m,
-        )?;
-        if let Some(c) = session.scenario().course() {
-            meta.set_course(c);
-        }
+        let start = format!("fly --start {}", a.start);
+        let field = session.scenario().field_elevation_m;
+        let mut meta = a
+            .model
+            .recording_meta(DEFAULT_DT, "none", &start, "fly", field)?;
         a.turbulence.record(&mut meta);
-        let (t, rec) = RecordingFile::create(p, a.force, &meta, session.model())?;
-        session.attach(Box::new(rec));
-        target = Some(t);
+        target = Some(RecordingFile::attach(p, a.force, meta, &mut session)?);
     }
+    let streams = a.streams.attach(&mut session)?;
     let (joysticks, joy_msg) = Joysticks::open();
     let shaper = InputShaper::new(mapping, &session.start().inputs);
     let mut sim = Sim {
@@ -444,6 +416,7 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     if let Some(t) = target {
         eprintln!("recording -> {}", t.commit()?.display());
     }
+    streams.report();
     finished?;
     if let Some(e) = app.error {
         return Err(e);

@@ -1,6 +1,7 @@
 //! Command-line interface (clap derive); doc comments are the `--help` text.
 
 mod analyze;
+mod cue;
 #[cfg(feature = "window")]
 mod fly;
 #[cfg(feature = "window")]
@@ -52,6 +53,8 @@ pub enum Command {
     Replay(replay::ReplayArgs),
     /// The model against UH-60A flight test: hover frequency responses, trims, climbs.
     Validate(validate::ValidateArgs),
+    /// Wash a recording out onto a motion platform (hexapod, cms): cues, figures, workspace use.
+    Cue(cue::CueArgs),
     /// ADS-33 handling-qualities analysis: sweeps, bandwidth / phase delay, quickness, report.
     Analyze(analyze::AnalyzeArgs),
     /// Render the helicopter in trim over a course to a PNG, off-screen (GPU or software adapter).
@@ -127,6 +130,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Replay(a) => replay::run(&a),
         Command::Analyze(a) => analyze::run(&a),
         Command::Validate(a) => validate::run(&a),
+        Command::Cue(a) => cue::run(&a),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
         #[cfg(feature = "window")]

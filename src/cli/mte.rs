@@ -32,6 +32,8 @@ pub struct AutopilotArgs {
     #[command(flatten)]
     pub turbulence: TurbulenceOptions,
     #[command(flatten)]
+    pub streams: rotorsim::motion::stream::StreamOptions,
+    #[command(flatten)]
     pub model: ModelArgs,
 }
 
@@ -43,33 +45,25 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         "course '{}' has no [[route]]: the scripted pilot cannot fly it",
         course.name
     );
-    anyhow::ensure!(
-        a.start_hover_s.is_finite() && a.start_hover_s >= 0.0,
-        "--start-hover-s must be >= 0"
-    );
-    anyhow::ensure!(
-        a.max_duration_s.is_finite() && a.max_duration_s > 0.0,
-        "--max-duration-s must be > 0"
-    );
+    let range = rotorsim::io::units::check_range;
+    range("--start-hover-s", a.start_hover_s, (0.0, 600.0), false, "s")
+        .map_err(anyhow::Error::msg)?;
+    range("--max-duration-s", a.max_duration_s, (0.0, 1e5), true, "s")
+        .map_err(anyhow::Error::msg)?;
     let heli = a.model.helicopter()?;
     let field = a
         .model
         .conditions
         .field_elevation_m(course.start.wheel_height_m)?;
-    let mut meta = a.model.recording_meta(
-        DEFAULT_DT,
-        &course.name,
-        &format!(
-            "trimmed hover over the course start, {} m wheel height",
-            course.start.wheel_height_m
-        ),
-        "autopilot",
-        field,
-    )?;
-    meta.set_course(&course);
+    let start = format!(
+        "trimmed hover over the course start, {} m wheel height",
+        course.start.wheel_height_m
+    );
+    let mut meta = a
+        .model
+        .recording_meta(DEFAULT_DT, "none", &start, "autopilot", field)?;
     a.turbulence.record(&mut meta);
     check_size(a.max_duration_s + 30.0, DEFAULT_DT, "--max-duration-s")?;
-    let (target, rec) = RecordingFile::create(&a.out, a.force, &meta, &heli)?;
     // Flown in the solid airfield: ground contact, the mask and poles, ground effect over them.
     let mut scenario = Scenario::new(Some(course.clone()));
     scenario.field_elevation_m = field;
@@ -78,9 +72,11 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     let pilot = ScriptedPilot::route(&course, a.start_hover_s, session.model(), reference);
     session = session.with_pilot(pilot);
     session = session.with_turbulence(a.turbulence.dryden());
-    session.attach(Box::new(rec));
+    let target = RecordingFile::attach(&a.out, a.force, meta, &mut session)?;
+    let streams = a.streams.attach(&mut session)?;
     let run = session.fly_route(a.max_duration_s);
     let finished_at = target.end_run(&mut session, run)?;
+    streams.report();
     rotorsim::outln!(
         "recorded {:.2} s of '{}' -> {}",
         session.time(),

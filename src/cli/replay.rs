@@ -58,14 +58,14 @@ pub struct ReplayArgs {
     pub adapter: Option<AdapterChoice>,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub streams: rotorsim::motion::stream::StreamOptions,
 }
 
 /// Runs the subcommand.
 pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        a.fps.is_finite() && a.fps > 0.0 && a.fps <= 1000.0,
-        "--fps must be within (0, 1000]"
-    );
+    rotorsim::io::units::check_range("--fps", a.fps, (0.0, 1000.0), true, "frames/s")
+        .map_err(anyhow::Error::msg)?;
     let camera = a.camera;
     let rec = read_recording(&a.run)?;
     let model = a.model.or_recorded(&rec.meta);
@@ -88,6 +88,7 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         );
         v.states
     };
+    a.streams.replay(&rec, &heli)?.report();
     let scenario = Scenario::new(rec.course()?);
     let course = scenario.course().cloned();
     let alert_events: Vec<(f64, String)> = rec

@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use clap::ValueEnum;
 use rotorsim::io::table::title;
-use rotorsim::io::units::MPS_PER_KT;
+use rotorsim::io::units::{MPS_PER_KT, check_range};
 use rotorsim::model::TrimRequest;
 use rotorsim::pilot::autopilot::Targets;
 use rotorsim::pilot::signals::{Axis, Shape, TestInput};
@@ -68,23 +68,16 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub turbulence: TurbulenceOptions,
     #[command(flatten)]
+    pub streams: rotorsim::motion::stream::StreamOptions,
+    #[command(flatten)]
     pub model: ModelArgs,
 }
 
 /// Runs the subcommand.
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        a.speed.is_finite() && (0.0..=150.0).contains(&a.speed),
-        "--speed must be within 0..150 kt"
-    );
-    anyhow::ensure!(
-        a.duration.is_finite() && a.duration > 0.0 && a.duration <= 1e5,
-        "--duration must be within (0, 1e5] s"
-    );
-    anyhow::ensure!(
-        a.dt.is_finite() && a.dt > 0.0 && a.dt <= 0.05,
-        "--dt must be within (0, 0.05] s"
-    );
+    check_range("--speed", a.speed, (0.0, 150.0), false, "kt").map_err(anyhow::Error::msg)?;
+    check_range("--duration", a.duration, (0.0, 1e5), true, "s").map_err(anyhow::Error::msg)?;
+    check_range("--dt", a.dt, (0.0, 0.05), true, "s").map_err(anyhow::Error::msg)?;
     let heli = a.model.helicopter()?;
     let cg = heli.params().gear.cg_above_wheels;
     anyhow::ensure!(
@@ -113,7 +106,6 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     )?;
     a.turbulence.record(&mut meta);
     check_size(a.duration, a.dt, "--duration / --dt")?;
-    let (target, rec) = RecordingFile::create(&a.out, a.force, &meta, &heli)?;
     let mut scenario = Scenario::new(None);
     scenario.field_elevation_m = field;
     let mut session = Session::new(heli, scenario, StartCondition::Trim(req))?
@@ -143,7 +135,8 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         session = session.with_pilot(ScriptedPilot::hold(t, start.reference));
     }
     session = session.with_turbulence(a.turbulence.dryden());
-    session.attach(Box::new(rec));
+    let target = RecordingFile::attach(&a.out, a.force, meta, &mut session)?;
+    let streams = a.streams.attach(&mut session)?;
     let n = (a.duration / a.dt).round() as u64;
     let started = Instant::now();
     let run = (0..n).try_for_each(|_| {
@@ -154,6 +147,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         anyhow::Ok(())
     });
     target.end_run(&mut session, run)?;
+    streams.report();
     let wall = started.elapsed().as_secs_f64();
     rotorsim::outln!(
         "simulated {:.2} s in {n} steps ({} steps/s, real-time factor {:.1}) -> {}",

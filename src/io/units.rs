@@ -35,3 +35,22 @@ pub fn non_finite_argument(args: &[String]) -> Option<String> {
     }
     None
 }
+
+/// Checks a command-line number: `option`'s `value` must be finite and within `lo..=hi`
+/// (above `lo`, not at it, when `lo_open`), in `unit`.
+pub fn check_range(
+    option: &str,
+    value: f64,
+    (lo, hi): (f64, f64),
+    lo_open: bool,
+    unit: &str,
+) -> Result<(), String> {
+    let above = if lo_open { value > lo } else { value >= lo };
+    if value.is_finite() && above && value <= hi {
+        return Ok(());
+    }
+    let open = if lo_open { "(" } else { "[" };
+    Err(format!(
+        "{option} must be within {open}{lo}, {hi}] {unit}, got {value}"
+    ))
+}

@@ -145,6 +145,10 @@ file_section!(
 );
 
 file_section!(
+    /// `[pilot_station]`: where the pilot's head is (motion cues are computed there).
+    PilotStationFile { station_in: f64, butt_line_in: f64, waterline_in: f64 }
+);
+file_section!(
     /// `[envelope]`: where the model is valid; a session stops when a state leaves it.
     EnvelopeFile {
         max_angular_rate_deg_s: f64, rotor_speed_min_pct: f64, rotor_speed_max_pct: f64,
@@ -345,6 +349,7 @@ pub struct ParamsFile {
     pub dynamics: DynamicsFile,
     pub drive_train: DriveTrainFile,
     pub envelope: EnvelopeFile,
+    pub pilot_station: PilotStationFile,
 }
 
 /// A 1-D table for linear interpolation, breakpoints in radians.
@@ -645,6 +650,8 @@ pub struct HelicopterParams {
     pub drive_train: DriveTrainParams,
     /// Validity envelope.
     pub envelope: EnvelopeParams,
+    /// The pilot's head relative to the CG, body axes (m): where motion cues are felt.
+    pub pilot_station: Vector3<f64>,
 }
 
 /// The bundled UH-60A parameter file (TM-85890 configuration).
@@ -1226,11 +1233,21 @@ impl HelicopterParams {
             servo: dy.servo.unwrap_or(pre.servo),
             rotor_speed: dy.rotor_speed.unwrap_or(pre.rotor_speed),
         };
+        let ps = &f.pilot_station;
+        for (k, x) in [
+            ("pilot_station.station_in", ps.station_in),
+            ("pilot_station.butt_line_in", ps.butt_line_in),
+            ("pilot_station.waterline_in", ps.waterline_in),
+        ] {
+            v.range(k, x, -2000.0, 2000.0)?;
+        }
+        let pilot_station = body(ps.station_in, ps.butt_line_in, ps.waterline_in);
         Ok(Self {
             gear,
             dynamics,
             drive_train,
             envelope,
+            pilot_station,
             mass: MassParams {
                 mass: m.mass_kg,
                 ixx: m.ixx_kg_m2,

@@ -823,6 +823,22 @@ impl RecordingFile {
         Ok((Self { out }, rec))
     }
 
+    /// Reserves `path` ([`RecordingFile::create`]) for a recording of `session` and attaches
+    /// the recorder; the course flown (the session's) is recorded in `meta`.
+    pub fn attach(
+        path: &std::path::Path,
+        force: bool,
+        mut meta: Meta,
+        session: &mut crate::session::Session,
+    ) -> Result<Self, RecordError> {
+        if let Some(c) = session.scenario().course() {
+            meta.set_course(c);
+        }
+        let (file, rec) = Self::create(path, force, &meta, session.model())?;
+        session.attach(Box::new(rec));
+        Ok(file)
+    }
+
     /// Renames the recording into place (call after the session's `finish`, also when the
     /// run failed: its end marker says so).
     pub fn commit(self) -> Result<std::path::PathBuf, RecordError> {

@@ -97,6 +97,15 @@ pub enum CameraKind {
 }
 
 impl CameraKind {
+    /// The next camera in the cycle chase → cockpit → ground → chase (fly's C key).
+    pub fn next(self) -> CameraKind {
+        match self {
+            CameraKind::Chase => CameraKind::Cockpit,
+            CameraKind::Cockpit => CameraKind::Ground,
+            CameraKind::Ground => CameraKind::Chase,
+        }
+    }
+
     /// All camera names, as accepted by `FromStr`.
     pub const NAMES: [&'static str; 3] = ["chase", "cockpit", "ground"];
 }

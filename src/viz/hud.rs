@@ -102,6 +102,31 @@ impl HudFrame {
 pub const ALERT_S: f64 = 4.0;
 
 impl HudFrame {
+    /// The piloted window's HUD: [`HudFrame::from_outputs`] with the host's recent `alerts`,
+    /// the clock's state (paused, time scale), the brakes on the ground, and `help` lines.
+    pub fn for_window(
+        o: &crate::session::Outputs<'_>,
+        mut alerts: Vec<String>,
+        clock: &crate::session::FixedStepClock,
+        help: Option<&str>,
+    ) -> Self {
+        let mut hud = Self::from_outputs(o);
+        if clock.paused() {
+            alerts.push("PAUSED (P)".into());
+        }
+        if clock.time_scale() != 1.0 {
+            alerts.push(format!("TIME x{:.3}", clock.time_scale()));
+        }
+        if o.wheel_brake && o.eval.gear.wheels.iter().any(|w| w.normal_force > 0.0) {
+            alerts.push("BRAKES".into());
+        }
+        hud.alerts = alerts;
+        if let Some(h) = help {
+            hud.help = h.lines().map(str::to_string).collect();
+        }
+        hud
+    }
+
     /// The flight data and, on a course, the live MTE panel of a session's outputs.
     pub fn from_outputs(o: &crate::session::Outputs<'_>) -> Self {
         let mut hud = Self::flight(o.state, &o.eval, o.wheel_height_m, &o.inputs);

@@ -51,6 +51,10 @@ pub struct Course {
     /// Things to draw.
     #[serde(default)]
     pub markers: Vec<Marker>,
+    /// Where the course's NED origin is on the Earth, `[latitude_deg, longitude_deg,
+    /// elevation_m]`, for FlightGear (`--fgfs-out`); default: KSFO.
+    #[serde(default)]
+    pub geodetic_origin: Option<[f64; 3]>,
     /// The TOML text it was read from (recorded with every run flown on it).
     #[serde(skip)]
     pub source_text: String,

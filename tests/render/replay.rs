@@ -225,6 +225,44 @@ fn a_replay_under_other_conditions_says_so() {
 }
 
 #[test]
+fn replay_streams_every_recorded_step() {
+    // Issue 11: `replay --motion-out` sends one RSMO packet per recorded step, as flown.
+    let dir = Scratch::new("replay-stream");
+    let run = dir.join("run.csv");
+    let run_s = run.to_str().expect("utf8");
+    let (ok, out, err) = rotorsim(&["simulate", "--duration", "0.5", "--out", run_s]);
+    assert!(ok, "{out}{err}");
+    let rx = std::net::UdpSocket::bind("127.0.0.1:0").expect("bind");
+    rx.set_read_timeout(Some(std::time::Duration::from_secs(2)))
+        .expect("timeout");
+    let url = format!("udp://127.0.0.1:{}", rx.local_addr().expect("addr").port());
+    let frames = dir.join("frames");
+    let (ok, _, err) = rotorsim(&[
+        "replay",
+        run_s,
+        "--out",
+        frames.to_str().expect("utf8"),
+        "--end",
+        "0.1",
+        "--width",
+        "32",
+        "--height",
+        "24",
+        "--motion-out",
+        &url,
+    ]);
+    assert!(ok, "{err}");
+    let mut buf = [0u8; 256];
+    let mut seqs = Vec::new();
+    while let Ok(n) = rx.recv(&mut buf) {
+        assert_eq!(n, 96);
+        seqs.push(u32::from_le_bytes(buf[8..12].try_into().expect("4")));
+    }
+    assert_eq!(seqs, (0..128).collect::<Vec<u32>>(), "0.5 s at 256 steps/s");
+    assert!(err.contains("128 packets sent, 0 dropped"), "{err}");
+}
+
+#[test]
 fn replay_rejects_bad_input_clearly() {
     let dir = Scratch::new("replay-replay_rejects_bad_input_clearly");
     let bad = dir.join("garbage.csv");

@@ -13,6 +13,7 @@ mod hq;
 mod laws;
 mod linearize;
 mod main_rotor;
+mod motion;
 mod record;
 mod robustness;
 mod scoring;

@@ -3,6 +3,7 @@
 //! flight-test validation figures ([`validation`]).
 
 pub mod hq;
+pub mod motion;
 pub mod score;
 pub mod validation;
 

@@ -1,0 +1,37 @@
+//! `rotorsim cue`: wash a recording out onto a motion platform, offline.
+
+use std::path::PathBuf;
+
+use rotorsim::motion::platform::Platform;
+use rotorsim::motion::report::{wash_recording, write_outputs};
+
+use super::mte::read_recording;
+use super::{Format, ModelArgs};
+
+/// Arguments of `rotorsim cue`.
+#[derive(Debug, clap::Args)]
+pub struct CueArgs {
+    /// The recording (from `autopilot`, `simulate` or `fly`).
+    pub run: PathBuf,
+    /// Platform: hexapod, cms (assets/motion/) or a platform file (TOML).
+    #[arg(long, default_value = "hexapod")]
+    pub platform: String,
+    /// Output directory: cues.csv, cue_force.png, cue_rate.png, workspace.png, summary.json.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Summary on stdout: per-axis cue errors and false cues, workspace use, within_limits.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+/// Runs `cue`.
+pub fn run(a: &CueArgs) -> anyhow::Result<()> {
+    let rec = read_recording(&a.run)?;
+    let heli = a.model.or_recorded(&rec.meta).helicopter()?;
+    let platform = Platform::by_name_or_file(&a.platform)?;
+    let (rows, report) = wash_recording(&rec, &heli, &platform)?;
+    write_outputs(&a.out, &rows, &report)?;
+    Ok(rotorsim::out!("{}", report.render(a.format)?)?)
+}
