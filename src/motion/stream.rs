@@ -178,6 +178,8 @@ pub struct UdpStream {
     sender: Option<std::thread::JoinHandle<()>>,
     hz: Option<f64>,
     next_send: f64,
+    /// RSMO reset/crash flag pending (after a reset, a hard landing or a rotor strike).
+    reset_pending: bool,
     format: Format,
     stats: Arc<Mutex<StreamStats>>,
 }
@@ -234,6 +236,7 @@ impl UdpStream {
             sender: Some(sender),
             hz: u.hz.or(hz),
             next_send: f64::NEG_INFINITY,
+            reset_pending: false,
             format,
             stats,
         })
@@ -347,6 +350,13 @@ impl Sink for UdpStream {
 
     fn on_step(&mut self, d: &StepData<'_>) -> Result<(), SinkError> {
         let cue = pilot_cue(d.model, d.state, d.eval);
+        use crate::session::Event;
+        if d.events
+            .iter()
+            .any(|e| matches!(e, Event::HardLanding { .. } | Event::RotorStrike))
+        {
+            self.reset_pending = true;
+        }
         // The washout runs every physics step whatever the packet rate.
         let command = match &mut self.format {
             Format::Rsmo { washout, .. } => washout.as_mut().map(|w| w.step(&cue)),
@@ -365,7 +375,10 @@ impl Sink for UdpStream {
         match &mut self.format {
             Format::Rsmo { seq, .. } => {
                 let on_ground = d.eval.gear.wheels.iter().any(|w| w.normal_force > 0.0);
-                let flags = if on_ground { packet::FLAG_ON_GROUND } else { 0 };
+                let mut flags = if on_ground { packet::FLAG_ON_GROUND } else { 0 };
+                if std::mem::take(&mut self.reset_pending) {
+                    flags |= packet::FLAG_RESET;
+                }
                 let bytes = packet::rsmo(*seq, flags, &cue, command.as_ref());
                 *seq = seq.wrapping_add(1);
                 self.send(Packet::Rsmo(bytes));
@@ -390,6 +403,7 @@ impl Sink for UdpStream {
             w.reset();
         }
         self.next_send = f64::NEG_INFINITY;
+        self.reset_pending = true;
         Ok(())
     }
 }

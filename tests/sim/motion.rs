@@ -429,3 +429,38 @@ fn the_bundled_remask_stays_within_the_hexapod_and_cms_limits() {
         assert_eq!(cols, if platform == "hexapod" { 25 } else { 19 });
     }
 }
+
+#[test]
+fn a_reset_is_flagged_in_the_next_rsmo_packet() {
+    let (port, rx) = receiver();
+    let mut s = Session::new(
+        rotorsim::model::Helicopter::uh60a(),
+        Scenario::new(None),
+        StartCondition::Hover,
+    )
+    .expect("hover");
+    let stream =
+        rotorsim::motion::stream::UdpStream::motion(&format!("udp://:{port}"), DT).expect("stream");
+    let handle = stream.handle();
+    s.attach(Box::new(stream));
+    for _ in 0..10 {
+        s.step().expect("step");
+    }
+    s.reset().expect("reset");
+    for _ in 0..10 {
+        s.step().expect("step");
+    }
+    s.finish().expect("finish");
+    let packets = rx.join().expect("receiver");
+    assert_eq!(packets.len(), 20, "{}", handle.summary());
+    let flags: Vec<u16> = packets
+        .iter()
+        .map(|p| u16::from_le_bytes([p[6], p[7]]) & 4)
+        .collect();
+    let mut expected = vec![0; 20];
+    expected[10] = 4;
+    assert_eq!(
+        flags, expected,
+        "bit 2 on the first packet after the reset only"
+    );
+}
