@@ -10,21 +10,7 @@ fn main() -> std::process::ExitCode {
         eprintln!("error: {msg}");
         return std::process::ExitCode::from(2);
     }
-    // Negative numbers are values (`--climb-fpm -500`), not unknown flags, on every option.
-    let mut command = cli::Cli::command();
-    let names: Vec<String> = command
-        .get_subcommands()
-        .map(|s| s.get_name().to_string())
-        .collect();
-    for n in names {
-        command = command.mut_subcommand(n, |s| {
-            s.mut_args(|a| {
-                // A list (`--speeds -10,0`) is not one number: let it start with a hyphen.
-                let list = a.get_value_delimiter().is_some();
-                a.allow_negative_numbers(true).allow_hyphen_values(list)
-            })
-        });
-    }
+    let command = command();
     let args = match cli::Cli::from_arg_matches(&command.get_matches_from(argv)) {
         Ok(a) => a,
         Err(e) => e.exit(),
@@ -44,5 +30,39 @@ fn main() -> std::process::ExitCode {
             eprintln!("error: {e:#}");
             std::process::ExitCode::FAILURE
         }
+    }
+}
+
+/// The command line, with negative numbers accepted as values on every option that takes one.
+fn command() -> clap::Command {
+    // Negative numbers are values (`--climb-fpm -500`), not unknown flags, on every option.
+    let mut command = cli::Cli::command();
+    let names: Vec<String> = command
+        .get_subcommands()
+        .map(|s| s.get_name().to_string())
+        .collect();
+    for n in names {
+        command = command.mut_subcommand(n, |s| {
+            s.mut_args(|a| {
+                // Only options that take values (clap refuses the setting on a flag); a list
+                // (`--speeds -10,0`) is not one number: let it start with a hyphen.
+                if !a.get_action().takes_values() {
+                    return a;
+                }
+                let list = a.get_value_delimiter().is_some();
+                a.allow_negative_numbers(true).allow_hyphen_values(list)
+            })
+        });
+    }
+    command
+}
+
+#[cfg(test)]
+mod tests {
+    /// clap's own consistency checks (they run in debug builds, where a setting on the wrong
+    /// kind of argument panics at start-up).
+    #[test]
+    fn the_command_line_passes_clap_debug_asserts() {
+        super::command().debug_assert();
     }
 }

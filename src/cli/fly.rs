@@ -369,6 +369,8 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
              (`xvfb-run -a rotorsim fly ...`), or render off-screen with `rotorsim render` / `rotorsim replay`"
         )
     })?;
+    // Streams first: a bad URL must fail before the recording is reserved.
+    let streams = a.streams.attach(&mut session)?;
     let mut target = None;
     if let Some(p) = &a.record {
         let start = format!("fly --start {}", a.start);
@@ -379,7 +381,6 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         a.turbulence.record(&mut meta);
         target = Some(RecordingFile::attach(p, a.force, meta, &mut session)?);
     }
-    let streams = a.streams.attach(&mut session)?;
     let (joysticks, joy_msg) = Joysticks::open();
     let shaper = InputShaper::new(mapping, &session.start().inputs);
     let mut sim = Sim {

@@ -72,8 +72,9 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     let pilot = ScriptedPilot::route(&course, a.start_hover_s, session.model(), reference);
     session = session.with_pilot(pilot);
     session = session.with_turbulence(a.turbulence.dryden());
-    let target = RecordingFile::attach(&a.out, a.force, meta, &mut session)?;
+    // Streams first: a bad URL must fail before the recording is reserved.
     let streams = a.streams.attach(&mut session)?;
+    let target = RecordingFile::attach(&a.out, a.force, meta, &mut session)?;
     let run = session.fly_route(a.max_duration_s);
     let finished_at = target.end_run(&mut session, run)?;
     streams.report();

@@ -135,8 +135,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         session = session.with_pilot(ScriptedPilot::hold(t, start.reference));
     }
     session = session.with_turbulence(a.turbulence.dryden());
-    let target = RecordingFile::attach(&a.out, a.force, meta, &mut session)?;
+    // Streams first: a bad URL must fail before the recording is reserved.
     let streams = a.streams.attach(&mut session)?;
+    let target = RecordingFile::attach(&a.out, a.force, meta, &mut session)?;
     let n = (a.duration / a.dt).round() as u64;
     let started = Instant::now();
     let run = (0..n).try_for_each(|_| {

@@ -1,7 +1,8 @@
 //! Files at the boundary: bounded text reads (a size limit, no binary), short excerpts for
-//! error messages, and outputs that never destroy what is already there — a new file is
-//! written beside its target as `NAME.partial` and renamed into place only when it is whole;
-//! an existing file is replaced only when the caller says so (`--force`).
+//! error messages, and outputs written whole — beside the target as `NAME.partial`, renamed
+//! into place only when complete. [`Output::create`] (recordings) never replaces an existing
+//! file or `.partial` unless the caller says so (`--force`); [`write_whole`] (figures, frames,
+//! reports: derived outputs a command regenerates) replaces them.
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -137,12 +138,29 @@ impl Output {
         let mut name = target.file_name().unwrap_or_default().to_os_string();
         name.push(".partial");
         let partial = target.with_file_name(name);
-        let file = std::fs::File::create(&partial).map_err(|e| {
-            io_error(
-                &partial,
-                "cannot create it (check the directory exists and is writable)",
-                &e,
-            )
+        // Never over an earlier `.partial` (a crashed run's data, or a run writing now)
+        // unless forced.
+        let mut open = std::fs::OpenOptions::new();
+        open.write(true);
+        if force {
+            open.create(true).truncate(true);
+        } else {
+            open.create_new(true);
+        }
+        let file = open.open(&partial).map_err(|e| {
+            if e.kind() == std::io::ErrorKind::AlreadyExists {
+                FileError::Io {
+                    path: partial.display().to_string(),
+                    what: "exists".into(),
+                    reason: "it holds an unfinished run's data (or one is writing it now): move it away, or pass --force".into(),
+                }
+            } else {
+                io_error(
+                    &partial,
+                    "cannot create it (check the directory exists and is writable)",
+                    &e,
+                )
+            }
         })?;
         Ok((
             Self {

@@ -375,9 +375,8 @@ impl Platform {
             .collect()
     }
 
-    /// The actuator limits as (name, limit) for position, speed and acceleration: the six
-    /// legs' half stroke, speed and acceleration for a hexapod, and the six DOF limits
-    /// (both kinds: a hexapod's are its rated workspace).
+    /// A hexapod's leg limits: half the stroke (m, either way from the neutral length), speed
+    /// (m/s) and acceleration (m/s²); `None` for other kinds.
     pub fn leg_limits(&self) -> Option<[f64; 3]> {
         self.file.hexapod.as_ref().map(|h| {
             [

@@ -3,7 +3,8 @@
 //! workspace.
 //!
 //! - Translational channel: the specific force's change from 1 g, scaled and limited, turned to
-//!   the inertial frame through the platform attitude, a third-order high-pass
+//!   the inertial frame through the platform attitude with gravity added back (a = L_IS f + g,
+//!   so what the tilt already renders is not cued twice), a third-order high-pass
 //!   s²/(s² + 2ζωn s + ωn²) · s/(s + ωb) per axis, integrated twice to platform position.
 //! - Tilt coordination: the scaled surge and sway specific force, low-passed (second order,
 //!   unit gain), rendered as pitch θ = asin(f_x/g) and roll φ = −asin(f_y/g), rate- and
@@ -165,6 +166,29 @@ impl ClassicalWashout {
         })
     }
 
+    /// The platform acceleration the translational channel asks for (inertial, z down): the
+    /// scaled specific force turned through the platform attitude `att`, plus gravity (Reid &
+    /// Nahon's a = L_IS f + g), so the part the tilt renders through gravity is not cued twice.
+    fn inertial(att: &Rotation3<f64>, f: &Vector3<f64>) -> Vector3<f64> {
+        att * (f + Vector3::new(0.0, 0.0, -G0)) + Vector3::new(0.0, 0.0, G0)
+    }
+
+    /// The scaled, limited body rates of `cue` as Euler rates at roll `phi`, pitch `theta`.
+    fn euler_rates(&self, cue: &Cue, phi: f64, theta: f64) -> Vector3<f64> {
+        let p = &self.p;
+        let w: Vector3<f64> = Vector3::from_fn(|i, _| {
+            let lim = p.angular_rate_limit_deg_s[i].to_radians();
+            (p.angular_rate_scale[i] * cue.angular_rate[i]).clamp(-lim, lim)
+        });
+        let (sp, cp) = phi.sin_cos();
+        let ct = theta.cos().max(1e-3);
+        Vector3::new(
+            w.x + (w.y * sp + w.z * cp) * theta.tan(),
+            w.y * cp - w.z * sp,
+            (w.y * sp + w.z * cp) / ct,
+        )
+    }
+
     /// Puts every filter at its steady state for `cue` (the run's first), so a run that
     /// starts in a trim starts without a transient: the tilt already renders the trim's
     /// steady specific force (the UH-60A hovers 5.7° nose up), the high-passes output zero.
@@ -177,8 +201,12 @@ impl ClassicalWashout {
         }
         self.tilt = [-g_sin(f.y), g_sin(f.x)];
         let att = Rotation3::from_euler_angles(self.tilt[0], self.tilt[1], 0.0);
-        let a_in = att * f;
+        let a_in = Self::inertial(&att, &f);
         for (hp, x) in self.hp2.iter_mut().zip(a_in.iter()) {
+            hp.x = [*x; 2];
+        }
+        let er = self.euler_rates(cue, self.tilt[0], self.tilt[1]);
+        for (hp, x) in self.rot_hp.iter_mut().zip(er.iter()) {
             hp.x = [*x; 2];
         }
         let pose = [0.0, 0.0, 0.0, self.tilt[0], self.tilt[1], 0.0];
@@ -223,24 +251,13 @@ impl ClassicalWashout {
         }
         // Translational channel: the specific-force change in the platform's inertial frame.
         let att = Rotation3::from_euler_angles(prev.pose[3], prev.pose[4], prev.pose[5]);
-        let a_in = att * f;
+        let a_in = Self::inertial(&att, &f);
         let a: Vector3<f64> = Vector3::from_fn(|i, _| self.hp1[i].step(self.hp2[i].step(a_in[i])));
         let vel = self.vel + 0.5 * dt * (a + self.acc);
         let pos = self.pos + 0.5 * dt * (vel + self.vel);
         (self.acc, self.vel, self.pos) = (a, vel, pos);
         // Rotational channel: scaled, limited body rates to Euler rates, high-passed.
-        let w: Vector3<f64> = Vector3::from_fn(|i, _| {
-            let lim = p.angular_rate_limit_deg_s[i].to_radians();
-            (p.angular_rate_scale[i] * cue.angular_rate[i]).clamp(-lim, lim)
-        });
-        let (phi, theta) = (prev.pose[3], prev.pose[4]);
-        let (sp, cp) = phi.sin_cos();
-        let ct = theta.cos().max(1e-3);
-        let euler_rate = Vector3::new(
-            w.x + (w.y * sp + w.z * cp) * theta.tan(),
-            w.y * cp - w.z * sp,
-            (w.y * sp + w.z * cp) / ct,
-        );
+        let euler_rate = self.euler_rates(cue, prev.pose[3], prev.pose[4]);
         let er: Vector3<f64> = Vector3::from_fn(|i, _| self.rot_hp[i].step(euler_rate[i]));
         self.euler_hp += 0.5 * dt * (er + self.euler_rate_hp);
         self.euler_rate_hp = er;

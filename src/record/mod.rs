@@ -470,10 +470,10 @@ impl<W: Write> Recorder<W> {
         write!(line, "{events}")?;
         line.push(b'\n');
         self.bytes += line.len() as u64;
-        if self.bytes > RECORDING_LIMIT {
+        if self.bytes > WRITE_LIMIT {
             return Err(std::io::Error::other(format!(
                 "the recording reached {} MB, the most rotorsim reads back; the run stops here",
-                RECORDING_LIMIT / 1_000_000
+                WRITE_LIMIT / 1_000_000
             )));
         }
         self.out.write_all(line)?;
@@ -776,6 +776,10 @@ impl<W: Write> Sink for Recorder<W> {
     }
 }
 
+/// Most data-row bytes a recording is given: the read limit less room for the header (a
+/// course text of up to 4 MiB), the end marker and ratings, so what is written reads back.
+pub const WRITE_LIMIT: u64 = RECORDING_LIMIT - (16 << 20);
+
 /// Bytes a recording row takes at most, for estimates (97 columns of shortest round-trip
 /// floats are about 1,000 bytes).
 pub const ROW_BYTES_ESTIMATE: u64 = 1200;
@@ -785,13 +789,13 @@ pub const ROW_BYTES_ESTIMATE: u64 = 1200;
 pub fn check_size(duration_s: f64, dt_s: f64, what: &str) -> Result<(), RecordError> {
     let rows = (duration_s / dt_s).ceil() as u64;
     let bytes = rows.saturating_mul(ROW_BYTES_ESTIMATE);
-    if bytes > RECORDING_LIMIT {
+    if bytes > WRITE_LIMIT {
         return Err(RecordError::File {
             file: what.into(),
             reason: format!(
                 "{rows} rows would make a recording of about {} MB, beyond the {} MB rotorsim reads back: shorten the run or lengthen the step",
                 bytes / 1_000_000,
-                RECORDING_LIMIT / 1_000_000
+                WRITE_LIMIT / 1_000_000
             ),
         });
     }
@@ -919,22 +923,27 @@ pub fn append_rating(
         });
     }
     let text = read_text_limited(path, "a recording", RECORDING_LIMIT)?;
-    parse(&text, &file)?;
+    let read = parse(&text, &file)?;
     let comment = comment.replace(['\n', '\r'], " ");
     let mut f = std::fs::OpenOptions::new()
         .append(true)
         .open(path)
         .map_err(|e| io("cannot open it for appending", e))?;
-    // A line cut off by a crash is unreadable anyway: drop it, so the rating starts a line and
-    // the file stays readable (the reader ignored that line too).
+    // A last line without its newline: the reader dropped it when it was cut mid-row (drop
+    // it here too, so the file stays readable), and kept it when it was whole (end it).
     let whole = text.rfind('\n').map_or(0, |i| i + 1);
+    let mut sep = "";
     if whole < text.len() {
-        f.set_len(whole as u64)
-            .map_err(|e| io("cannot drop the cut-off last line", e))?;
+        if read.truncated {
+            f.set_len(whole as u64)
+                .map_err(|e| io("cannot drop the cut-off last line", e))?;
+        } else {
+            sep = "\n";
+        }
     }
     writeln!(
         f,
-        "# rating = scale={} value={value} comment={comment}",
+        "{sep}# rating = scale={} value={value} comment={comment}",
         scale.as_str()
     )
     .map_err(|e| io("cannot append the rating", e))

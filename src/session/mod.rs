@@ -535,11 +535,23 @@ impl Session {
             next: &out.state,
             dt,
         };
+        let mut failed = None;
         for s in &mut self.sinks {
-            s.on_step(&data).map_err(|source| SessionError::Sink {
-                name: s.name().to_string(),
-                source,
-            })?;
+            if let Err(source) = s.on_step(&data) {
+                failed = Some(SessionError::Sink {
+                    name: s.name().to_string(),
+                    source,
+                });
+                break;
+            }
+        }
+        if let Some(e) = failed {
+            // Every sink's end says the run stopped here (the recorder's end marker).
+            let why = e.to_string();
+            for s in &mut self.sinks {
+                s.stopped(&why);
+            }
+            return Err(e);
         }
         self.events = Events::from(&out.events);
         self.applied = u;

@@ -1,20 +1,6 @@
 //! The `rotorsim` command line: formats, and bad input giving a clear error (never a panic).
 
-use std::process::Command;
-
-use crate::common::Scratch;
-
-fn rotorsim(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
-        .args(args)
-        .output()
-        .expect("run rotorsim");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
-}
+use crate::common::{Scratch, rotorsim};
 
 #[test]
 fn trim_json_has_every_column_and_converges() {

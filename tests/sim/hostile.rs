@@ -6,21 +6,9 @@
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use crate::common::Scratch;
+use crate::common::{Scratch, rotorsim};
 
 use rotorsim::record::Recording;
-
-fn rotorsim(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
-        .args(args)
-        .output()
-        .expect("run rotorsim");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
-}
 
 fn s(p: &Path) -> &str {
     p.to_str().expect("utf-8 path")
@@ -85,6 +73,43 @@ fn rating_a_recording_cut_mid_line_keeps_it_readable() {
     let r = Recording::read(&run).expect("still readable after the rating");
     assert_eq!(r.rows.len(), rows_before);
     assert_eq!(r.ratings(), vec!["scale=iai value=3 comment=nan"]);
+}
+
+#[test]
+fn an_unfinished_runs_partial_file_is_never_overwritten_unasked() {
+    let d = Scratch::new("partial-kept");
+    let run = d.join("run.csv");
+    let partial = d.join("run.csv.partial");
+    std::fs::write(&partial, "a crashed run's data\n").expect("write");
+    let (ok, _, err) = simulate(&run, &[]);
+    assert!(!ok);
+    assert!(
+        err.contains("unfinished run") && err.contains("--force"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&partial).expect("kept"),
+        "a crashed run's data\n"
+    );
+    assert!(simulate(&run, &["--force"]).0);
+    assert!(!partial.exists() && run.exists());
+}
+
+#[test]
+fn rating_keeps_a_whole_last_row_that_lacks_its_newline() {
+    let d = Scratch::new("rate-whole");
+    let run = d.join("run.csv");
+    assert!(simulate(&run, &[]).0);
+    let text = std::fs::read_to_string(&run).expect("read");
+    // Killed between the row and its newline: the row is whole and the reader keeps it.
+    let cut = text.rfind("\n# end").expect("end marker");
+    std::fs::write(&run, &text[..cut]).expect("cut");
+    let rows = Recording::read(&run).expect("reads").rows.len();
+    let (ok, _, err) = rotorsim(&["rate", s(&run), "--scale", "iai", "--value", "4"]);
+    assert!(ok, "{err}");
+    let r = Recording::read(&run).expect("still readable");
+    assert_eq!(r.rows.len(), rows, "the whole row is kept");
+    assert_eq!(r.ratings().len(), 1);
 }
 
 // --- 2. Silent wrong results --------------------------------------------------------------
@@ -386,6 +411,7 @@ fn no_test_writes_to_the_system_temp_dir() {
         "tests/render",
         "tests/benches",
         "tests/examples",
+        "tests/support",
     ] {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
         for e in std::fs::read_dir(&dir).expect("tests dir") {

@@ -7,7 +7,6 @@
 //! trims leave residual accelerations below 1e-3 m/s².
 
 use std::net::UdpSocket;
-use std::process::Command;
 use std::time::Duration;
 
 use nalgebra::Vector3;
@@ -18,7 +17,7 @@ use rotorsim::motion::platform::{Platform, WashoutParams};
 use rotorsim::motion::washout::ClassicalWashout;
 use rotorsim::session::{Scenario, Session, StartCondition};
 
-use crate::common::Scratch;
+use crate::common::{Scratch, rotorsim};
 
 const DT: f64 = 1.0 / 256.0;
 
@@ -181,18 +180,6 @@ fn the_hover_cue_is_one_g_up_and_a_30_degree_turn_is_1_155_g() {
         "{level}"
     );
     assert!(-f.z / n > 0.99, "{f}");
-}
-
-fn rotorsim(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
-        .args(args)
-        .output()
-        .expect("run rotorsim");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
 }
 
 /// A loopback receiver collecting datagrams until 2 s of silence.
@@ -362,6 +349,7 @@ fn a_peer_that_is_not_listening_changes_nothing() {
 
 #[test]
 fn bad_urls_and_platform_files_are_clear_errors() {
+    let d = Scratch::new("motion-bad-url");
     for (url, says) in [
         ("tcp://127.0.0.1:5500", "only udp://"),
         ("udp://127.0.0.1", "no :PORT"),
@@ -370,16 +358,20 @@ fn bad_urls_and_platform_files_are_clear_errors() {
         ("udp://127.0.0.1:5500?rate=5", "unknown parameter"),
         ("udp://127.0.0.1:5500?platform=stewart", "unknown platform"),
     ] {
+        let out = d.join("x.csv");
+        let out = out.to_str().expect("utf8");
         let (ok, _, err) = rotorsim(&[
             "simulate",
             "--duration",
             "0.1",
             "--out",
-            "x.csv",
+            out,
             "--motion-out",
             url,
         ]);
         assert!(!ok && err.contains(says), "{url}: {err}");
+        // Refused before the recording was reserved: nothing left behind.
+        assert_eq!(std::fs::read_dir(&d).expect("dir").count(), 0, "{url}");
     }
     let text = include_str!("../../assets/motion/hexapod.toml");
     let bad = text.replace("tilt_zeta = 1.0", "tilt_zeta = -1.0");

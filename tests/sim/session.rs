@@ -303,3 +303,54 @@ fn a_reset_while_recording_keeps_the_file_readable() {
     rec.verify(&heli)
         .expect("the last attempt replays bit for bit");
 }
+
+/// A sink that fails at its fifth step (a full disk, a closed pipe).
+struct FailsAtFive(usize);
+
+impl rotorsim::session::Sink for FailsAtFive {
+    fn name(&self) -> &str {
+        "fails at five"
+    }
+    fn on_step(
+        &mut self,
+        _: &rotorsim::session::StepData<'_>,
+    ) -> Result<(), rotorsim::session::SinkError> {
+        self.0 += 1;
+        if self.0 == 5 {
+            return Err("disk full".into());
+        }
+        Ok(())
+    }
+}
+
+/// Issue 12 (review): a run stopped by a failing sink must not end its recording "complete".
+#[test]
+fn a_sink_failure_ends_the_recording_as_stopped() {
+    let heli = Helicopter::uh60a();
+    let mut session =
+        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
+    let buf = Shared::default();
+    let meta = Meta {
+        format_version: rotorsim::record::FORMAT_VERSION,
+        dt_s: DEFAULT_DT,
+        course: "none".into(),
+        ..Default::default()
+    };
+    session.attach(Box::new(
+        Recorder::new(buf.clone(), &meta, &heli).expect("header"),
+    ));
+    session.attach(Box::new(FailsAtFive(0)));
+    let err = (0..10)
+        .find_map(|_| session.step().err())
+        .expect("the sink fails");
+    assert!(err.to_string().contains("disk full"), "{err}");
+    session.finish().expect("finish");
+    let text = String::from_utf8(buf.0.lock().expect("buffer").clone()).expect("utf8");
+    let rec = parse(&text, "stopped.csv").expect("parse");
+    let end = rec.end.clone().expect("end marker");
+    assert!(
+        end.starts_with("stopped rows=5") && end.contains("disk full"),
+        "{end}"
+    );
+    assert!(rec.incomplete().is_some());
+}
