@@ -618,17 +618,7 @@ impl Session {
     /// Back to the start: state, inputs, scripted pilot, clock, live MTE detector. Sinks
     /// stay attached and are told ([`Sink::reset`]); the first sink failure is returned.
     pub fn reset(&mut self) -> Result<(), SessionError> {
-        let mut first = None;
-        for s in &mut self.sinks {
-            if let Err(source) = s.reset()
-                && first.is_none()
-            {
-                first = Some(SessionError::Sink {
-                    name: s.name().to_string(),
-                    source,
-                });
-            }
-        }
+        let told = self.each_sink(|s| s.reset());
         self.state = self.start.state;
         self.inputs = self.start.inputs;
         self.applied = self.start.inputs;
@@ -641,15 +631,23 @@ impl Session {
         self.events = Events::NONE;
         self.failed = None;
         self.engines_failed = [false; 2];
-        first.map_or(Ok(()), Err)
+        told
     }
 
     /// Ends the session: finishes every sink (flush, close), all of them even if one fails;
     /// returns the first failure.
     pub fn finish(&mut self) -> Result<(), SessionError> {
+        self.each_sink(|s| s.finish())
+    }
+
+    /// Calls `f` on every sink, all of them even if one fails; returns the first failure.
+    fn each_sink(
+        &mut self,
+        mut f: impl FnMut(&mut dyn Sink) -> Result<(), SinkError>,
+    ) -> Result<(), SessionError> {
         let mut first = None;
         for s in &mut self.sinks {
-            if let Err(source) = s.finish()
+            if let Err(source) = f(s.as_mut())
                 && first.is_none()
             {
                 first = Some(SessionError::Sink {

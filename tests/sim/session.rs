@@ -36,6 +36,23 @@ impl Write for Shared {
     }
 }
 
+/// A trimmed hover with a recorder writing into the returned buffer.
+fn recorded_hover(heli: &Helicopter) -> (Session, Shared) {
+    let mut session =
+        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
+    let buf = Shared::default();
+    let meta = Meta {
+        format_version: rotorsim::record::FORMAT_VERSION,
+        dt_s: DEFAULT_DT,
+        course: "none".into(),
+        ..Default::default()
+    };
+    session.attach(Box::new(
+        Recorder::new(buf.clone(), &meta, heli).expect("header"),
+    ));
+    (session, buf)
+}
+
 fn remask_session(heli: &Helicopter) -> Session {
     let course = Course::builtin("vertical-remask").expect("course");
     let s = Session::new(
@@ -226,18 +243,7 @@ fn start_conditions_parse_and_resolve() {
 #[test]
 fn engine_failures_are_recorded_replayed_and_reset() {
     let heli = Helicopter::uh60a();
-    let mut session =
-        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
-    let buf = Shared::default();
-    let meta = Meta {
-        format_version: rotorsim::record::FORMAT_VERSION,
-        dt_s: DEFAULT_DT,
-        course: "none".into(),
-        ..Default::default()
-    };
-    session.attach(Box::new(
-        Recorder::new(buf.clone(), &meta, &heli).expect("header"),
-    ));
+    let (mut session, buf) = recorded_hover(&heli);
     session.set_inputs(session.start().inputs);
     let steps = |s: &mut Session, n: usize| {
         for _ in 0..n {
@@ -274,18 +280,7 @@ fn engine_failures_are_recorded_replayed_and_reset() {
 #[test]
 fn a_reset_while_recording_keeps_the_file_readable() {
     let heli = Helicopter::uh60a();
-    let mut session =
-        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
-    let buf = Shared::default();
-    let meta = Meta {
-        format_version: rotorsim::record::FORMAT_VERSION,
-        dt_s: DEFAULT_DT,
-        course: "none".into(),
-        ..Default::default()
-    };
-    session.attach(Box::new(
-        Recorder::new(buf.clone(), &meta, &heli).expect("header"),
-    ));
+    let (mut session, buf) = recorded_hover(&heli);
     for _ in 0..100 {
         session.step().expect("step");
     }
@@ -327,18 +322,7 @@ impl rotorsim::session::Sink for FailsAtFive {
 #[test]
 fn a_sink_failure_ends_the_recording_as_stopped() {
     let heli = Helicopter::uh60a();
-    let mut session =
-        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
-    let buf = Shared::default();
-    let meta = Meta {
-        format_version: rotorsim::record::FORMAT_VERSION,
-        dt_s: DEFAULT_DT,
-        course: "none".into(),
-        ..Default::default()
-    };
-    session.attach(Box::new(
-        Recorder::new(buf.clone(), &meta, &heli).expect("header"),
-    ));
+    let (mut session, buf) = recorded_hover(&heli);
     session.attach(Box::new(FailsAtFive(0)));
     let err = (0..10)
         .find_map(|_| session.step().err())
