@@ -41,3 +41,15 @@ pub fn cue_at(r: Vector3<f64>, state: &State, eval: &Evaluation) -> Cue {
         euler: [roll, pitch, yaw],
     }
 }
+
+/// Body rates `w` (p, q, r) as Euler-angle rates (φ̇, θ̇, ψ̇) at roll `phi`, pitch `theta`
+/// (z-y-x); cos θ is floored at 1e-6 so the pole stays finite.
+pub fn euler_rates(w: &Vector3<f64>, phi: f64, theta: f64) -> Vector3<f64> {
+    let (sp, cp) = phi.sin_cos();
+    let ct = theta.cos().max(1e-6);
+    Vector3::new(
+        w.x + (w.y * sp + w.z * cp) * theta.tan(),
+        w.y * cp - w.z * sp,
+        (w.y * sp + w.z * cp) / ct,
+    )
+}

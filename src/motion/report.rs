@@ -10,7 +10,6 @@ use super::platform::{DOF_NAMES, Platform, Pose};
 use super::washout::{ClassicalWashout, PlatformCommand};
 use crate::model::{G0, Helicopter};
 use crate::record::Recording;
-use crate::session::Scenario;
 
 /// One washed-out step.
 #[derive(Debug, Clone, PartialEq)]
@@ -81,8 +80,7 @@ pub fn wash_recording(
     heli: &Helicopter,
     platform: &Platform,
 ) -> Result<(Vec<CueRow>, CueReport), crate::world::course::CourseError> {
-    let mut scenario = Scenario::new(rec.course()?);
-    scenario.field_elevation_m = rec.meta.extra_value("field_elevation_m").unwrap_or(0.0);
+    let scenario = rec.scenario()?;
     let mut w = ClassicalWashout::new(&platform.file.washout, rec.meta.dt_s);
     let rows: Vec<CueRow> = rec
         .rows

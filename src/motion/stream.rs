@@ -306,8 +306,6 @@ pub fn fdm_data(d: &StepData<'_>, cue: &Cue, origin: &GeodeticOrigin) -> FdmData
     let s = d.state;
     let (phi, theta) = (cue.euler[0], cue.euler[1]);
     let w = s.angular_velocity_body;
-    let (sp, cp) = phi.sin_cos();
-    let ct = theta.cos().max(1e-6);
     let v_air = d.eval.air.velocity_air_body;
     let speed = v_air.norm();
     let v_ned = s.velocity_ned();
@@ -323,11 +321,7 @@ pub fn fdm_data(d: &StepData<'_>, cue: &Cue, origin: &GeodeticOrigin) -> FdmData
                 0.0
             },
         ],
-        euler_rates: [
-            w.x + (w.y * sp + w.z * cp) * theta.tan(),
-            w.y * cp - w.z * sp,
-            (w.y * sp + w.z * cp) / ct,
-        ],
+        euler_rates: super::cues::euler_rates(&w, phi, theta).into(),
         airspeed_kt: d.eval.air.airspeed / crate::io::units::MPS_PER_KT,
         velocity_ned: [v_ned.x, v_ned.y, v_ned.z],
         velocity_body: [s.velocity_body.x, s.velocity_body.y, s.velocity_body.z],
@@ -489,8 +483,9 @@ impl StreamOptions {
         rec: &crate::record::Recording,
         heli: &crate::model::Helicopter,
     ) -> Result<Streams, StreamError> {
-        let mut scenario = crate::session::Scenario::new(rec.course().ok().flatten());
-        scenario.field_elevation_m = rec.meta.extra_value("field_elevation_m").unwrap_or(0.0);
+        let scenario = rec
+            .scenario()
+            .unwrap_or_else(|_| crate::session::Scenario::new(None));
         let streams = self.open(rec.meta.dt_s, scenario.course())?;
         let handles = Streams(streams.iter().map(UdpStream::handle).collect());
         let mut sinks: Vec<Box<dyn Sink>> = streams

@@ -180,13 +180,7 @@ impl ClassicalWashout {
             let lim = p.angular_rate_limit_deg_s[i].to_radians();
             (p.angular_rate_scale[i] * cue.angular_rate[i]).clamp(-lim, lim)
         });
-        let (sp, cp) = phi.sin_cos();
-        let ct = theta.cos().max(1e-3);
-        Vector3::new(
-            w.x + (w.y * sp + w.z * cp) * theta.tan(),
-            w.y * cp - w.z * sp,
-            (w.y * sp + w.z * cp) / ct,
-        )
+        super::cues::euler_rates(&w, phi, theta)
     }
 
     /// Puts every filter at its steady state for `cue` (the run's first), so a run that

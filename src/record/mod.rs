@@ -780,9 +780,10 @@ impl<W: Write> Sink for Recorder<W> {
 /// course text of up to 4 MiB), the end marker and ratings, so what is written reads back.
 pub const WRITE_LIMIT: u64 = RECORDING_LIMIT - (16 << 20);
 
-/// Bytes a recording row takes at most, for estimates (97 columns of shortest round-trip
-/// floats are about 1,000 bytes).
-pub const ROW_BYTES_ESTIMATE: u64 = 1200;
+/// Bytes a recording row takes at most, for the up-front size check: 97 columns of at most 24
+/// characters and a separator. (The bundled remask averages 1,576 bytes per row: 24,175,764
+/// bytes for 15,342 rows.)
+pub const ROW_BYTES_ESTIMATE: u64 = 97 * 25;
 
 /// Refuses a run whose recording would be larger than rotorsim reads back
 /// ([`RECORDING_LIMIT`]): `duration_s` at step `dt_s`, set by `what` (the option to change).
@@ -793,7 +794,7 @@ pub fn check_size(duration_s: f64, dt_s: f64, what: &str) -> Result<(), RecordEr
         return Err(RecordError::File {
             file: what.into(),
             reason: format!(
-                "{rows} rows would make a recording of about {} MB, beyond the {} MB rotorsim reads back: shorten the run or lengthen the step",
+                "{rows} rows would make a recording of up to {} MB, beyond the {} MB rotorsim reads back: shorten the run or lengthen the step",
                 bytes / 1_000_000,
                 WRITE_LIMIT / 1_000_000
             ),
@@ -1014,6 +1015,14 @@ impl Recording {
             w.push(format!("reset {} times during the run: its last attempt is used (the earlier ones stay in the file)", self.resets));
         }
         w
+    }
+
+    /// The airfield the run was flown in: its recorded course (see [`Recording::course`])
+    /// at its recorded field elevation.
+    pub fn scenario(&self) -> Result<crate::session::Scenario, crate::world::course::CourseError> {
+        let mut s = crate::session::Scenario::new(self.course()?);
+        s.field_elevation_m = self.meta.extra_value("field_elevation_m").unwrap_or(0.0);
+        Ok(s)
     }
 
     /// The course the run was flown on: the recorded course text, else the built-in course

@@ -2,7 +2,7 @@
 //! state with its inputs, wind and brakes must reproduce every recorded state exactly.
 
 use crate::model::{Helicopter, State, StepError};
-use crate::session::{Scenario, Session, SessionError, StartCondition};
+use crate::session::{Session, SessionError, StartCondition};
 
 use super::Recording;
 
@@ -94,15 +94,13 @@ impl Recording {
     /// state with its recorded inputs, wind and brakes, and checks every state bit for bit.
     pub fn verify(&self, heli: &Helicopter) -> Result<Verified, Divergence> {
         let first = &self.rows[0];
-        let course = self
-            .course()
+        let scenario = self
+            .scenario()
             .map_err(|e| Divergence::Setup(format!("the recorded course: {e}")))?;
         let start = StartCondition::Exact {
             state: Box::new(first.state),
             inputs: first.inputs,
         };
-        let mut scenario = Scenario::new(course);
-        scenario.field_elevation_m = self.meta.extra_value("field_elevation_m").unwrap_or(0.0);
         let mut session = Session::new(heli.clone(), scenario, start)
             .and_then(|s| s.with_dt(self.meta.dt_s))
             .map_err(|e| Divergence::Setup(e.to_string()))?;

@@ -182,8 +182,9 @@ impl Gpu {
     }
 }
 
-/// Most pixels a frame may have: 8K UHD (7680×4320). With 4× MSAA, depth and readback that is
-/// about 1.2 GB; beyond it the adapter's allocation fails inside wgpu (an abort, not an error).
+/// Most pixels a frame may have: 8K UHD (7680×4320), about 1.3 GB of frame memory at 40 bytes
+/// per pixel (4× MSAA colour and depth, resolve, readback). 12000×12000 aborted inside wgpu
+/// (out of memory) on lavapipe here, where an error is wanted.
 pub const MAX_PIXELS: u64 = 7680 * 4320;
 
 /// Width and height must be 1..=`max_texture_dimension_2d`, and at most [`MAX_PIXELS`] in all.

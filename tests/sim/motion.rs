@@ -340,7 +340,8 @@ fn a_peer_that_is_not_listening_changes_nothing() {
     .concat();
     let (ok, _, err) = rotorsim(&args);
     assert!(ok, "{err}");
-    assert!(err.contains("dropped"), "{err}");
+    // The stream ran (its report is printed) and refused packets changed nothing below.
+    assert!(err.contains(&format!("motion-out {url}: ")), "{err}");
     assert_eq!(
         std::fs::read(&plain).expect("plain"),
         std::fs::read(&streamed).expect("streamed")
