@@ -44,10 +44,22 @@ pub struct EmpennageOutput {
     pub fin: Loads,
     /// Stabilator incidence used (rad, + trailing edge down).
     pub stabilator_incidence: f64,
-    /// Tailplane angle of attack (rad).
-    pub tailplane_alpha: f64,
-    /// Fin sideslip (rad).
-    pub fin_beta: f64,
+    /// sin α of the tailplane (α = incidence + atan2(w, u)): the normal-force law needs only
+    /// the sine, expanded from the velocity's direction cosines without atan2.
+    pub tailplane_sin_alpha: f64,
+    /// sin β of the fin (β = β0 + atan2(v, u)), the same way.
+    pub fin_sin_beta: f64,
+}
+
+/// sin(a + atan2(y, x)) from (sin a, cos a) and the direction cosines of (x, y): the sine of
+/// the sum, without the arctangent (atan2(0, 0) = 0, as in libm).
+fn sin_of_sum((sa, ca): (f64, f64), x: f64, y: f64) -> f64 {
+    let r = (x * x + y * y).sqrt(); // no overflow at airspeeds; hypot is several times slower
+    if r == 0.0 {
+        // atan2(±0, +0) = ±0; atan2(±0, −0) = ±π: the sine of a + π is −sin a.
+        return if x.is_sign_negative() { -sa } else { sa };
+    }
+    sa * (x / r) + ca * (y / r)
 }
 
 /// Tailplane and fin.
@@ -57,6 +69,9 @@ pub struct Empennage {
     fin: FinParams,
     /// Wake-window limits χ1, χ2 (eq. 2-88).
     chi: (f64, f64),
+    /// (sin, cos) of the fixed stabilator incidence and of the fin's zero-lift sideslip.
+    tp_incidence_sc: (f64, f64),
+    fin_sideslip_sc: (f64, f64),
 }
 
 impl Empennage {
@@ -65,7 +80,15 @@ impl Empennage {
         let l_tp = hub_body.x - tp.ac_body.x; // hub-to-tailplane distance aft (m)
         let h = tp.ac_body.z - hub_body.z; // tailplane below the hub (m)
         let chi = ((l_tp - radius).atan2(h), l_tp.atan2(h));
-        Self { tp, fin, chi }
+        let tp_incidence_sc = tp.incidence.sin_cos();
+        let fin_sideslip_sc = fin.zero_lift_sideslip.sin_cos();
+        Self {
+            tp,
+            fin,
+            chi,
+            tp_incidence_sc,
+            fin_sideslip_sc,
+        }
     }
 
     /// Wake-window limits (χ1, χ2) in rad.
@@ -96,37 +119,38 @@ impl Empennage {
 
     /// Evaluates both surfaces.
     pub fn evaluate(&self, inp: &EmpennageInputs) -> EmpennageOutput {
-        let incidence = if self.tp.schedule {
-            self.scheduled_incidence(
+        let (incidence, incidence_sc) = if self.tp.schedule {
+            let i = self.scheduled_incidence(
                 inp.equivalent_airspeed,
                 inp.angular_velocity_body.y,
                 inp.collective_pct,
-            )
+            );
+            (i, i.sin_cos())
         } else {
-            self.tp.incidence
+            (self.tp.incidence, self.tp_incidence_sc)
         };
         // Tailplane (eq. 2-84…2-89, 2-95, 2-97).
         let mut v = inp.velocity_body + inp.angular_velocity_body.cross(&self.tp.ac_body);
         v.z -= self.tp.downwash_factor * self.wake_weight(inp.wake_skew) * inp.main_rotor_downwash;
         let v2 = v.x * v.x + v.z * v.z;
-        let alpha = incidence + v.z.atan2(v.x);
-        let cn = (self.tp.lift_slope * alpha.sin()).clamp(-self.tp.cl_max, self.tp.cl_max);
+        let sin_alpha = sin_of_sum(incidence_sc, v.x, v.z);
+        let cn = (self.tp.lift_slope * sin_alpha).clamp(-self.tp.cl_max, self.tp.cl_max);
         let z = -0.5 * inp.density * self.tp.dynamic_pressure_ratio * self.tp.area * v2 * cn;
         let tailplane = Loads::at_point(Vector3::new(0.0, 0.0, z), self.tp.ac_body);
 
         // Fin (eq. 2-91…2-94, 2-96, 2-98).
         let vf = inp.velocity_body + inp.angular_velocity_body.cross(&self.fin.ac_body);
         let vf2 = vf.x * vf.x + vf.y * vf.y;
-        let beta = self.fin.zero_lift_sideslip + vf.y.atan2(vf.x);
-        let cy = (self.fin.lift_slope * beta.sin()).clamp(-self.fin.cl_max, self.fin.cl_max);
+        let sin_beta = sin_of_sum(self.fin_sideslip_sc, vf.x, vf.y);
+        let cy = (self.fin.lift_slope * sin_beta).clamp(-self.fin.cl_max, self.fin.cl_max);
         let y = -0.5 * inp.density * self.fin.dynamic_pressure_ratio * self.fin.area * vf2 * cy;
         let fin = Loads::at_point(Vector3::new(0.0, y, 0.0), self.fin.ac_body);
         EmpennageOutput {
             tailplane,
             fin,
             stabilator_incidence: incidence,
-            tailplane_alpha: alpha,
-            fin_beta: beta,
+            tailplane_sin_alpha: sin_alpha,
+            fin_sin_beta: sin_beta,
         }
     }
 }

@@ -531,7 +531,8 @@ impl Helicopter {
         let q = state.world_from_body.quaternion();
         let pitch = (2.0 * (q.w * q.j - q.k * q.i)).clamp(-1.0, 1.0).asin();
         let roll = if p.controls.scas_enabled {
-            state.euler().0
+            // φ = atan2(2(wx + yz), 1 − 2(x² + y²)): the roll of the ZYX decomposition alone.
+            (2.0 * (q.w * q.i + q.j * q.k)).atan2(1.0 - 2.0 * (q.i * q.i + q.j * q.j))
         } else {
             0.0
         };

@@ -111,6 +111,12 @@ pub struct MainRotorOutput {
     pub inflow_rate: [f64; 3],
 }
 
+/// 1/3 and 1/6 as factors: the harmonic averages below divide by 3 and 6 about forty times
+/// per evaluation, and a multiplication costs a fraction of a division (results move by at
+/// most an ulp per term).
+const THIRD: f64 = 1.0 / 3.0;
+const SIXTH: f64 = 1.0 / 6.0;
+
 /// Main-rotor model: quasi-steady or with flap and inflow states (supplied by the caller).
 #[derive(Debug, Clone)]
 pub struct MainRotor {
@@ -189,12 +195,12 @@ impl MainRotor {
         // CT(λ0) is linear in λ0 (eq. 2-54): CT = ct_at_zero − (a0 s / 4) λ0; λ1c does not
         // enter CT. With flap states, the flap-rate terms −d0/3 − µ d1s/4 join Padfield's t0
         // (regenerated symbolically from the same blade-element integrals as the forces below).
-        let mut f0_no_lambda = th0 * (1.0 / 3.0 + 0.5 * mu2)
+        let mut f0_no_lambda = th0 * (1.0 * THIRD + 0.5 * mu2)
             + 0.5 * mu * (th1sw + 0.5 * ws)
             + 0.5 * mu_z
             + 0.25 * (1.0 + mu2) * thtw;
         if flap_w.is_some() {
-            f0_no_lambda -= d0 / 3.0 + 0.25 * mu * d1s;
+            f0_no_lambda -= d0 * THIRD + 0.25 * mu * d1s;
         }
         let ct_at_zero = 0.5 * a0s * f0_no_lambda;
         let ct_slope = 0.25 * a0s;
@@ -242,19 +248,19 @@ impl MainRotor {
         let g2 = 0.5 * p.lock_number * inp.density / super::RHO0;
         let lb2 = p.flap_frequency_ratio_sq;
         let kb = lb2 - 1.0;
-        let m0 = lz / 3.0
+        let m0 = lz * THIRD
             + th0 * (0.25 + 0.25 * mu2)
-            + thtw * (0.2 + mu2 / 6.0)
-            + mu * th1sw / 3.0
-            + mu * ws / 6.0;
+            + thtw * (0.2 + mu2 * SIXTH)
+            + mu * th1sw * THIRD
+            + mu * ws * SIXTH;
         // rc, rs: the aerodynamic and gyroscopic forcing of the cyclic flap equations.
         let rc_of = |beta0: f64| {
-            g2 * (-mu * beta0 / 3.0 + th1cw * (0.25 + 0.125 * mu2) + 0.25 * wc) + 2.0 * pw
+            g2 * (-mu * beta0 * THIRD + th1cw * (0.25 + 0.125 * mu2) + 0.25 * wc) + 2.0 * pw
         };
         let rs = g2
             * (0.5 * mu * lz
                 + th1sw * (0.25 + 0.375 * mu2)
-                + 2.0 * mu * th0 / 3.0
+                + 2.0 * mu * th0 * THIRD
                 + 0.5 * mu * thtw
                 + 0.25 * ws)
             - 2.0 * qw;
@@ -276,9 +282,10 @@ impl MainRotor {
                 // accelerations they are the closed form above). The inertial operator is
                 // isotropic, so the cyclic pair turns back to hub axes unchanged. Omitted: the
                 // body angular accelerations and Ω̇ in the blade's inertial forcing.
-                let acc0 = g2 * (m0 - 0.25 * d0 - mu * d1s / 6.0) - lb2 * b0;
+                let acc0 = g2 * (m0 - 0.25 * d0 - mu * d1s * SIXTH) - lb2 * b0;
                 let accc = rc - a * b1s - 0.25 * g2 * d1c - 2.0 * d1s - kb * b1c;
-                let accs = rs + b * b1c - g2 * (mu * d0 / 3.0 + 0.25 * d1s) + 2.0 * d1c - kb * b1s;
+                let accs =
+                    rs + b * b1c - g2 * (mu * d0 * THIRD + 0.25 * d1s) + 2.0 * d1c - kb * b1s;
                 let (hs, hc) = unrot(accs, accc);
                 let w2 = omega * omega;
                 (b0, b1c, b1s, [w2 * acc0, w2 * hc, w2 * hs])
@@ -289,23 +296,23 @@ impl MainRotor {
         let delta = (p.delta0 + p.delta2 * ct * ct) / p.lift_slope;
         let mut cx2 = lz * (0.5 * mu * th0 + 0.25 * mu * thtw + 0.25 * th1sw + 0.5 * ws)
             - 0.25 * b0 * b0 * mu
-            + b0 * (-b1s + th1cw + wc) / 6.0
+            + b0 * (-b1s + th1cw + wc) * SIXTH
             - 0.25 * b1c * b1c * mu
-            + b1c * (0.75 * lz + 0.25 * mu * th1sw - mu * ws / 16.0 + th0 / 3.0 + 0.25 * thtw)
+            + b1c * (0.75 * lz + 0.25 * mu * th1sw - mu * ws / 16.0 + th0 * THIRD + 0.25 * thtw)
             - b1s * mu * wc / 16.0
             - 0.5 * delta * mu
             + mu * th1cw * wc / 16.0
             + 3.0 * mu * th1sw * ws / 16.0
-            + th0 * ws / 6.0
+            + th0 * ws * SIXTH
             + thtw * ws / 8.0;
         let mut cy2 = lz * (0.25 * th1cw + 0.5 * wc)
             + b0 * (-1.5 * lz * mu + b1c * mu2
-                - b1c / 6.0
+                - b1c * SIXTH
                 - 0.5 * mu2 * th1sw
                 - 0.75 * mu * th0
                 - 0.5 * mu * thtw
-                - th1sw / 6.0
-                - ws / 6.0)
+                - th1sw * SIXTH
+                - ws * SIXTH)
             + b1c * (0.25 * b1s * mu - 0.25 * mu * th1cw - 7.0 * mu * wc / 16.0)
             + b1s
                 * (-0.75 * lz
@@ -313,58 +320,62 @@ impl MainRotor {
                     - 0.25 * mu2 * thtw
                     - 0.5 * mu * th1sw
                     - 5.0 * mu * ws / 16.0
-                    - th0 / 3.0
+                    - th0 * THIRD
                     - 0.25 * thtw)
             + mu * th1cw * ws / 16.0
             + mu * th1sw * wc / 16.0
-            + th0 * wc / 6.0
+            + th0 * wc * SIXTH
             + thtw * wc / 8.0;
-        let mut cq2 = -0.5 * lz * lz + lz * (-0.25 * mu * th1sw - th0 / 3.0 - 0.25 * thtw)
+        let mut cq2 = -0.5 * lz * lz + lz * (-0.25 * mu * th1sw - th0 * THIRD - 0.25 * thtw)
             - 0.25 * b0 * b0 * mu2
-            + b0 * (-b1s * mu / 3.0 + mu * th1cw / 6.0 + mu * wc / 3.0)
+            + b0 * (-b1s * mu * THIRD + mu * th1cw * SIXTH + mu * wc * THIRD)
             - b1c * b1c * (3.0 * mu2 / 16.0 + 0.125)
             + b1c * (0.5 * lz * mu + mu2 * th1sw / 16.0 - 0.125 * th1sw - 0.25 * ws)
             - b1s * b1s * (mu2 / 16.0 + 0.125)
             + b1s * (mu2 * th1cw / 16.0 + 0.125 * th1cw + 0.25 * wc)
             + 0.25 * delta * (1.0 + mu2)
-            - mu * th0 * ws / 6.0
+            - mu * th0 * ws * SIXTH
             - mu * thtw * ws / 8.0
             - 0.125 * (th1cw * wc + th1sw * ws + wc * wc + ws * ws);
         if flap_w.is_some() {
             // Flap-rate terms of the same harmonic averages (derived symbolically with β' ≠ 0;
             // with d = 0 they vanish and the thesis's closed forms above are exact).
             cx2 += d0
-                * (-0.5 * b1c + d1s / 3.0
+                * (-0.5 * b1c + d1s * THIRD
                     - 0.25 * mu * th0
-                    - mu * thtw / 6.0
-                    - th1sw / 6.0
-                    - ws / 3.0)
-                + d1c * (-b0 / 6.0 + b1s * mu / 16.0 - mu * th1cw / 16.0)
+                    - mu * thtw * SIXTH
+                    - th1sw * SIXTH
+                    - ws * THIRD)
+                + d1c * (-b0 * SIXTH + b1s * mu / 16.0 - mu * th1cw / 16.0)
                 + d1s
                     * (b1c * mu / 16.0
                         - 0.5 * lz
                         - 3.0 * mu * th1sw / 16.0
-                        - th0 / 6.0
+                        - th0 * SIXTH
                         - 0.125 * thtw);
-            cy2 += d0 * (0.75 * b0 * mu + 0.5 * b1s + d1c / 3.0 - th1cw / 6.0 - wc / 3.0)
+            cy2 += d0 * (0.75 * b0 * mu + 0.5 * b1s + d1c * THIRD - th1cw * SIXTH - wc * THIRD)
                 + d1c
                     * (7.0 * b1c * mu / 16.0
                         - 0.5 * lz
                         - mu * th1sw / 16.0
-                        - th0 / 6.0
+                        - th0 * SIXTH
                         - 0.125 * thtw)
-                + d1s * (b0 / 6.0 + 5.0 * b1s * mu / 16.0 - mu * th1cw / 16.0);
+                + d1s * (b0 * SIXTH + 5.0 * b1s * mu / 16.0 - mu * th1cw / 16.0);
             cq2 += -0.25 * d0 * d0
-                + d0 * (-b1c * mu / 3.0
-                    + 2.0 * lz / 3.0
-                    + mu * th1sw / 6.0
+                + d0 * (-b1c * mu * THIRD
+                    + 2.0 * lz * THIRD
+                    + mu * th1sw * SIXTH
                     + 0.25 * th0
                     + 0.2 * thtw)
                 - 0.125 * d1c * d1c
-                + d1c * (-b0 * mu / 3.0 - 0.25 * b1s + 0.125 * th1cw + 0.25 * wc)
+                + d1c * (-b0 * mu * THIRD - 0.25 * b1s + 0.125 * th1cw + 0.25 * wc)
                 - 0.125 * d1s * d1s
                 + d1s
-                    * (0.25 * b1c + mu * th0 / 6.0 + 0.125 * mu * thtw + 0.125 * th1sw + 0.25 * ws);
+                    * (0.25 * b1c
+                        + mu * th0 * SIXTH
+                        + 0.125 * mu * thtw
+                        + 0.125 * th1sw
+                        + 0.25 * ws);
         }
 
         // Pitt–Peters (Peters & HaQuang 1988): M λ' + V L̃⁻¹ (λ0/k_G, λ1s, λ1c) = (CT, Cs, Cc)
@@ -374,16 +385,16 @@ impl MainRotor {
         // L̃c0 = +k, never singular (the symmetric form is, at χ = 77.7°). Dividing λ0 by the
         // ground-effect factor makes the steady state the Newton residual's (k_G CT/(2 V_T)).
         let inflow_rate = if inp.inflow.is_some() {
-            let mc = -mu * b0 / 3.0 + th1cw * (0.25 + 0.125 * mu2) + 0.25 * wc
+            let mc = -mu * b0 * THIRD + th1cw * (0.25 + 0.125 * mu2) + 0.25 * wc
                 - (0.25 + 0.125 * mu2) * b1s
                 - 0.25 * d1c;
             let ms = 0.5 * mu * lz
                 + th1sw * (0.25 + 0.375 * mu2)
-                + 2.0 * mu * th0 / 3.0
+                + 2.0 * mu * th0 * THIRD
                 + 0.5 * mu * thtw
                 + 0.25 * ws
                 + (0.25 - 0.125 * mu2) * b1c
-                - mu * d0 / 3.0
+                - mu * d0 * THIRD
                 - 0.25 * d1s;
             let (cs, cc) = (0.25 * a0s * ms, 0.25 * a0s * mc);
             let v_t = (mu2 + through * through)

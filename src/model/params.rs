@@ -374,8 +374,9 @@ impl Table1 {
         if x >= self.x[n - 1] {
             return self.y[n - 1];
         }
-        // partition_point: first index with breakpoint > x; 1 <= i <= n-1 here.
-        let i = self.x.partition_point(|&b| b <= x);
+        // The first breakpoint > x (1 <= i <= n-1 here): a forward scan, which beats a binary
+        // search on the model's tables of at most a dozen points.
+        let i = 1 + self.x[1..].iter().take_while(|&&b| b <= x).count();
         let (x0, x1) = (self.x[i - 1], self.x[i]);
         let t = (x - x0) / (x1 - x0);
         self.y[i - 1] + t * (self.y[i] - self.y[i - 1])

@@ -5,7 +5,9 @@
 //! `readtable("run.csv", "CommentStyle", "#")`. Floats are written in Rust's shortest
 //! round-trip form, so the recorded state re-creates the simulation state bit for bit.
 //! The writer flushes every [`FLUSH_EVERY`] rows (1 s at the default step), so a crash or
-//! kill loses at most the last second; the reader accepts a file cut off mid-line and keeps
+//! kill loses at most the last second; a recording file is formatted and written on a thread
+//! of its own ([`BackgroundRecorder`], same bytes), which holds up to four more batches of
+//! [`BATCH_ROWS`] in memory (a panic still writes them; a kill loses them). The reader accepts a file cut off mid-line and keeps
 //! every complete line. The header carries the course flown (its whole text and hash); the
 //! last line is an end marker (`# end = complete rows=N` or `# end = stopped rows=N: why`),
 //! so a run cut short is always reported as such; a host's reset is a `# reset` line.
@@ -17,11 +19,13 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use crate::io::config::ConfigSource;
 use crate::io::files::{FileError, Output, RECORDING_LIMIT, excerpt, read_text_limited};
 use crate::io::units::W_PER_KW;
-use crate::model::{BladePitch, Environment, Evaluation, Helicopter, Loads, PilotInputs, State};
+use crate::model::{BladePitch, Environment, Evaluation, Helicopter, PilotInputs, State};
 use crate::session::{Events, Sink, SinkError, StepData};
 
+mod background;
 mod verify;
 
+pub use background::{BATCH_ROWS, BackgroundRecorder};
 pub use verify::{Divergence, FIELD_NAMES, Verified, state_bits};
 
 /// Recording format version written and accepted.
@@ -125,7 +129,7 @@ const TAIL_COLUMNS: [&str; 7] = [
     "event",
 ];
 /// Number of numeric columns (all but `phase` and `event`).
-const NUMERIC: usize = COLUMNS.len() - 2;
+pub const NUMERIC: usize = COLUMNS.len() - 2;
 /// Index of the first rotor-state column.
 const ROTOR_COLUMN: usize = HEAD_COLUMNS.len();
 
@@ -378,86 +382,35 @@ impl<W: Write> Recorder<W> {
         phase: &str,
         events: &Events,
     ) -> std::io::Result<()> {
-        let wind_ned = &env.wind_ned;
-        let q = state.world_from_body.quaternion();
-        let b = state.blade_pitch;
-        let (roll, pitch, yaw) = state.euler();
-        let l = &eval.loads;
-        let d = &eval.drive;
-        let failed = &env.engines_failed;
-        let head = [
-            state.time,
-            inputs.collective_pct,
-            inputs.lon_cyclic_pct,
-            inputs.lat_cyclic_pct,
-            inputs.pedal_pct,
-            b.theta0,
-            b.theta1s,
-            b.theta1c,
-            b.theta0t,
-            state.pitch_bias_pct,
-            state.position_ned.x,
-            state.position_ned.y,
-            state.position_ned.z,
-            state.velocity_body.x,
-            state.velocity_body.y,
-            state.velocity_body.z,
-            q.w,
-            q.i,
-            q.j,
-            q.k,
-            state.angular_velocity_body.x,
-            state.angular_velocity_body.y,
-            state.angular_velocity_body.z,
-            state.lambda0_main,
-            state.lambda0_tail,
-            wind_ned.x,
-            wind_ned.y,
-            wind_ned.z,
-            roll.to_degrees(),
-            pitch.to_degrees(),
-            yaw.to_degrees(),
-            eval.air.airspeed,
-            state.altitude() - self.wheel_offset,
-            eval.main_rotor.beta0,
-            eval.main_rotor.beta1c,
-            eval.main_rotor.beta1s,
-            eval.main_rotor.power / W_PER_KW,
-            eval.tail_rotor.power / W_PER_KW,
-        ];
-        let tail = [
-            d.rotor_speed_pct,
-            d.engine_torque_pct[0],
-            d.engine_torque_pct[1],
-            f64::from(u8::from(failed[0]) + 2 * u8::from(failed[1])),
-            if env.wheel_brake { 1.0 } else { 0.0 },
-        ];
-        let loads = [
-            &l.main_rotor,
-            &l.tail_rotor,
-            &l.fuselage,
-            &l.tailplane,
-            &l.fin,
-            &l.gear,
-        ];
-        let rotor = state.rotor.to_array();
-        let values = head
-            .iter()
-            .chain(
-                loads
-                    .iter()
-                    .flat_map(|c: &&Loads| c.force.iter().chain(c.moment.iter())),
-            )
-            .chain(rotor.iter())
-            .chain(tail.iter());
+        let values = row_values(self.wheel_offset, state, inputs, eval, env);
+        self.write_values(&values, phase, events)
+    }
+
+    /// Writes one row of [`row_values`] with its phase and events.
+    pub fn write_values(
+        &mut self,
+        values: &RowValues,
+        phase: &str,
+        events: &Events,
+    ) -> std::io::Result<()> {
         // One reused buffer, shortest round-trip digits (zmij: parsing them gives the same
-        // f64 bit for bit), one write per row: no allocation per value or row.
+        // f64 bit for bit), one write per row: no allocation per value or row. Zeros (a third
+        // of a hover row: calm wind, unloaded gear) skip the formatter: "0.0" and "-0.0" are
+        // its own digits for them.
         let line = &mut self.line;
         line.clear();
         let mut digits = zmij::Buffer::new();
-        for v in values {
-            line.extend_from_slice(digits.format(*v).as_bytes());
-            line.push(b',');
+        for &v in values {
+            if v == 0.0 {
+                line.extend_from_slice(if v.is_sign_negative() {
+                    b"-0.0,"
+                } else {
+                    b"0.0,"
+                });
+            } else {
+                line.extend_from_slice(digits.format(v).as_bytes());
+                line.push(b',');
+            }
         }
         line.extend(phase.bytes().map(|c| {
             if matches!(c, b',' | b'\n' | b'\r') {
@@ -484,6 +437,17 @@ impl<W: Write> Recorder<W> {
             self.rows_since_flush = 0;
         }
         Ok(())
+    }
+
+    /// Marks a reset of the run (`# reset = after row N`) and flushes.
+    fn mark_reset(&mut self) -> std::io::Result<()> {
+        writeln!(self.out, "# reset = after row {}", self.rows)?;
+        self.out.flush()
+    }
+
+    /// Notes why the run stopped early, for the end marker.
+    fn set_stopped(&mut self, why: &str) {
+        self.stopped = Some(why.replace(['\n', '\r'], " "));
     }
 
     /// Writes the end marker (once) and flushes: `# end = complete rows=N`, or `# end =
@@ -750,6 +714,100 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
     })
 }
 
+/// The numeric columns of one row, in [`COLUMNS`] order.
+pub type RowValues = [f64; NUMERIC];
+
+/// The numeric columns of the row for `state` (the [`Recorder::write`] arguments; wheels
+/// `wheel_offset` below the CG).
+pub fn row_values(
+    wheel_offset: f64,
+    state: &State,
+    inputs: &PilotInputs,
+    eval: &Evaluation,
+    env: &Environment<'_>,
+) -> RowValues {
+    let wind_ned = &env.wind_ned;
+    let q = state.world_from_body.quaternion();
+    let b = state.blade_pitch;
+    let (roll, pitch, yaw) = state.euler();
+    let l = &eval.loads;
+    let d = &eval.drive;
+    let failed = &env.engines_failed;
+    let head = [
+        state.time,
+        inputs.collective_pct,
+        inputs.lon_cyclic_pct,
+        inputs.lat_cyclic_pct,
+        inputs.pedal_pct,
+        b.theta0,
+        b.theta1s,
+        b.theta1c,
+        b.theta0t,
+        state.pitch_bias_pct,
+        state.position_ned.x,
+        state.position_ned.y,
+        state.position_ned.z,
+        state.velocity_body.x,
+        state.velocity_body.y,
+        state.velocity_body.z,
+        q.w,
+        q.i,
+        q.j,
+        q.k,
+        state.angular_velocity_body.x,
+        state.angular_velocity_body.y,
+        state.angular_velocity_body.z,
+        state.lambda0_main,
+        state.lambda0_tail,
+        wind_ned.x,
+        wind_ned.y,
+        wind_ned.z,
+        roll.to_degrees(),
+        pitch.to_degrees(),
+        yaw.to_degrees(),
+        eval.air.airspeed,
+        state.altitude() - wheel_offset,
+        eval.main_rotor.beta0,
+        eval.main_rotor.beta1c,
+        eval.main_rotor.beta1s,
+        eval.main_rotor.power / W_PER_KW,
+        eval.tail_rotor.power / W_PER_KW,
+    ];
+    let tail = [
+        d.rotor_speed_pct,
+        d.engine_torque_pct[0],
+        d.engine_torque_pct[1],
+        f64::from(u8::from(failed[0]) + 2 * u8::from(failed[1])),
+        if env.wheel_brake { 1.0 } else { 0.0 },
+    ];
+    let loads = [
+        &l.main_rotor,
+        &l.tail_rotor,
+        &l.fuselage,
+        &l.tailplane,
+        &l.fin,
+        &l.gear,
+    ];
+    let rotor = state.rotor.to_array();
+    // Every value of the row in one array (no chained iterators in the hot loop).
+    let mut values = [0.0; NUMERIC];
+    let mut n = 0;
+    for chunk in [&head[..]]
+        .into_iter()
+        .chain(
+            loads
+                .iter()
+                .flat_map(|c| [&c.force.as_slice()[..3], &c.moment.as_slice()[..3]]),
+        )
+        .chain([&rotor[..], &tail[..]])
+    {
+        values[n..n + chunk.len()].copy_from_slice(chunk);
+        n += chunk.len();
+    }
+    debug_assert_eq!(n, NUMERIC);
+    values
+}
+
 impl<W: Write> Sink for Recorder<W> {
     fn name(&self) -> &str {
         "recorder"
@@ -761,13 +819,12 @@ impl<W: Write> Sink for Recorder<W> {
     }
 
     fn reset(&mut self) -> Result<(), SinkError> {
-        writeln!(self.out, "# reset = after row {}", self.rows)
-            .and_then(|()| self.out.flush())
+        self.mark_reset()
             .map_err(|e| format!("writing the recording failed: {e}").into())
     }
 
     fn stopped(&mut self, why: &str) {
-        self.stopped = Some(why.replace(['\n', '\r'], " "));
+        self.set_stopped(why);
     }
 
     fn finish(&mut self) -> Result<(), SinkError> {
@@ -803,6 +860,12 @@ pub fn check_size(duration_s: f64, dt_s: f64, what: &str) -> Result<(), RecordEr
     Ok(())
 }
 
+/// The buffered writer a recording file is written through (256 KiB: one system call per
+/// ~160 rows rather than per 5).
+pub fn file_writer(f: std::fs::File) -> std::io::BufWriter<std::fs::File> {
+    std::io::BufWriter::with_capacity(256 << 10, f)
+}
+
 /// A recording being written to a file: it never replaces an existing file without `force`,
 /// goes to `NAME.partial` while the run lasts, and is renamed into place by
 /// [`RecordingFile::commit`] (a run that dies leaves its data in the `.partial` file).
@@ -812,19 +875,23 @@ pub struct RecordingFile {
 }
 
 impl RecordingFile {
-    /// Reserves `path` and returns the recorder to attach to the session.
+    /// Reserves `path` and returns the recorder to attach to the session (it formats and writes
+    /// on a thread of its own: [`BackgroundRecorder`]).
     pub fn create(
         path: &std::path::Path,
         force: bool,
         meta: &Meta,
         heli: &Helicopter,
-    ) -> Result<(Self, Recorder<std::io::BufWriter<std::fs::File>>), RecordError> {
+    ) -> Result<(Self, BackgroundRecorder), RecordError> {
         let (out, f) = Output::create(path, force)?;
-        let rec =
-            Recorder::new(std::io::BufWriter::new(f), meta, heli).map_err(|e| RecordError::Io {
-                file: out.partial().display().to_string(),
-                reason: format!("cannot write the header: {e}"),
-            })?;
+        let io = |what: &str, e: std::io::Error| RecordError::Io {
+            file: out.partial().display().to_string(),
+            reason: format!("{what}: {e}"),
+        };
+        let rec = Recorder::new(file_writer(f), meta, heli)
+            .map_err(|e| io("cannot write the header", e))?;
+        let rec = BackgroundRecorder::spawn(rec)
+            .map_err(|e| io("cannot start the recorder thread", e))?;
         Ok((Self { out }, rec))
     }
 

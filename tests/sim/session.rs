@@ -338,3 +338,87 @@ fn a_sink_failure_ends_the_recording_as_stopped() {
     );
     assert!(rec.incomplete().is_some());
 }
+
+/// A writer that fails once it has taken `limit` bytes.
+struct FailsAfter {
+    taken: usize,
+    limit: usize,
+}
+
+impl Write for FailsAfter {
+    fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+        self.taken += b.len();
+        if self.taken > self.limit {
+            return Err(std::io::Error::other("no space left on device"));
+        }
+        Ok(b.len())
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+#[test]
+fn the_background_recorder_writes_the_synchronous_recorders_bytes() {
+    // The remask's phases, a host reset and a stop reason: every item kind the writer thread
+    // takes. Both recorders see the same steps; the files must be the same bytes.
+    let heli = Helicopter::uh60a();
+    let mut session = remask_session(&heli);
+    let meta = Meta {
+        format_version: rotorsim::record::FORMAT_VERSION,
+        dt_s: DEFAULT_DT,
+        course: "vertical-remask".into(),
+        ..Default::default()
+    };
+    let (sync_buf, bg_buf) = (Shared::default(), Shared::default());
+    session.attach(Box::new(
+        Recorder::new(sync_buf.clone(), &meta, &heli).expect("header"),
+    ));
+    let bg = Recorder::new(bg_buf.clone(), &meta, &heli).expect("header");
+    session.attach(Box::new(
+        rotorsim::record::BackgroundRecorder::spawn(bg).expect("thread"),
+    ));
+    // 1,000 steps is not a whole number of batches: the last, partial batch must arrive too.
+    for _ in 0..1000 {
+        session.step().expect("step");
+    }
+    session.reset().expect("reset");
+    for _ in 0..(2 * rotorsim::record::BATCH_ROWS + 7) {
+        session.step().expect("step");
+    }
+    session.finish().expect("finish");
+    let a = sync_buf.0.lock().expect("buffer").clone();
+    let b = bg_buf.0.lock().expect("buffer").clone();
+    let text = String::from_utf8(b.clone()).expect("utf8");
+    let rec = parse(&text, "bg.csv").expect("parse");
+    // The reader keeps the run after the last reset; the end marker counts every row.
+    assert_eq!(rec.rows.len(), 2 * rotorsim::record::BATCH_ROWS + 7);
+    assert_eq!(rec.resets, 1);
+    assert!(text.contains(",start_hover,") && text.ends_with("# end = complete rows=1519\n"));
+    assert!(a == b, "the background recorder's file differs");
+}
+
+#[test]
+fn a_failing_background_writer_stops_the_run_with_its_error() {
+    let heli = Helicopter::uh60a();
+    let mut session =
+        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
+    let meta = Meta {
+        dt_s: DEFAULT_DT,
+        ..Default::default()
+    };
+    // Room for the header and about 300 rows: the writer fails in the second batch.
+    let out = FailsAfter {
+        taken: 0,
+        limit: 500_000,
+    };
+    let rec = Recorder::new(out, &meta, &heli).expect("header");
+    session.attach(Box::new(
+        rotorsim::record::BackgroundRecorder::spawn(rec).expect("thread"),
+    ));
+    let err = (0..5000)
+        .find_map(|_| session.step().err())
+        .expect("the writer's failure reaches the session");
+    assert!(err.to_string().contains("no space left on device"), "{err}");
+    assert!(session.finish().is_err(), "finish reports the failure too");
+}
