@@ -84,5 +84,6 @@ pub mod record;
 pub mod render;
 pub mod scoring;
 pub mod session;
+pub mod study;
 pub mod viz;
 pub mod world;

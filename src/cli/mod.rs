@@ -16,13 +16,10 @@ mod simulate;
 mod trim;
 mod validate;
 
-use std::path::PathBuf;
-
 use clap::{Parser, Subcommand};
-use rotorsim::io::config::{Conditions, ConfigSource};
 pub use rotorsim::io::table::{Format, Progress, print_table};
-use rotorsim::model::Helicopter;
-use rotorsim::record::Meta;
+use rotorsim::{io::config::Conditions, io::config::ConfigSource, model::Helicopter, record::Meta};
+use std::path::PathBuf;
 
 /// rotorsim: nonlinear UH-60A flight simulator for flight-dynamics research.
 #[derive(Debug, Parser)]
@@ -66,6 +63,8 @@ pub enum Command {
     /// List joysticks and show their live raw and mapped axis values (to write a mapping).
     #[cfg(feature = "window")]
     Input(input_cmd::InputArgs),
+    /// Fly a study: one course many times (turbulence, weight, CG, pilot varied) on every core, with summary.csv and a figure.
+    Batch(rotorsim::study::BatchArgs),
 }
 
 /// Options shared by the model-driven subcommands: the model and the flight condition.
@@ -131,6 +130,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Analyze(a) => analyze::run(&a),
         Command::Validate(a) => validate::run(&a),
         Command::Cue(a) => cue::run(&a),
+        Command::Batch(a) => a.run(),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run(&a),
         #[cfg(feature = "window")]

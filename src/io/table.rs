@@ -12,23 +12,45 @@ pub enum Format {
     Json,
 }
 
-/// Progress on stderr: a bar redrawn in place on a terminal; off a terminal (a CI log) one
-/// line per 10 %, never a carriage return.
+/// Progress on stderr: an `indicatif` bar redrawn in place on a terminal; off a terminal (a
+/// CI log, a file) one line per 10 %, never a carriage return.
 pub struct Progress {
     /// The label.
     pub label: String,
-    tty: bool,
+    bar: Option<indicatif::ProgressBar>,
     last: i64,
 }
+
+impl std::fmt::Debug for Progress {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Progress")
+            .field("label", &self.label)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Steps of the terminal bar (0.1 %).
+const BAR_STEPS: u64 = 1000;
 
 impl Progress {
     /// A progress report labelled `label`.
     pub fn new(label: &str) -> Self {
         use std::io::IsTerminal;
-        let tty = std::io::stderr().is_terminal();
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let style = indicatif::ProgressStyle::with_template(
+                "{prefix} [{bar:25}] {percent:>3}% {msg} ({elapsed}, {eta} left)",
+            )
+            .map_or_else(
+                |_| indicatif::ProgressStyle::default_bar(),
+                |s| s.progress_chars("#>."),
+            );
+            indicatif::ProgressBar::new(BAR_STEPS)
+                .with_style(style)
+                .with_prefix(label.to_string())
+        });
         Self {
             label: label.into(),
-            tty,
+            bar,
             last: -1,
         }
     }
@@ -48,27 +70,25 @@ impl Progress {
 
     /// Reports `fraction` (0..1) done; `what` is appended (e.g. `12/40 frames`).
     pub fn update(&mut self, fraction: f64, what: &str) {
-        let pct = (fraction.clamp(0.0, 1.0) * 100.0).floor() as i64;
-        let step = if self.tty { 1 } else { 10 };
-        if pct / step == self.last / step && self.last >= 0 {
+        let fraction = if fraction.is_nan() {
+            0.0
+        } else {
+            fraction.clamp(0.0, 1.0)
+        };
+        if let Some(bar) = &self.bar {
+            bar.set_position((fraction * BAR_STEPS as f64).round() as u64);
+            bar.set_message(what.to_string());
+            if fraction >= 1.0 {
+                bar.finish();
+            }
+            return;
+        }
+        let pct = (fraction * 100.0).floor() as i64;
+        if pct / 10 == self.last / 10 && self.last >= 0 {
             return;
         }
         self.last = pct;
-        let n = (pct / 4) as usize;
-        let bar = format!(
-            "{} [{}{}] {pct:>3}% {what}",
-            self.label,
-            "#".repeat(n),
-            ".".repeat(25 - n)
-        );
-        if self.tty {
-            eprint!("\r{bar}");
-            if pct >= 100 {
-                eprintln!();
-            }
-        } else {
-            eprintln!("{bar}");
-        }
+        eprintln!("{} {pct:>3}% {what}", self.label);
     }
 }
 

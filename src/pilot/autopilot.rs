@@ -68,6 +68,26 @@ impl AutopilotGains {
         toml::from_str(UH60A_GAINS_TOML)
             .unwrap_or_else(|e| panic!("bundled autopilot gains are invalid: {e}"))
     }
+
+    /// Every loop gain (P, I, D of the six loops, the heading and height gains) times `k`; the
+    /// limits stay. A study's "pilot gain scaling": k > 1 a tighter, k < 1 a looser pilot.
+    pub fn scaled(mut self, k: f64) -> Self {
+        for pid in [
+            &mut self.u_to_q,
+            &mut self.q_to_lon,
+            &mut self.v_to_p,
+            &mut self.p_to_lat,
+            &mut self.r_to_ped,
+            &mut self.w_to_coll,
+        ] {
+            pid.kp *= k;
+            pid.ki *= k;
+            pid.kd *= k;
+        }
+        self.heading_to_r *= k;
+        self.height_to_w *= k;
+        self
+    }
 }
 
 /// What the autopilot holds. `None` leaves that axis to the pilot input passed in.

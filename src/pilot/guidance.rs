@@ -53,6 +53,16 @@ impl RoutePilot {
         }
     }
 
+    /// The same pilot flying every leg at `k` times its speed and climb-rate limits (a study's
+    /// "pilot speed scaling"; the start hover keeps its own).
+    pub fn with_speed_scale(mut self, k: f64) -> Self {
+        for w in &mut self.legs {
+            w.max_speed_m_s *= k;
+            w.max_climb_rate_m_s *= k;
+        }
+        self
+    }
+
     /// Whether the last leg has been captured (the pilot now holds the final point).
     pub fn finished(&self) -> bool {
         self.leg >= self.legs.len()

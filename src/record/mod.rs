@@ -875,39 +875,63 @@ pub struct RecordingFile {
 }
 
 impl RecordingFile {
-    /// Reserves `path` and returns the recorder to attach to the session (it formats and writes
-    /// on a thread of its own: [`BackgroundRecorder`]).
+    /// Reserves `path` and returns the recorder (writing on the caller's thread) to attach to
+    /// the session.
     pub fn create(
         path: &std::path::Path,
         force: bool,
         meta: &Meta,
         heli: &Helicopter,
-    ) -> Result<(Self, BackgroundRecorder), RecordError> {
+    ) -> Result<(Self, Recorder<std::io::BufWriter<std::fs::File>>), RecordError> {
         let (out, f) = Output::create(path, force)?;
-        let io = |what: &str, e: std::io::Error| RecordError::Io {
+        let rec = Recorder::new(file_writer(f), meta, heli).map_err(|e| RecordError::Io {
             file: out.partial().display().to_string(),
-            reason: format!("{what}: {e}"),
-        };
-        let rec = Recorder::new(file_writer(f), meta, heli)
-            .map_err(|e| io("cannot write the header", e))?;
-        let rec = BackgroundRecorder::spawn(rec)
-            .map_err(|e| io("cannot start the recorder thread", e))?;
+            reason: format!("cannot write the header: {e}"),
+        })?;
         Ok((Self { out }, rec))
     }
 
     /// Reserves `path` ([`RecordingFile::create`]) for a recording of `session` and attaches
-    /// the recorder; the course flown (the session's) is recorded in `meta`.
+    /// the recorder; the course flown (the session's) is recorded in `meta`. The recorder
+    /// formats and writes on a thread of its own ([`BackgroundRecorder`]), so a run costs
+    /// little more than an unrecorded one where a core is free.
     pub fn attach(
+        path: &std::path::Path,
+        force: bool,
+        meta: Meta,
+        session: &mut crate::session::Session,
+    ) -> Result<Self, RecordError> {
+        Self::attach_with(path, force, meta, session, true)
+    }
+
+    /// [`RecordingFile::attach`], the recorder writing on the session's own thread when not
+    /// `background` (a study's runs already keep every core busy).
+    pub fn attach_with(
         path: &std::path::Path,
         force: bool,
         mut meta: Meta,
         session: &mut crate::session::Session,
+        background: bool,
     ) -> Result<Self, RecordError> {
         if let Some(c) = session.scenario().course() {
             meta.set_course(c);
         }
         let (file, rec) = Self::create(path, force, &meta, session.model())?;
-        session.attach(Box::new(rec));
+        if background {
+            match BackgroundRecorder::spawn(rec) {
+                Ok(bg) => session.attach(Box::new(bg)),
+                Err(e) => {
+                    let why = RecordError::Io {
+                        file: file.out.partial().display().to_string(),
+                        reason: format!("cannot start the recorder thread: {e}"),
+                    };
+                    file.discard();
+                    return Err(why);
+                }
+            }
+        } else {
+            session.attach(Box::new(rec));
+        }
         Ok(file)
     }
 

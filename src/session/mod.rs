@@ -123,9 +123,34 @@ impl ScriptedPilot {
         heli: &Helicopter,
         reference: PilotInputs,
     ) -> Self {
+        Self::route_with(
+            course,
+            start_hover_s,
+            heli,
+            reference,
+            AutopilotGains::uh60a(),
+            1.0,
+        )
+    }
+
+    /// [`ScriptedPilot::route`] with other `gains` and the route's speeds times `speed_scale`
+    /// (a study's pilot variations).
+    pub fn route_with(
+        course: &Course,
+        start_hover_s: f64,
+        heli: &Helicopter,
+        reference: PilotInputs,
+        gains: AutopilotGains,
+        speed_scale: f64,
+    ) -> Self {
+        let route = RoutePilot::new(course, start_hover_s, heli.params().gear.cg_above_wheels);
         ScriptedPilot::Route {
-            route: RoutePilot::new(course, start_hover_s, heli.params().gear.cg_above_wheels),
-            autopilot: Autopilot::new(AutopilotGains::uh60a(), reference),
+            route: if speed_scale == 1.0 {
+                route
+            } else {
+                route.with_speed_scale(speed_scale)
+            },
+            autopilot: Autopilot::new(gains, reference),
         }
     }
 }

@@ -19,6 +19,7 @@ mod robustness;
 mod scoring;
 mod session;
 mod stability;
+mod study;
 mod trim;
 mod turbulence;
 mod validation;

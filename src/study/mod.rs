@@ -1,0 +1,577 @@
+//! Batch studies (`rotorsim batch STUDY.toml`): one course flown many times by the scripted
+//! pilot, with the turbulence, the flight condition and the pilot varied across runs; runs in
+//! parallel on every core (rayon), each recorded (`run-NNN.csv`), scored live, and summarised
+//! in `summary.csv` (one row per run) and `summary.png` (each criterion's worst values against
+//! its desired and adequate limits).
+//!
+//! A run's variations come from its own generator, seeded by the study's base seed and the
+//! run's number, so a run is the same whichever thread flies it and whatever `--jobs` is:
+//! `summary.csv` is the same bytes for any number of jobs. A run that fails (the model leaves
+//! its envelope, a condition cannot be trimmed) is a row with its error, never an aborted study.
+
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+use serde::Deserialize;
+
+use crate::io::config::{Conditions, ConfigSource};
+use crate::io::files::{read_text_limited, write_whole};
+use crate::pilot::autopilot::AutopilotGains;
+use crate::record::{Meta, RecordingFile};
+use crate::scoring::{Rating, Sample, Score, score};
+use crate::session::{
+    DEFAULT_DT, Scenario, ScriptedPilot, Session, Sink, SinkError, StartCondition, StepData,
+};
+use crate::world::course::Course;
+use crate::world::turbulence::{Dryden, Intensity, Rng};
+
+mod command;
+mod figure;
+
+pub use command::BatchArgs;
+pub use figure::summary_figure;
+
+/// The bundled study (`assets/studies/remask-monte-carlo.toml`).
+pub const BUNDLED: &str = "assets/studies/remask-monte-carlo.toml";
+/// Most runs one study may ask for.
+pub const MAX_RUNS: usize = 10_000;
+
+/// A study file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyFile {
+    /// What is flown.
+    pub study: StudySection,
+    /// What varies from run to run (nothing: every run is the same flight).
+    #[serde(default)]
+    pub vary: Vary,
+}
+
+/// `[study]`: the course, the pilot, the run count and the base seed.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudySection {
+    /// Name (for the figure and the recordings).
+    pub name: String,
+    /// Course: a bundled name or a course file (relative to the study file).
+    pub course: String,
+    /// Runs (`--runs` overrides).
+    pub runs: usize,
+    /// Base seed: run i draws its variations from a generator seeded by (seed, i).
+    pub seed: u64,
+    /// Seconds of stabilised hover before the manoeuvre.
+    #[serde(default = "default_start_hover")]
+    pub start_hover_s: f64,
+    /// Longest run (s) if the route is never completed.
+    #[serde(default = "default_max_duration")]
+    pub max_duration_s: f64,
+    /// Free text: what the study is for.
+    #[serde(default)]
+    pub description: String,
+}
+
+fn default_start_hover() -> f64 {
+    3.0
+}
+
+fn default_max_duration() -> f64 {
+    120.0
+}
+
+/// A range drawn uniformly per run.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Range {
+    /// Lowest value.
+    pub min: f64,
+    /// Highest value.
+    pub max: f64,
+}
+
+/// `[vary]`: every key optional; an absent key keeps the bundled model's value.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vary {
+    /// Turbulence severities, one drawn per run (`none`, `light`, `moderate`, `severe`); each
+    /// turbulent run has its own seed.
+    #[serde(default)]
+    pub turbulence: Vec<String>,
+    /// Gross mass (kg).
+    pub weight_kg: Option<Range>,
+    /// Density altitude (ft).
+    pub density_altitude_ft: Option<Range>,
+    /// CG fuselage station (in).
+    pub cg_fs_in: Option<Range>,
+    /// CG waterline (in).
+    pub cg_wl_in: Option<Range>,
+    /// The scripted pilot's route speeds and climb rates, times this.
+    pub pilot_speed_scale: Option<Range>,
+    /// The scripted pilot's loop gains, times this.
+    pub pilot_gain_scale: Option<Range>,
+}
+
+/// A study that cannot be run, naming the file and field.
+#[derive(Debug, thiserror::Error)]
+#[error("{file}: {reason}")]
+pub struct StudyError {
+    /// The study file.
+    pub file: String,
+    /// What is wrong and what to do.
+    pub reason: String,
+}
+
+/// A loaded, checked study.
+#[derive(Debug, Clone)]
+pub struct Study {
+    /// The file's contents.
+    pub file: StudyFile,
+    /// The course flown.
+    pub course: Course,
+    /// Where it was loaded from.
+    pub path: String,
+    turbulence: Vec<Option<Intensity>>,
+}
+
+impl Study {
+    /// Reads and checks a study file.
+    pub fn load(path: &Path) -> Result<Self, StudyError> {
+        let name = path.display().to_string();
+        let text = read_text_limited(path, "a study file", crate::io::files::TEXT_FILE_LIMIT)
+            .map_err(|e| StudyError {
+                file: name.clone(),
+                reason: e.to_string(),
+            })?;
+        Self::parse(&text, &name, path.parent())
+    }
+
+    /// Parses and checks study text (`dir`: where relative course files are).
+    pub fn parse(text: &str, name: &str, dir: Option<&Path>) -> Result<Self, StudyError> {
+        let err = |reason: String| StudyError {
+            file: name.to_string(),
+            reason,
+        };
+        let file: StudyFile =
+            toml::from_str(text).map_err(|e| err(format!("not a valid study file: {e}")))?;
+        let s = &file.study;
+        if s.runs == 0 || s.runs > MAX_RUNS {
+            return Err(err(format!(
+                "[study] runs must be 1..={MAX_RUNS}, got {}",
+                s.runs
+            )));
+        }
+        for (key, v, lo, hi) in [
+            ("start_hover_s", s.start_hover_s, 0.0, 600.0),
+            ("max_duration_s", s.max_duration_s, 1.0, 3600.0),
+        ] {
+            if !(v.is_finite() && (lo..=hi).contains(&v)) {
+                return Err(err(format!(
+                    "[study] {key} must be within {lo}..{hi} s, got {v}"
+                )));
+            }
+        }
+        let v = &file.vary;
+        for (key, r, lo, hi) in [
+            ("weight_kg", v.weight_kg, 1000.0, 12_000.0),
+            (
+                "density_altitude_ft",
+                v.density_altitude_ft,
+                -2000.0,
+                20_000.0,
+            ),
+            ("cg_fs_in", v.cg_fs_in, 300.0, 420.0),
+            ("cg_wl_in", v.cg_wl_in, 180.0, 320.0),
+            ("pilot_speed_scale", v.pilot_speed_scale, 0.1, 3.0),
+            ("pilot_gain_scale", v.pilot_gain_scale, 0.1, 3.0),
+        ] {
+            if let Some(r) = r
+                && !(r.min.is_finite()
+                    && r.max.is_finite()
+                    && r.min <= r.max
+                    && lo <= r.min
+                    && r.max <= hi)
+            {
+                return Err(err(format!(
+                    "[vary] {key} = {{ min = {}, max = {} }}: needs min <= max within {lo}..{hi}",
+                    r.min, r.max
+                )));
+            }
+        }
+        let mut turbulence = Vec::new();
+        for t in &v.turbulence {
+            turbulence.push(match t.as_str() {
+                "none" => None,
+                other => Some(
+                    <Intensity as clap::ValueEnum>::from_str(other, false).map_err(|_| {
+                        err(format!(
+                            "[vary] turbulence: '{other}' is not one of none, light, moderate, severe"
+                        ))
+                    })?,
+                ),
+            });
+        }
+        let course = match dir.map(|d| d.join(&s.course)).filter(|p| p.is_file()) {
+            Some(p) => Course::by_name_or_file(&p.display().to_string()),
+            None => Course::by_name_or_file(&s.course),
+        }
+        .map_err(|e| err(format!("[study] course: {e}")))?;
+        if course.route.is_empty() {
+            return Err(err(format!(
+                "[study] course '{}' has no [[route]]: the scripted pilot cannot fly it",
+                course.name
+            )));
+        }
+        if course.detection.is_none() {
+            return Err(err(format!(
+                "[study] course '{}' has no [detection]: its runs cannot be scored",
+                course.name
+            )));
+        }
+        Ok(Self {
+            file,
+            course,
+            path: name.to_string(),
+            turbulence,
+        })
+    }
+
+    /// The conditions and pilot of run `index` (0-based): drawn from a generator seeded by the
+    /// base seed and the index alone.
+    pub fn run_spec(&self, index: usize) -> RunSpec {
+        let mut rng = Rng::new(
+            self.file
+                .study
+                .seed
+                .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                .wrapping_add(index as u64),
+        );
+        let v = &self.file.vary;
+        let mut draw = |r: Option<Range>| {
+            // Always draw, so adding a key to [vary] leaves the other keys' draws unchanged.
+            let u = rng.uniform();
+            r.map(|r| r.min + u * (r.max - r.min))
+        };
+        let conditions = Conditions {
+            weight_kg: draw(v.weight_kg),
+            density_altitude_ft: draw(v.density_altitude_ft),
+            cg_fs_in: draw(v.cg_fs_in),
+            cg_wl_in: draw(v.cg_wl_in),
+            ..Conditions::default()
+        };
+        let pilot_speed_scale = draw(v.pilot_speed_scale).unwrap_or(1.0);
+        let pilot_gain_scale = draw(v.pilot_gain_scale).unwrap_or(1.0);
+        let u = rng.uniform();
+        let turbulence = if self.turbulence.is_empty() {
+            None
+        } else {
+            let k = ((u * self.turbulence.len() as f64) as usize).min(self.turbulence.len() - 1);
+            self.turbulence[k]
+        };
+        let turbulence_seed = rng.next_u64() >> 1;
+        RunSpec {
+            index,
+            turbulence,
+            turbulence_seed,
+            conditions,
+            pilot_speed_scale,
+            pilot_gain_scale,
+        }
+    }
+}
+
+/// What one run flies.
+#[derive(Debug, Clone)]
+pub struct RunSpec {
+    /// 0-based run number (`run-NNN.csv`).
+    pub index: usize,
+    /// Turbulence, if any.
+    pub turbulence: Option<Intensity>,
+    /// Its seed.
+    pub turbulence_seed: u64,
+    /// Weight, CG, density altitude.
+    pub conditions: Conditions,
+    /// Route speed scaling.
+    pub pilot_speed_scale: f64,
+    /// Loop gain scaling.
+    pub pilot_gain_scale: f64,
+}
+
+/// What one run gave.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// What was flown.
+    pub spec: RunSpec,
+    /// The recording (none when the run never started, e.g. its start could not be trimmed).
+    pub recording: Option<PathBuf>,
+    /// The score, or why the run has none.
+    pub outcome: Result<RunOutcome, String>,
+}
+
+/// A run that flew and was scored.
+#[derive(Debug, Clone)]
+pub struct RunOutcome {
+    /// Its score.
+    pub score: Score,
+    /// When the route was finished (s), if it was.
+    pub route_finished_s: Option<f64>,
+    /// Simulated time (s).
+    pub duration_s: f64,
+}
+
+/// The scorer's samples, collected as the run goes (the recorded rows' own values, so the
+/// score is `rotorsim score run-NNN.csv`'s).
+struct Samples(Arc<Mutex<Vec<Sample>>>, f64);
+
+impl Sink for Samples {
+    fn name(&self) -> &str {
+        "study samples"
+    }
+
+    fn on_step(&mut self, d: &StepData<'_>) -> Result<(), SinkError> {
+        let wheels = d.state.altitude() - self.1;
+        self.0
+            .lock()
+            .map_err(|_| "the sample buffer was poisoned")?
+            .push(Sample::from_state(d.state, wheels));
+        Ok(())
+    }
+}
+
+/// Flies, records and scores run `spec` of `study` into `dir`.
+pub fn fly_run(
+    study: &Study,
+    config: &ConfigSource,
+    spec: &RunSpec,
+    dir: &Path,
+    force: bool,
+) -> RunResult {
+    let recording = dir.join(format!("run-{:03}.csv", spec.index));
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        fly(study, config, spec, &recording, force)
+    }))
+    .unwrap_or_else(|p| {
+        let why = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        Err(anyhow::anyhow!("the run panicked: {why}"))
+    })
+    .map_err(|e| {
+        // The cause chain, each cause once (an error that wraps its source repeats it).
+        let mut why = e.to_string();
+        for cause in e.chain().skip(1).map(|c| c.to_string()) {
+            if !why.contains(&cause) {
+                why = format!("{why}: {cause}");
+            }
+        }
+        why
+    });
+    RunResult {
+        spec: spec.clone(),
+        recording: recording.is_file().then_some(recording),
+        outcome,
+    }
+}
+
+fn fly(
+    study: &Study,
+    config: &ConfigSource,
+    spec: &RunSpec,
+    path: &Path,
+    force: bool,
+) -> anyhow::Result<RunOutcome> {
+    let s = &study.file.study;
+    let course = &study.course;
+    let heli = spec.conditions.helicopter(config)?;
+    let field = spec
+        .conditions
+        .field_elevation_m(course.start.wheel_height_m)?;
+    let start = format!(
+        "trimmed hover over the course start, {} m wheel height",
+        course.start.wheel_height_m
+    );
+    let mut meta = Meta::for_run(config, DEFAULT_DT, "none", &start, "batch");
+    spec.conditions.record(&mut meta, field);
+    if let Some(i) = spec.turbulence {
+        meta.seed = spec.turbulence_seed;
+        meta.extra.push(("turbulence".into(), i.as_str().into()));
+    }
+    for (k, v) in [
+        ("study", s.name.clone()),
+        ("study_run", spec.index.to_string()),
+        ("pilot_speed_scale", spec.pilot_speed_scale.to_string()),
+        ("pilot_gain_scale", spec.pilot_gain_scale.to_string()),
+    ] {
+        meta.extra.push((k.into(), v.replace(['\n', '\r'], " ")));
+    }
+    let mut scenario = Scenario::new(Some(course.clone()));
+    scenario.field_elevation_m = field;
+    let wheel_offset = heli.params().gear.cg_above_wheels;
+    let mut session = Session::new(heli, scenario, StartCondition::Hover)?;
+    let pilot = ScriptedPilot::route_with(
+        course,
+        s.start_hover_s,
+        session.model(),
+        session.start().reference,
+        AutopilotGains::uh60a().scaled(spec.pilot_gain_scale),
+        spec.pilot_speed_scale,
+    );
+    session = session.with_pilot(pilot).with_turbulence(
+        spec.turbulence
+            .map(|i| Dryden::new(i, spec.turbulence_seed)),
+    );
+    let samples = Arc::new(Mutex::new(Vec::new()));
+    // Runs are the parallelism here: each records on its own thread, no writer thread more.
+    let target = RecordingFile::attach_with(path, force, meta, &mut session, false)?;
+    session.attach(Box::new(Samples(samples.clone(), wheel_offset)));
+    let run = session.fly_route(s.max_duration_s);
+    let route_finished_s = target.end_run(&mut session, run)?;
+    let samples = samples
+        .lock()
+        .map_err(|_| anyhow::anyhow!("the sample buffer was poisoned"))?;
+    let score = score(course, &samples)?;
+    Ok(RunOutcome {
+        score,
+        route_finished_s,
+        duration_s: session.time(),
+    })
+}
+
+/// Flies every run of `study` (`runs` of them) into `dir` on `jobs` threads (0: one per
+/// core), in any order, and returns the results in run order; `progress` is told of each
+/// finished run (done, total).
+pub fn run_study(
+    study: &Study,
+    config: &ConfigSource,
+    runs: usize,
+    dir: &Path,
+    jobs: usize,
+    force: bool,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> anyhow::Result<Vec<RunResult>> {
+    use rayon::prelude::*;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .thread_name(|i| format!("study-{i}"))
+        .build()?;
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    Ok(pool.install(|| {
+        (0..runs)
+            .into_par_iter()
+            .map(|i| {
+                let r = fly_run(study, config, &study.run_spec(i), dir, force);
+                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                progress(n, runs);
+                r
+            })
+            .collect()
+    }))
+}
+
+/// `summary.csv`: one row per run (conditions, result, each criterion's worst value and
+/// result, the recording, the error). Numbers in shortest round-trip form; no timings, so the
+/// file does not depend on how many jobs flew it.
+pub fn summary_csv(study: &Study, results: &[RunResult]) -> String {
+    use std::fmt::Write;
+    let criteria: Vec<String> = study
+        .course
+        .tolerances
+        .iter()
+        .map(|t| t.quantity.clone())
+        .collect();
+    let clean = |s: &str| s.replace([',', '\n', '\r', '"'], " ");
+    let mut t = String::from(
+        "run,turbulence,turbulence_seed,weight_kg,density_altitude_ft,cg_fs_in,cg_wl_in,pilot_speed_scale,pilot_gain_scale,status,overall,route_finished_s,duration_s",
+    );
+    for c in &criteria {
+        let c = clean(c);
+        let _ = write!(t, ",{c}_worst,{c}_result");
+    }
+    t.push_str(",recording,error\n");
+    let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+    for r in results {
+        let s = &r.spec;
+        let c = &s.conditions;
+        let _ = write!(
+            t,
+            "{},{},{},{},{},{},{},{},{}",
+            s.index,
+            s.turbulence.map_or("none", |i| i.as_str()),
+            if s.turbulence.is_some() {
+                s.turbulence_seed.to_string()
+            } else {
+                String::new()
+            },
+            opt(c.weight_kg),
+            opt(c.density_altitude_ft),
+            opt(c.cg_fs_in),
+            opt(c.cg_wl_in),
+            s.pilot_speed_scale,
+            s.pilot_gain_scale,
+        );
+        let file = r
+            .recording
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        match &r.outcome {
+            Ok(o) => {
+                let _ = write!(
+                    t,
+                    ",ok,{},{},{}",
+                    o.score.overall,
+                    opt(o.route_finished_s),
+                    o.duration_s
+                );
+                for name in &criteria {
+                    match o.score.criteria.iter().find(|x| &x.name == name) {
+                        Some(x) => {
+                            let _ = write!(t, ",{},{}", x.worst, x.result);
+                        }
+                        None => t.push_str(",,"),
+                    }
+                }
+                let _ = writeln!(t, ",{},", clean(&file));
+            }
+            Err(e) => {
+                let _ = write!(t, ",error,,,");
+                for _ in &criteria {
+                    t.push_str(",,");
+                }
+                let _ = writeln!(t, ",{},{}", clean(&file), clean(e));
+            }
+        }
+    }
+    t
+}
+
+/// Counts of desired / adequate / not adequate / failed runs.
+pub fn tally(results: &[RunResult]) -> [usize; 4] {
+    let mut n = [0; 4];
+    for r in results {
+        let k = match &r.outcome {
+            Ok(o) => match o.score.overall {
+                Rating::Desired => 0,
+                Rating::Adequate => 1,
+                Rating::NotAdequate => 2,
+            },
+            Err(_) => 3,
+        };
+        n[k] += 1;
+    }
+    n
+}
+
+/// Writes `summary.csv` and `summary.png` into `dir`; returns their paths.
+pub fn write_summary(
+    study: &Study,
+    results: &[RunResult],
+    dir: &Path,
+) -> anyhow::Result<[PathBuf; 2]> {
+    let csv = dir.join("summary.csv");
+    write_whole(&csv, summary_csv(study, results).as_bytes())?;
+    let png = dir.join("summary.png");
+    write_whole(&png, &summary_figure(study, results).to_png()?)?;
+    Ok([csv, png])
+}

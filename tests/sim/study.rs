@@ -1,0 +1,193 @@
+//! Batch studies (`rotorsim batch`): results independent of `--jobs`, each summary row the
+//! score of its own recording, a failing run a row with its error, the figure drawn from the
+//! data, bad study files refused with the file and field named.
+//!
+//! No tolerances: the summaries are compared byte for byte, the scores value for value.
+
+use crate::common::{Scratch, rotorsim};
+
+/// A three-run study of the bundled remask, turbulence and pilot varied.
+const SMALL: &str = r#"
+[study]
+name = "small"
+course = "vertical-remask"
+runs = 3
+seed = 7
+[vary]
+turbulence = ["none", "light"]
+weight_kg = { min = 7000.0, max = 7600.0 }
+pilot_speed_scale = { min = 0.9, max = 1.1 }
+pilot_gain_scale = { min = 0.95, max = 1.05 }
+"#;
+
+fn column<'a>(header: &'a str, row: &'a str, name: &str) -> &'a str {
+    let i = header
+        .split(',')
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"));
+    row.split(',').nth(i).expect("field")
+}
+
+#[test]
+fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_score() {
+    let d = Scratch::new("study-jobs");
+    let study = d.join("small.toml");
+    std::fs::write(&study, SMALL).expect("write study");
+    let mut summaries = Vec::new();
+    for jobs in ["1", "2"] {
+        let out = d.join(format!("jobs{jobs}"));
+        let (ok, stdout, stderr) = rotorsim(&[
+            "batch",
+            study.to_str().expect("path"),
+            "--out",
+            out.to_str().expect("path"),
+            "--jobs",
+            jobs,
+        ]);
+        assert!(ok, "{stderr}");
+        assert!(stdout.contains("3 runs of 'vertical-remask'"), "{stdout}");
+        // Off a terminal: whole lines, never a carriage return.
+        assert!(
+            !stderr.contains('\r') && stderr.contains("batch 100% 3/3 runs"),
+            "{stderr}"
+        );
+        summaries.push(std::fs::read_to_string(out.join("summary.csv")).expect("summary"));
+    }
+    assert_eq!(summaries[0], summaries[1], "--jobs changed the results");
+    let lines: Vec<&str> = summaries[0].lines().collect();
+    assert_eq!(lines.len(), 4, "a header and one row per run");
+    let header = lines[0];
+    for row in &lines[1..] {
+        assert_eq!(column(header, row, "status"), "ok", "{row}");
+        let file = d.join("jobs1").join(column(header, row, "recording"));
+        let (ok, score, err) =
+            rotorsim(&["score", file.to_str().expect("path"), "--format", "csv"]);
+        assert!(ok, "{err}");
+        for line in score.lines().skip(1) {
+            let f: Vec<&str> = line.split(',').collect();
+            if f[0] == "overall" {
+                assert_eq!(column(header, row, "overall"), f[5]);
+            } else {
+                assert_eq!(
+                    column(header, row, &format!("{}_worst", f[0])),
+                    f[3],
+                    "{line}"
+                );
+                assert_eq!(
+                    column(header, row, &format!("{}_result", f[0])),
+                    f[5],
+                    "{line}"
+                );
+            }
+        }
+    }
+    // The runs differ: the variations reach the flights.
+    let worst: Vec<&str> = lines[1..]
+        .iter()
+        .map(|r| column(header, r, "heading_worst"))
+        .collect();
+    assert!(worst[0] != worst[1] && worst[1] != worst[2], "{worst:?}");
+
+    // The figure: one strip per criterion with its shaded regions and a marker per run.
+    let img = image::open(d.join("jobs1").join("summary.png"))
+        .expect("png")
+        .to_rgba8();
+    let count = |c: [u8; 4]| img.pixels().filter(|p| p.0 == c).count();
+    let shaded = [[215, 240, 215, 255], [255, 240, 190, 255]];
+    for c in shaded {
+        assert!(count(c) > 20_000, "region colour {c:?}: {} px", count(c));
+    }
+    let markers: usize = [[30, 150, 60, 255], [230, 140, 20, 255], [200, 40, 40, 255]]
+        .iter()
+        .map(|&c| count(c))
+        .sum();
+    // 4 criteria x 3 runs x a 7x7 marker, less the limit lines drawn in the same colours.
+    assert!(markers >= 4 * 3 * 25, "{markers} marker pixels");
+
+    // An earlier study is never replaced unasked.
+    let (ok, _, err) = rotorsim(&[
+        "batch",
+        study.to_str().expect("path"),
+        "--out",
+        d.join("jobs1").to_str().expect("path"),
+    ]);
+    assert!(!ok && err.contains("--force"), "{err}");
+}
+
+#[test]
+fn a_run_that_cannot_fly_is_a_row_with_its_error() {
+    let d = Scratch::new("study-fail");
+    let study = d.join("heavy.toml");
+    // 12 t at 19,000+ ft density altitude: the hover needs more than full collective.
+    std::fs::write(
+        &study,
+        "[study]\nname = \"heavy\"\ncourse = \"vertical-remask\"\nruns = 2\nseed = 3\n[vary]\nweight_kg = { min = 11900.0, max = 12000.0 }\ndensity_altitude_ft = { min = 19000.0, max = 20000.0 }\n",
+    )
+    .expect("write");
+    let out = d.join("out");
+    let (ok, stdout, stderr) = rotorsim(&[
+        "batch",
+        study.to_str().expect("path"),
+        "--out",
+        out.to_str().expect("path"),
+    ]);
+    assert!(ok, "a failing run does not abort the study: {stderr}");
+    assert!(stdout.contains("failed 2"), "{stdout}");
+    let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
+    let lines: Vec<&str> = summary.lines().collect();
+    assert_eq!(lines.len(), 3);
+    for row in &lines[1..] {
+        assert_eq!(column(lines[0], row, "status"), "error");
+        assert!(
+            column(lines[0], row, "error").contains("cannot be trimmed"),
+            "{row}"
+        );
+        assert_eq!(column(lines[0], row, "recording"), "", "no run, no file");
+    }
+}
+
+#[test]
+fn bad_study_files_name_the_file_and_field() {
+    let d = Scratch::new("study-bad");
+    for (text, expect) in [
+        (
+            "[study]\nname = \"x\"\ncourse = \"vertical-remask\"\nruns = 0\nseed = 1\n",
+            "runs must be 1..=",
+        ),
+        (
+            "[study]\nname = \"x\"\ncourse = \"vertical-remask\"\nruns = 2\nseed = 1\n[vary]\nturbulence = [\"gale\"]\n",
+            "'gale' is not one of",
+        ),
+        (
+            "[study]\nname = \"x\"\ncourse = \"vertical-remask\"\nruns = 2\nseed = 1\n[vary]\nweight_kg = { min = 8000.0, max = 7000.0 }\n",
+            "[vary] weight_kg",
+        ),
+        (
+            "[study]\nname = \"x\"\ncourse = \"vertical-remask\"\nruns = 2\nseed = 1\nwind = 3\n",
+            "unknown field `wind`",
+        ),
+        (
+            "[study]\nname = \"x\"\ncourse = \"no-such-course\"\nruns = 2\nseed = 1\n",
+            "[study] course",
+        ),
+        (
+            "[study]\nname = \"x\"\ncourse = \"hover\"\nruns = 2\nseed = 1\nmax_duration_s = nan\n",
+            "[study] max_duration_s",
+        ),
+    ] {
+        let f = d.join("bad.toml");
+        std::fs::write(&f, text).expect("write");
+        let (ok, _, err) = rotorsim(&[
+            "batch",
+            f.to_str().expect("path"),
+            "--out",
+            d.join("out").to_str().expect("path"),
+        ]);
+        assert!(!ok, "accepted: {text}");
+        assert!(
+            err.contains("bad.toml") && err.contains(expect),
+            "{expect}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}
