@@ -17,11 +17,15 @@
 //!   Every front end — `fly`, `autopilot`, `simulate`, `replay`'s verification, the benches
 //!   and any host — drives it.
 //! - [`record`]: flight recordings — the writer (a sink; [`record::RecordingFile`] writes
-//!   beside the target and renames it into place, with an end marker), the one reader
+//!   beside the target and renames it into place, with an end marker, formatting on a thread
+//!   of its own through [`record::BackgroundRecorder`]), the one reader
 //!   ([`record::Recording::read`]), metadata, ratings and bit-for-bit verification
 //!   ([`record::Recording::verify`]).
 //! - [`scoring`]: automatic ADS-33 MTE scoring (phase detection, desired/adequate), driven by
 //!   the course files only.
+//! - [`study`]: batch studies (`rotorsim batch`) — one course flown many times with the
+//!   turbulence, weight, CG, density altitude and scripted pilot varied, in parallel (rayon),
+//!   each run recorded and scored, summarised in `summary.csv` and a figure.
 //! - [`motion`]: motion cues at the pilot station, the classical washout onto a hexapod or a
 //!   Cartesian platform (`assets/motion/`), and the RSMO / FlightGear UDP sinks.
 //! - [`analysis`]: linearisation, modes, and the ADS-33 handling-qualities pipeline (sweeps,

@@ -95,7 +95,42 @@ fn benches(c: &mut Criterion) {
             s
         })
     });
+    // `rotorsim simulate --autopilot hover --duration 300` through the executive, without and
+    // with the recording file (the recorder on its own thread, into target/tmp): the ratio of
+    // the medians is what recording costs.
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("rotorsim-bench-step-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("scratch");
+    for recorded in [false, true] {
+        let name = if recorded {
+            "session_hover_hold_300s_recorded"
+        } else {
+            "session_hover_hold_300s"
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let start = StartCondition::Trim(TrimRequest::level(0.0));
+                let mut s = Session::new(heli.clone(), Scenario::new(None), start).expect("trim");
+                let reference = s.start().reference;
+                s = s.with_pilot(rotorsim::session::ScriptedPilot::hold(targets, reference));
+                let file = recorded.then(|| {
+                    let path = dir.join("hover.csv");
+                    let meta = rotorsim::record::Meta::default();
+                    rotorsim::record::RecordingFile::attach(&path, true, meta, &mut s)
+                        .expect("recording")
+                });
+                for _ in 0..(300.0 / DT) as usize {
+                    s.step().expect("step");
+                }
+                s.finish().expect("finish");
+                if let Some(f) = file {
+                    f.commit().expect("commit");
+                }
+            })
+        });
+    }
     g.finish();
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 fn main() {
