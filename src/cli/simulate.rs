@@ -1,17 +1,13 @@
 //! `rotorsim simulate`: headless batch flight from trim.
 
-use std::path::PathBuf;
-use std::time::Instant;
-
 use clap::ValueEnum;
-use rotorsim::io::table::title;
 use rotorsim::io::units::{MPS_PER_KT, check_range};
-use rotorsim::model::TrimRequest;
-use rotorsim::pilot::autopilot::Targets;
 use rotorsim::pilot::signals::{Axis, Shape, TestInput};
 use rotorsim::record::{RecordingFile, check_size};
 use rotorsim::session::{Scenario, ScriptedPilot, Session, StartCondition};
 use rotorsim::world::turbulence::TurbulenceOptions;
+use rotorsim::{io::table::title, model::TrimRequest, pilot::autopilot::Targets};
+use std::{path::PathBuf, time::Instant};
 
 use super::ModelArgs;
 
@@ -65,6 +61,9 @@ pub struct SimulateArgs {
     /// Replace an existing output file.
     #[arg(long)]
     pub force: bool,
+    /// Record every k-th step only, at this rate (Hz: the step rate over a whole k, e.g. 64); default every step. Replay re-simulates every step: it refuses a thinned recording.
+    #[arg(long)]
+    pub output_hz: Option<f64>,
     #[command(flatten)]
     pub turbulence: TurbulenceOptions,
     #[command(flatten)]
@@ -105,7 +104,8 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         field,
     )?;
     a.turbulence.record(&mut meta);
-    check_size(a.duration, a.dt, "--duration / --dt")?;
+    let every = meta.set_output_hz(a.output_hz)?;
+    check_size(a.duration / f64::from(every), a.dt, "--duration / --dt")?;
     let mut scenario = Scenario::new(None);
     scenario.field_elevation_m = field;
     let mut session = Session::new(heli, scenario, StartCondition::Trim(req))?

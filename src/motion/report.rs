@@ -81,7 +81,7 @@ pub fn wash_recording(
     platform: &Platform,
 ) -> Result<(Vec<CueRow>, CueReport), crate::world::course::CourseError> {
     let scenario = rec.scenario()?;
-    let mut w = ClassicalWashout::new(&platform.file.washout, rec.meta.dt_s);
+    let mut w = ClassicalWashout::new(&platform.file.washout, rec.meta.row_dt_s());
     let rows: Vec<CueRow> = rec
         .rows
         .iter()
@@ -97,7 +97,7 @@ pub fn wash_recording(
             }
         })
         .collect();
-    let report = summarise(&rows, platform, rec.meta.dt_s);
+    let report = summarise(&rows, platform, rec.meta.row_dt_s());
     Ok((rows, report))
 }
 

@@ -486,7 +486,7 @@ impl StreamOptions {
         let scenario = rec
             .scenario()
             .unwrap_or_else(|_| crate::session::Scenario::new(None));
-        let streams = self.open(rec.meta.dt_s, scenario.course())?;
+        let streams = self.open(rec.meta.row_dt_s(), scenario.course())?;
         let handles = Streams(streams.iter().map(UdpStream::handle).collect());
         let mut sinks: Vec<Box<dyn Sink>> = streams
             .into_iter()
@@ -510,7 +510,7 @@ impl StreamOptions {
                 phase: &r.phase,
                 events: &r.events,
                 next: rec.rows.get(k + 1).map_or(&r.state, |n| &n.state),
-                dt: rec.meta.dt_s,
+                dt: rec.meta.row_dt_s(),
             };
             for s in &mut sinks {
                 // These sinks never fail: a refused packet is counted, not an error.

@@ -197,6 +197,28 @@ impl Meta {
 }
 
 impl Meta {
+    /// Steps per recorded row (`# output_every = k`, written by `simulate --output-hz`; 1:
+    /// every step, which replay and verification need).
+    pub fn output_every(&self) -> u32 {
+        self.extra_value::<u32>("output_every").unwrap_or(1).max(1)
+    }
+
+    /// Records every k-th step for an output rate of `hz` ([`output_every`] at this step;
+    /// `None`: every step); returns k.
+    pub fn set_output_hz(&mut self, hz: Option<f64>) -> Result<u32, RecordError> {
+        let every = output_every(hz, self.dt_s)?;
+        self.extra.retain(|(k, _)| k != "output_every");
+        if every > 1 {
+            self.extra.push(("output_every".into(), every.to_string()));
+        }
+        Ok(every)
+    }
+
+    /// Time between recorded rows (s): the step times [`Meta::output_every`].
+    pub fn row_dt_s(&self) -> f64 {
+        self.dt_s * f64::from(self.output_every())
+    }
+
     /// Records the course flown: its name and its whole text.
     pub fn set_course(&mut self, course: &crate::world::course::Course) {
         self.course = course.name.clone();
@@ -327,6 +349,9 @@ pub struct Recorder<W: Write> {
     wheel_offset: f64,
     /// The row being formatted (reused).
     line: Vec<u8>,
+    /// Steps per row ([`Meta::output_every`]) and steps seen since the start or a reset.
+    every: u64,
+    seen: u64,
 }
 
 impl<W: Write> std::fmt::Debug for Recorder<W> {
@@ -366,6 +391,8 @@ impl<W: Write> Recorder<W> {
             rows_since_flush: 0,
             wheel_offset: heli.params().gear.cg_above_wheels,
             line: Vec::with_capacity(2048),
+            every: u64::from(meta.output_every()),
+            seen: 0,
         })
     }
 
@@ -393,6 +420,11 @@ impl<W: Write> Recorder<W> {
         phase: &str,
         events: &Events,
     ) -> std::io::Result<()> {
+        let take = self.seen.is_multiple_of(self.every);
+        self.seen += 1;
+        if !take {
+            return Ok(());
+        }
         // One reused buffer, shortest round-trip digits (zmij: parsing them gives the same
         // f64 bit for bit), one write per row: no allocation per value or row. Zeros (a third
         // of a hover row: calm wind, unloaded gear) skip the formatter: "0.0" and "-0.0" are
@@ -441,6 +473,7 @@ impl<W: Write> Recorder<W> {
 
     /// Marks a reset of the run (`# reset = after row N`) and flushes.
     fn mark_reset(&mut self) -> std::io::Result<()> {
+        self.seen = 0;
         writeln!(self.out, "# reset = after row {}", self.rows)?;
         self.out.flush()
     }
@@ -558,6 +591,12 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                             .map_err(|_| err(line_no, format!("seed '{v}' is not an integer")))?
                     }
                     "source" => meta.source = v.into(),
+                    "output_every" if !v.parse::<u32>().is_ok_and(|n| n >= 1) => {
+                        return Err(err(
+                            line_no,
+                            format!("output_every '{v}' is not a whole number of steps >= 1"),
+                        ));
+                    }
                     _ => meta.extra.push((k.to_string(), v.to_string())),
                 }
             }
@@ -841,6 +880,27 @@ pub const WRITE_LIMIT: u64 = RECORDING_LIMIT - (16 << 20);
 /// characters and a separator. (The bundled remask averages 1,576 bytes per row: 24,175,764
 /// bytes for 15,342 rows.)
 pub const ROW_BYTES_ESTIMATE: u64 = 97 * 25;
+
+/// Steps per recorded row for an output rate of `hz` at step `dt_s` (`None`: every step);
+/// the rate must divide the step rate (`--output-hz` names the option in the error).
+pub fn output_every(hz: Option<f64>, dt_s: f64) -> Result<u32, RecordError> {
+    let Some(hz) = hz else { return Ok(1) };
+    let steps = 1.0 / (hz * dt_s);
+    let k = steps.round();
+    if !(hz.is_finite() && hz > 0.0 && (1.0..=1e6).contains(&k) && (steps - k).abs() < 1e-9 * k) {
+        let rate = 1.0 / dt_s;
+        return Err(RecordError::File {
+            file: "--output-hz".into(),
+            reason: format!(
+                "{hz} Hz does not divide the {rate} Hz step rate: use {rate} / k for a whole k (e.g. {}, {}, {} Hz)",
+                rate / 2.0,
+                rate / 4.0,
+                rate / 8.0
+            ),
+        });
+    }
+    Ok(k as u32)
+}
 
 /// Refuses a run whose recording would be larger than rotorsim reads back
 /// ([`RECORDING_LIMIT`]): `duration_s` at step `dt_s`, set by `what` (the option to change).

@@ -93,6 +93,12 @@ impl Recording {
     /// Re-simulates the recording with `heli` in the airfield of its course, from its first
     /// state with its recorded inputs, wind and brakes, and checks every state bit for bit.
     pub fn verify(&self, heli: &Helicopter) -> Result<Verified, Divergence> {
+        let every = self.meta.output_every();
+        if every > 1 {
+            return Err(Divergence::Setup(format!(
+                "the run was recorded every {every} steps (--output-hz); re-simulating it needs every step: record it without --output-hz"
+            )));
+        }
         let first = &self.rows[0];
         let scenario = self
             .scenario()

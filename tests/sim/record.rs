@@ -163,3 +163,60 @@ fn appended_ratings_are_kept_as_metadata() {
             .any(|(k, v)| k == "rating" && v.contains("value=3"))
     );
 }
+
+#[test]
+fn a_thinned_recording_keeps_every_kth_row_and_is_never_replayed() {
+    use crate::common::{Scratch, rotorsim};
+    let d = Scratch::new("output-hz");
+    let (full, thin) = (d.join("full.csv"), d.join("thin.csv"));
+    let base = [
+        "simulate",
+        "--duration",
+        "4",
+        "--input",
+        "doublet",
+        "--axis",
+        "lon",
+    ];
+    let run = |out: &std::path::Path, extra: &[&str]| {
+        let mut args = base.to_vec();
+        args.extend_from_slice(&["--out", out.to_str().expect("path")]);
+        args.extend_from_slice(extra);
+        rotorsim(&args)
+    };
+    assert!(run(&full, &[]).0);
+    let (ok, _, err) = run(&thin, &["--output-hz", "32"]);
+    assert!(ok, "{err}");
+    let read = |p: &std::path::Path| {
+        let text = std::fs::read_to_string(p).expect("read");
+        parse(&text, "run.csv").expect("parse")
+    };
+    let (f, t) = (read(&full), read(&thin));
+    assert_eq!(t.meta.output_every(), 8);
+    assert_eq!(f.rows.len(), 1024);
+    assert_eq!(t.rows.len(), 128);
+    // Every 8th row of the full recording, bit for bit (the same flight, thinned).
+    for (k, r) in t.rows.iter().enumerate() {
+        let g = &f.rows[8 * k];
+        assert_eq!(r.state.time.to_bits(), g.state.time.to_bits());
+        assert_eq!(
+            rotorsim::record::state_bits(&r.state),
+            rotorsim::record::state_bits(&g.state)
+        );
+    }
+    assert!(t.end.as_deref().is_some_and(|e| e == "complete rows=128"));
+    let text = std::fs::read_to_string(&thin).expect("read");
+    let bad = text.replace("# output_every = 8", "# output_every = 0");
+    let e = parse(&bad, "bad.csv").expect_err("a zero step count is refused");
+    assert!(e.to_string().contains("output_every '0'"), "{e}");
+    // Verification needs every step: it says so rather than reporting a divergence.
+    let err = t.verify(&heli()).expect_err("refused");
+    assert!(err.to_string().contains("without --output-hz"), "{err}");
+    // A rate that does not divide the step rate is refused, with ones that do.
+    let (ok, _, err) = run(&d.join("bad.csv"), &["--output-hz", "100"]);
+    assert!(
+        !ok && err.contains("--output-hz") && err.contains("64"),
+        "{err}"
+    );
+    assert!(!d.join("bad.csv").exists());
+}
