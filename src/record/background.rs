@@ -6,7 +6,9 @@
 //! The file is the one [`Recorder`] writes on the caller's thread, byte for byte.
 
 use std::io::Write;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender, TryRecvError, sync_channel};
+use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
 use super::{NUMERIC, Recorder, RowValues, row_values};
@@ -37,8 +39,10 @@ enum Item {
     Finish,
 }
 
-/// A [`Recorder`] writing on a thread of its own. Errors of the writer (a full disc, the
-/// write limit) reach the session at the next batch, as the synchronous recorder's would.
+/// A [`Recorder`] writing on a thread of its own. A failure of the writer (a full disc, the
+/// write limit) reaches the session at the next step after the writer met it, which is up to
+/// the batches in flight later than the synchronous recorder's; the rows written and the end
+/// marker (`stopped rows=N: why`) are the same.
 pub struct BackgroundRecorder {
     wheel_offset: f64,
     batch: Vec<Item>,
@@ -47,6 +51,9 @@ pub struct BackgroundRecorder {
     to_writer: Option<SyncSender<Vec<Item>>>,
     spare: Receiver<Vec<Item>>,
     writer: Option<JoinHandle<std::io::Result<()>>>,
+    /// Set by the writer thread at its first failure (checked every step), with its message.
+    writer_failed: Arc<AtomicBool>,
+    writer_message: Arc<Mutex<String>>,
     failed: Option<String>,
 }
 
@@ -62,19 +69,40 @@ impl BackgroundRecorder {
         let wheel_offset = rec.wheel_offset;
         let (to_writer, from_physics) = sync_channel::<Vec<Item>>(BATCHES_IN_FLIGHT);
         let (to_physics, spare) = sync_channel::<Vec<Item>>(BATCHES_IN_FLIGHT + 1);
+        let writer_failed = Arc::new(AtomicBool::new(false));
+        let writer_message = Arc::new(Mutex::new(String::new()));
+        let (flag, message) = (writer_failed.clone(), writer_message.clone());
         let writer = std::thread::Builder::new().name("recorder".into()).spawn(
             move || -> std::io::Result<()> {
                 let mut phase = String::new();
+                // After the first failure later rows and resets are dropped (the synchronous
+                // recorder's session stops at its first); the stop reason and the end marker
+                // still go to the file, as the synchronous recorder's do.
+                let mut failed = false;
                 for mut batch in from_physics {
                     for item in batch.drain(..) {
-                        match item {
-                            Item::Row(values, events) => {
-                                rec.write_values(&values, &phase, &events)?;
+                        let wrote = match item {
+                            Item::Row(..) | Item::Reset if failed => Ok(()),
+                            Item::Row(values, events) => rec.write_values(&values, &phase, &events),
+                            Item::Phase(p) => {
+                                phase = p;
+                                Ok(())
                             }
-                            Item::Phase(p) => phase = p,
-                            Item::Reset => rec.mark_reset()?,
-                            Item::Stopped(why) => rec.set_stopped(&why),
+                            Item::Reset => rec.mark_reset(),
+                            Item::Stopped(why) => {
+                                rec.set_stopped(&why);
+                                Ok(())
+                            }
                             Item::Finish => return rec.end(),
+                        };
+                        if let Err(e) = wrote
+                            && !failed
+                        {
+                            failed = true;
+                            if let Ok(mut m) = message.lock() {
+                                *m = format!("writing the recording failed: {e}");
+                            }
+                            flag.store(true, Ordering::Release);
                         }
                     }
                     // Back for reuse; the physics thread may already have gone.
@@ -93,6 +121,8 @@ impl BackgroundRecorder {
             to_writer: Some(to_writer),
             spare,
             writer: Some(writer),
+            writer_failed,
+            writer_message,
             failed: None,
         })
     }
@@ -139,6 +169,14 @@ impl Sink for BackgroundRecorder {
     }
 
     fn on_step(&mut self, d: &StepData<'_>) -> Result<(), SinkError> {
+        if self.writer_failed.load(Ordering::Acquire) {
+            // The writer thread stays up for the stop reason and the end marker.
+            let why = self
+                .writer_message
+                .lock()
+                .map_or_else(|_| "writing the recording failed".into(), |m| m.clone());
+            return Err(why.into());
+        }
         if d.phase != self.phase {
             self.phase.clear();
             self.phase.push_str(d.phase);
@@ -175,7 +213,7 @@ impl Sink for BackgroundRecorder {
         self.to_writer = None;
         match self.writer.take().map(JoinHandle::join) {
             Some(Ok(Ok(()))) | None => Ok(()),
-            Some(Ok(Err(e))) => Err(format!("finishing the recording failed: {e}").into()),
+            Some(Ok(Err(e))) => Err(format!("ending the recording failed: {e}").into()),
             Some(Err(_)) => Err("the recorder thread panicked".into()),
         }
     }

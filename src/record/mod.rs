@@ -352,6 +352,8 @@ pub struct Recorder<W: Write> {
     /// Steps per row ([`Meta::output_every`]) and steps seen since the start or a reset.
     every: u64,
     seen: u64,
+    /// Events of skipped steps, for the next row written.
+    pending: Events,
 }
 
 impl<W: Write> std::fmt::Debug for Recorder<W> {
@@ -393,6 +395,7 @@ impl<W: Write> Recorder<W> {
             line: Vec::with_capacity(2048),
             every: u64::from(meta.output_every()),
             seen: 0,
+            pending: Events::NONE,
         })
     }
 
@@ -423,8 +426,17 @@ impl<W: Write> Recorder<W> {
         let take = self.seen.is_multiple_of(self.every);
         self.seen += 1;
         if !take {
+            // A thinned recording keeps a skipped step's events: on the next row it writes.
+            for e in events.iter() {
+                self.pending.push(*e);
+            }
             return Ok(());
         }
+        let mut merged = std::mem::take(&mut self.pending);
+        for e in events.iter() {
+            merged.push(*e);
+        }
+        let events = &merged;
         // One reused buffer, shortest round-trip digits (zmij: parsing them gives the same
         // f64 bit for bit), one write per row: no allocation per value or row. Zeros (a third
         // of a hover row: calm wind, unloaded gear) skip the formatter: "0.0" and "-0.0" are
@@ -474,6 +486,7 @@ impl<W: Write> Recorder<W> {
     /// Marks a reset of the run (`# reset = after row N`) and flushes.
     fn mark_reset(&mut self) -> std::io::Result<()> {
         self.seen = 0;
+        self.pending = Events::NONE;
         writeln!(self.out, "# reset = after row {}", self.rows)?;
         self.out.flush()
     }

@@ -96,7 +96,7 @@ impl Recording {
         let every = self.meta.output_every();
         if every > 1 {
             return Err(Divergence::Setup(format!(
-                "the run was recorded every {every} steps (--output-hz); re-simulating it needs every step: record it without --output-hz"
+                "the run was recorded every {every} steps (--output-hz); re-simulating it needs every step: record it without --output-hz (replay --from-states draws the recorded rows as they are)"
             )));
         }
         let first = &self.rows[0];

@@ -237,13 +237,8 @@ impl Study {
     /// The conditions and pilot of run `index` (0-based): drawn from a generator seeded by the
     /// base seed and the index alone.
     pub fn run_spec(&self, index: usize) -> RunSpec {
-        let mut rng = Rng::new(
-            self.file
-                .study
-                .seed
-                .wrapping_mul(0x9E37_79B9_7F4A_7C15)
-                .wrapping_add(index as u64),
-        );
+        // Both numbers mixed before they meet, so neighbouring seeds share no draws.
+        let mut rng = Rng::new(splitmix64(self.file.study.seed) ^ splitmix64(!(index as u64)));
         let v = &self.file.vary;
         let mut draw = |r: Option<Range>| {
             // Always draw, so adding a key to [vary] leaves the other keys' draws unchanged.
@@ -276,6 +271,14 @@ impl Study {
             pilot_gain_scale,
         }
     }
+}
+
+/// SplitMix64's finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.
+fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
 }
 
 /// What one run flies.
@@ -344,9 +347,11 @@ pub fn fly_run(
     dir: &Path,
     force: bool,
 ) -> RunResult {
-    let recording = dir.join(format!("run-{:03}.csv", spec.index));
+    let path = dir.join(format!("run-{:03}.csv", spec.index));
+    // Set once this run's recording is in place (not a file an earlier study left there).
+    let mut recording = None;
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        fly(study, config, spec, &recording, force)
+        fly(study, config, spec, &path, force, &mut recording)
     }))
     .unwrap_or_else(|p| {
         let why = p
@@ -368,7 +373,7 @@ pub fn fly_run(
     });
     RunResult {
         spec: spec.clone(),
-        recording: recording.is_file().then_some(recording),
+        recording,
         outcome,
     }
 }
@@ -379,6 +384,7 @@ fn fly(
     spec: &RunSpec,
     path: &Path,
     force: bool,
+    recording: &mut Option<PathBuf>,
 ) -> anyhow::Result<RunOutcome> {
     let s = &study.file.study;
     let course = &study.course;
@@ -425,6 +431,7 @@ fn fly(
     let target = RecordingFile::attach_with(path, force, meta, &mut session, false)?;
     session.attach(Box::new(Samples(samples.clone(), wheel_offset)));
     let run = session.fly_route(s.max_duration_s);
+    *recording = Some(path.to_path_buf()); // from here on the file holds this run
     let route_finished_s = target.end_run(&mut session, run)?;
     let samples = samples
         .lock()
@@ -539,7 +546,13 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> String {
                 for _ in &criteria {
                     t.push_str(",,");
                 }
-                let _ = writeln!(t, ",{},{}", clean(&file), clean(e));
+                // The error in full, quoted as RFC 4180 has it (it may hold commas).
+                let _ = writeln!(
+                    t,
+                    ",{},\"{}\"",
+                    clean(&file),
+                    e.replace('"', "\"\"").replace(['\n', '\r'], " ")
+                );
             }
         }
     }

@@ -11,6 +11,24 @@ use rotorsim::session::{DEFAULT_DT, Events};
 use std::hint::black_box;
 use std::time::Duration;
 
+/// One row of the trim `t` (evaluated: `eval`), as a manoeuvre step.
+fn write_row<W: std::io::Write>(
+    rec: &mut Recorder<W>,
+    t: &rotorsim::model::TrimPoint,
+    eval: &rotorsim::model::Evaluation,
+    env: &Environment<'_>,
+) {
+    rec.write(
+        black_box(&t.state),
+        &t.inputs,
+        eval,
+        env,
+        "manoeuvre",
+        &Events::NONE,
+    )
+    .expect("write")
+}
+
 fn main() {
     let heli = Helicopter::uh60a();
     let env = Environment::default();
@@ -36,15 +54,7 @@ fn main() {
                 if rows.is_multiple_of(500_000) {
                     rec = Recorder::new(std::io::sink(), &meta, &heli).expect("recorder");
                 }
-                rec.write(
-                    black_box(&t.state),
-                    &t.inputs,
-                    &eval,
-                    &env,
-                    "manoeuvre",
-                    &Events::NONE,
-                )
-                .expect("write")
+                write_row(&mut rec, &t, &eval, &env)
             })
         });
     }
@@ -68,15 +78,7 @@ fn main() {
                 rec = Recorder::new(rotorsim::record::file_writer(f), &meta, &heli)
                     .expect("recorder");
             }
-            rec.write(
-                black_box(&t.state),
-                &t.inputs,
-                &eval,
-                &env,
-                "manoeuvre",
-                &Events::NONE,
-            )
-            .expect("write")
+            write_row(&mut rec, &t, &eval, &env)
         })
     });
     // The physics thread's share with the recorder on its own thread (`simulate --out`,

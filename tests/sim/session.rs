@@ -339,29 +339,51 @@ fn a_sink_failure_ends_the_recording_as_stopped() {
     assert!(rec.incomplete().is_some());
 }
 
-/// A writer that fails once it has taken `limit` bytes.
-struct FailsAfter {
-    taken: usize,
+/// A writer into a shared buffer that refuses one write: the first that would take it past
+/// `limit` bytes (as the recorder's write limit refuses a row), then takes writes again.
+#[derive(Clone)]
+struct RefusesOnce {
+    buf: Shared,
     limit: usize,
+    refused: Arc<Mutex<bool>>,
 }
 
-impl Write for FailsAfter {
+impl Write for RefusesOnce {
     fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
-        self.taken += b.len();
-        if self.taken > self.limit {
+        let len = self.buf.0.lock().expect("buffer").len();
+        let mut refused = self.refused.lock().expect("flag");
+        if !*refused && len + b.len() > self.limit {
+            *refused = true;
             return Err(std::io::Error::other("no space left on device"));
         }
-        Ok(b.len())
+        self.buf.write(b)
     }
     fn flush(&mut self) -> std::io::Result<()> {
         Ok(())
     }
 }
 
+/// Fails on its `n`-th step.
+struct FailsAt(usize, usize);
+
+impl Sink for FailsAt {
+    fn name(&self) -> &str {
+        "fails at n"
+    }
+    fn on_step(&mut self, _: &StepData<'_>) -> Result<(), SinkError> {
+        self.0 += 1;
+        if self.0 == self.1 {
+            return Err("the host stopped it".into());
+        }
+        Ok(())
+    }
+}
+
 #[test]
 fn the_background_recorder_writes_the_synchronous_recorders_bytes() {
-    // The remask's phases, a host reset and a stop reason: every item kind the writer thread
-    // takes. Both recorders see the same steps; the files must be the same bytes.
+    // The remask's phases, a host reset and a stop reason (a failing sink): every item kind
+    // the writer thread takes. Both recorders see the same steps; the files must be the same
+    // bytes.
     let heli = Helicopter::uh60a();
     let mut session = remask_session(&heli);
     let meta = Meta {
@@ -378,47 +400,78 @@ fn the_background_recorder_writes_the_synchronous_recorders_bytes() {
     session.attach(Box::new(
         rotorsim::record::BackgroundRecorder::spawn(bg).expect("thread"),
     ));
-    // 1,000 steps is not a whole number of batches: the last, partial batch must arrive too.
+    let batch = rotorsim::record::BATCH_ROWS;
+    // Stops in the third batch after the reset: not a whole number of batches, so the last,
+    // partial batch must arrive too.
+    session.attach(Box::new(FailsAt(0, 1000 + 2 * batch + 8)));
+    // 1,000 steps: through start_hover into the remask phase.
     for _ in 0..1000 {
         session.step().expect("step");
     }
     session.reset().expect("reset");
-    for _ in 0..(2 * rotorsim::record::BATCH_ROWS + 7) {
-        session.step().expect("step");
-    }
+    let err = (0..3 * batch)
+        .find_map(|_| session.step().err())
+        .expect("the sink stops the run");
+    assert!(err.to_string().contains("the host stopped it"), "{err}");
     session.finish().expect("finish");
     let a = sync_buf.0.lock().expect("buffer").clone();
     let b = bg_buf.0.lock().expect("buffer").clone();
     let text = String::from_utf8(b.clone()).expect("utf8");
     let rec = parse(&text, "bg.csv").expect("parse");
     // The reader keeps the run after the last reset; the end marker counts every row.
-    assert_eq!(rec.rows.len(), 2 * rotorsim::record::BATCH_ROWS + 7);
+    // The recorders come before the failing sink: they wrote its step too.
+    assert_eq!(rec.rows.len(), 2 * batch + 8);
     assert_eq!(rec.resets, 1);
-    assert!(text.contains(",start_hover,") && text.ends_with("# end = complete rows=1519\n"));
+    assert!(text.contains(",start_hover,") && text.contains(",remask,"));
+    let end = rec.end.clone().expect("end marker");
+    assert!(
+        end.starts_with("stopped rows=1520") && end.contains("the host stopped it"),
+        "{end}"
+    );
     assert!(a == b, "the background recorder's file differs");
 }
 
 #[test]
-fn a_failing_background_writer_stops_the_run_with_its_error() {
+fn a_failing_background_writer_stops_the_run_and_ends_its_file_as_the_synchronous_one() {
+    // The writer refuses one row in the second batch (a full disc, the write limit): the run
+    // stops with the writer's error, the rows before it stay, and the end marker says why,
+    // byte for byte as with the synchronous recorder.
     let heli = Helicopter::uh60a();
-    let mut session =
-        Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
-    let meta = Meta {
-        dt_s: DEFAULT_DT,
-        ..Default::default()
-    };
-    // Room for the header and about 300 rows: the writer fails in the second batch.
-    let out = FailsAfter {
-        taken: 0,
-        limit: 500_000,
-    };
-    let rec = Recorder::new(out, &meta, &heli).expect("header");
-    session.attach(Box::new(
-        rotorsim::record::BackgroundRecorder::spawn(rec).expect("thread"),
-    ));
-    let err = (0..5000)
-        .find_map(|_| session.step().err())
-        .expect("the writer's failure reaches the session");
-    assert!(err.to_string().contains("no space left on device"), "{err}");
-    assert!(session.finish().is_err(), "finish reports the failure too");
+    let mut files = Vec::new();
+    for background in [false, true] {
+        let mut session =
+            Session::new(heli.clone(), Scenario::new(None), StartCondition::Hover).expect("trim");
+        let meta = Meta {
+            dt_s: DEFAULT_DT,
+            ..Default::default()
+        };
+        let out = RefusesOnce {
+            buf: Shared::default(),
+            limit: 500_000,
+            refused: Arc::new(Mutex::new(false)),
+        };
+        let rec = Recorder::new(out.clone(), &meta, &heli).expect("header");
+        if background {
+            session.attach(Box::new(
+                rotorsim::record::BackgroundRecorder::spawn(rec).expect("thread"),
+            ));
+        } else {
+            session.attach(Box::new(rec));
+        }
+        let err = (0..5000)
+            .find_map(|_| session.step().err())
+            .expect("the writer's failure reaches the session");
+        assert!(err.to_string().contains("no space left on device"), "{err}");
+        session.finish().expect("the end marker is written");
+        let bytes = out.buf.0.lock().expect("buffer").clone();
+        files.push(String::from_utf8(bytes).expect("utf8"));
+    }
+    let rec = parse(&files[1], "bg.csv").expect("parse");
+    let end = rec.end.clone().expect("end marker");
+    assert!(
+        end.starts_with("stopped rows=") && end.contains("no space"),
+        "{end}"
+    );
+    assert!(rec.rows.len() > 256, "{} rows", rec.rows.len());
+    assert!(files[0] == files[1], "the files differ");
 }

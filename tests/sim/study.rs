@@ -54,6 +54,19 @@ fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_sc
         summaries.push(std::fs::read_to_string(out.join("summary.csv")).expect("summary"));
     }
     assert_eq!(summaries[0], summaries[1], "--jobs changed the results");
+    // A run's draws are its own: the first two runs of a 2-run study are these two rows.
+    let prefix = d.join("runs2");
+    let (ok, _, stderr) = rotorsim(&[
+        "batch",
+        study.to_str().expect("path"),
+        "--out",
+        prefix.to_str().expect("path"),
+        "--runs",
+        "2",
+    ]);
+    assert!(ok, "{stderr}");
+    let two = std::fs::read_to_string(prefix.join("summary.csv")).expect("summary");
+    assert!(summaries[0].starts_with(&two), "{two}");
     let lines: Vec<&str> = summaries[0].lines().collect();
     assert_eq!(lines.len(), 4, "a header and one row per run");
     let header = lines[0];
