@@ -151,6 +151,26 @@ fn anchor(mut p: Vec<f64>) -> Vec<f64> {
     p
 }
 
+/// Puts the phase `p` on `reference`'s branch: shifted by the whole turns that bring it
+/// nearest (the median of the point-by-point differences over the finite points). The
+/// linear model's phase is drawn and reported against the sweep estimate's, so the two must
+/// not sit a turn apart when the first points straddle [`anchor`]'s −270° edge.
+fn anchor_to(reference: &[f64], mut p: Vec<f64>) -> Vec<f64> {
+    let mut d: Vec<f64> = reference
+        .iter()
+        .zip(&p)
+        .map(|(r, v)| r - v)
+        .filter(|x| x.is_finite())
+        .collect();
+    if d.is_empty() {
+        return p;
+    }
+    d.sort_by(f64::total_cmp);
+    let shift = 360.0 * (d[d.len() / 2] / 360.0).round();
+    p.iter_mut().for_each(|v| *v += shift);
+    p
+}
+
 impl HqReport {
     /// Trims `heli` at the request's airspeed, flies (or reads) the tests and computes the
     /// report. `progress(label, fraction)` is called as the flights go.
@@ -241,7 +261,7 @@ impl HqReport {
                 h: lr.clone(),
                 coherence: vec![1.0; lr.len()],
             };
-            let (lgain, lphase) = (lin_frf.gain_db(), anchor(lin_frf.phase_deg()));
+            let (lgain, lphase) = (lin_frf.gain_db(), anchor_to(&phase, lin_frf.phase_deg()));
             rep.frequency_response = Some(
                 (0..an.frf.omega.len())
                     .map(|k| FrfRow {
@@ -453,5 +473,27 @@ impl HqReport {
         }
         md += "Records used: `records/*.csv` (time, inputs, rates, attitude, climb; for other tools).\n";
         md
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{anchor, anchor_to};
+
+    #[test]
+    fn the_linear_phase_joins_the_sweep_estimates_branch() {
+        // Measured in an `analyze --axis pitch` results.json before the fix: the estimate's
+        // first point -269.6 deg (anchored just inside -270), the linear model's 75.8 deg,
+        // which is the same phase less 14.6 deg a turn away.
+        let est = anchor(vec![-269.6, -275.0, -281.0, f64::NAN, -300.0]);
+        let lin = anchor_to(&est, anchor(vec![75.8, 70.0, 66.0, 60.0, 55.0]));
+        for (e, l) in est.iter().zip(&lin) {
+            if e.is_finite() {
+                assert!((e - l).abs() < 180.0, "{e} vs {l}");
+            }
+        }
+        assert_eq!(lin[0], 75.8 - 360.0);
+        // Already on the branch: unchanged.
+        assert_eq!(anchor_to(&[10.0, 20.0], vec![15.0, 25.0]), vec![15.0, 25.0]);
     }
 }
