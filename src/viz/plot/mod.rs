@@ -253,9 +253,24 @@ fn nice_step(span: f64) -> f64 {
 }
 
 fn fmt_tick(v: f64) -> String {
-    if v.abs() >= 1.0 || v == 0.0 {
-        format!("{}", (v * 100.0).round() / 100.0)
+    // Rounded to the label's two decimals first, and −0 made 0: a tick a hair below zero
+    // (accumulated steps) read "-0" or "-0.00".
+    let r = (v * 100.0).round() / 100.0 + 0.0;
+    if r.abs() >= 1.0 || r == 0.0 {
+        format!("{r}")
     } else {
-        format!("{v:.2}")
+        format!("{r:.2}")
+    }
+}
+
+#[cfg(test)]
+mod tick_tests {
+    #[test]
+    fn ticks_near_zero_read_zero() {
+        assert_eq!(super::fmt_tick(-1e-12), "0");
+        assert_eq!(super::fmt_tick(-0.001), "0");
+        assert_eq!(super::fmt_tick(-0.0), "0");
+        assert_eq!(super::fmt_tick(-0.25), "-0.25");
+        assert_eq!(super::fmt_tick(2.5), "2.5");
     }
 }
