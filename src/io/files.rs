@@ -117,6 +117,9 @@ pub fn excerpt(text: &str, max_chars: usize) -> String {
 pub struct Output {
     target: PathBuf,
     partial: PathBuf,
+    /// The target is not a regular file (`/dev/null`, a FIFO, a terminal): written in place,
+    /// never renamed over or removed — a rename would replace the device with a file.
+    direct: bool,
 }
 
 impl Output {
@@ -129,6 +132,23 @@ impl Output {
                 what: "cannot write it".into(),
                 reason: "it is a directory; give a file name".into(),
             });
+        }
+        if let Ok(meta) = std::fs::metadata(target)
+            && !meta.is_file()
+        {
+            // A device or a pipe holds no earlier data to protect: write to it as it is.
+            let file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(target)
+                .map_err(|e| io_error(target, "cannot write to it", &e))?;
+            return Ok((
+                Self {
+                    target: target.to_path_buf(),
+                    partial: target.to_path_buf(),
+                    direct: true,
+                },
+                file,
+            ));
         }
         if target.exists() && !force {
             return Err(FileError::Exists {
@@ -166,6 +186,7 @@ impl Output {
             Self {
                 target: target.to_path_buf(),
                 partial,
+                direct: false,
             },
             file,
         ))
@@ -189,6 +210,9 @@ impl Output {
 
     /// Renames the finished file into place.
     pub fn commit(self) -> Result<PathBuf, FileError> {
+        if self.direct {
+            return Ok(self.target);
+        }
         std::fs::rename(&self.partial, &self.target).map_err(|e| {
             io_error(
                 &self.partial,
@@ -204,7 +228,9 @@ impl Output {
 
     /// Removes the partial file (nothing worth keeping was written).
     pub fn discard(self) {
-        let _ = std::fs::remove_file(&self.partial);
+        if !self.direct {
+            let _ = std::fs::remove_file(&self.partial);
+        }
     }
 }
 

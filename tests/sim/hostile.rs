@@ -424,3 +424,49 @@ fn no_test_writes_to_the_system_temp_dir() {
     }
     assert!(offenders.is_empty(), "{offenders:?}");
 }
+
+/// `--out /dev/null` (or a pipe) must be written in place: the `.partial` + rename of a
+/// regular output would replace the device with a file (it did, run as root, in this
+/// session: every later `2>/dev/null` then wrote into a file). A FIFO stands in for the
+/// device here; the run needs no `--force`, and the FIFO is still one afterwards.
+#[cfg(unix)]
+#[test]
+fn a_device_or_pipe_output_is_written_in_place_never_replaced() {
+    use std::io::Read;
+    use std::os::unix::fs::FileTypeExt;
+    let d = Scratch::new("fifo-out");
+    let fifo = d.join("out.fifo");
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .expect("mkfifo");
+    assert!(made.success());
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || {
+            let mut text = String::new();
+            std::fs::File::open(&fifo)
+                .expect("open the fifo")
+                .read_to_string(&mut text)
+                .expect("read");
+            text
+        })
+    };
+    let (ok, _, err) = rotorsim(&[
+        "simulate",
+        "--duration",
+        "1",
+        "--out",
+        fifo.to_str().expect("path"),
+    ]);
+    assert!(ok, "{err}");
+    let text = reader.join().expect("reader");
+    assert!(
+        text.ends_with("# end = complete rows=256\n"),
+        "{}",
+        &text[text.len().saturating_sub(200)..]
+    );
+    let kind = std::fs::metadata(&fifo).expect("still there").file_type();
+    assert!(kind.is_fifo(), "the pipe was replaced: {kind:?}");
+    assert!(!d.join("out.fifo.partial").exists());
+}
