@@ -170,28 +170,50 @@ impl Study {
             }
         }
         let v = &file.vary;
-        for (key, r, lo, hi) in [
-            ("weight_kg", v.weight_kg, 1000.0, 12_000.0),
+        let ordered = |key: &str, r: Range| {
+            if r.min.is_finite() && r.max.is_finite() && r.min <= r.max {
+                Ok(())
+            } else {
+                Err(err(format!(
+                    "[vary] {key} = {{ min = {}, max = {} }}: needs finite min <= max",
+                    r.min, r.max
+                )))
+            }
+        };
+        // The condition ranges are the model's own (`Conditions::validate`): both ends must
+        // be conditions the command line would take.
+        for (key, r, set) in [
+            (
+                "weight_kg",
+                v.weight_kg,
+                set_weight as fn(&mut Conditions, f64),
+            ),
             (
                 "density_altitude_ft",
                 v.density_altitude_ft,
-                -2000.0,
-                20_000.0,
+                set_density_altitude,
             ),
-            ("cg_fs_in", v.cg_fs_in, 300.0, 420.0),
-            ("cg_wl_in", v.cg_wl_in, 180.0, 320.0),
-            ("pilot_speed_scale", v.pilot_speed_scale, 0.1, 3.0),
-            ("pilot_gain_scale", v.pilot_gain_scale, 0.1, 3.0),
+            ("cg_fs_in", v.cg_fs_in, set_cg_fs),
+            ("cg_wl_in", v.cg_wl_in, set_cg_wl),
         ] {
-            if let Some(r) = r
-                && !(r.min.is_finite()
-                    && r.max.is_finite()
-                    && r.min <= r.max
-                    && lo <= r.min
-                    && r.max <= hi)
-            {
+            let Some(r) = r else { continue };
+            ordered(key, r)?;
+            for end in [r.min, r.max] {
+                let mut c = Conditions::default();
+                set(&mut c, end);
+                c.validate()
+                    .map_err(|e| err(format!("[vary] {key}: {e}")))?;
+            }
+        }
+        for (key, r) in [
+            ("pilot_speed_scale", v.pilot_speed_scale),
+            ("pilot_gain_scale", v.pilot_gain_scale),
+        ] {
+            let Some(r) = r else { continue };
+            ordered(key, r)?;
+            if !(0.1 <= r.min && r.max <= 3.0) {
                 return Err(err(format!(
-                    "[vary] {key} = {{ min = {}, max = {} }}: needs min <= max within {lo}..{hi}",
+                    "[vary] {key} = {{ min = {}, max = {} }}: needs 0.1 <= min <= max <= 3",
                     r.min, r.max
                 )));
             }
@@ -273,6 +295,19 @@ impl Study {
     }
 }
 
+fn set_weight(c: &mut Conditions, v: f64) {
+    c.weight_kg = Some(v);
+}
+fn set_density_altitude(c: &mut Conditions, v: f64) {
+    c.density_altitude_ft = Some(v);
+}
+fn set_cg_fs(c: &mut Conditions, v: f64) {
+    c.cg_fs_in = Some(v);
+}
+fn set_cg_wl(c: &mut Conditions, v: f64) {
+    c.cg_wl_in = Some(v);
+}
+
 /// SplitMix64's finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.
 fn splitmix64(x: u64) -> u64 {
     let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -322,7 +357,7 @@ pub struct RunOutcome {
 
 /// The scorer's samples, collected as the run goes (the recorded rows' own values, so the
 /// score is `rotorsim score run-NNN.csv`'s).
-struct Samples(Arc<Mutex<Vec<Sample>>>, f64);
+struct Samples(Arc<Mutex<Vec<Sample>>>);
 
 impl Sink for Samples {
     fn name(&self) -> &str {
@@ -330,7 +365,7 @@ impl Sink for Samples {
     }
 
     fn on_step(&mut self, d: &StepData<'_>) -> Result<(), SinkError> {
-        let wheels = d.state.altitude() - self.1;
+        let wheels = d.model.wheel_height(d.state);
         self.0
             .lock()
             .map_err(|_| "the sample buffer was poisoned")?
@@ -412,7 +447,6 @@ fn fly(
     }
     let mut scenario = Scenario::new(Some(course.clone()));
     scenario.field_elevation_m = field;
-    let wheel_offset = heli.params().gear.cg_above_wheels;
     let mut session = Session::new(heli, scenario, StartCondition::Hover)?;
     let pilot = ScriptedPilot::route_with(
         course,
@@ -429,7 +463,7 @@ fn fly(
     let samples = Arc::new(Mutex::new(Vec::new()));
     // Runs are the parallelism here: each records on its own thread, no writer thread more.
     let target = RecordingFile::attach_with(path, force, meta, &mut session, false)?;
-    session.attach(Box::new(Samples(samples.clone(), wheel_offset)));
+    session.attach(Box::new(Samples(samples.clone())));
     let run = session.fly_route(s.max_duration_s);
     *recording = Some(path.to_path_buf()); // from here on the file holds this run
     let route_finished_s = target.end_run(&mut session, run)?;

@@ -110,12 +110,21 @@ fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_sc
     for c in shaded {
         assert!(count(c) > 20_000, "region colour {c:?}: {} px", count(c));
     }
-    let markers: usize = [[30, 150, 60, 255], [230, 140, 20, 255], [200, 40, 40, 255]]
-        .iter()
-        .map(|&c| count(c))
-        .sum();
-    // 4 criteria x 3 runs x a 7x7 marker, less the limit lines drawn in the same colours.
-    assert!(markers >= 4 * 3 * 25, "{markers} marker pixels");
+    // Marker interiors only: the limit lines share the marker colours but are at most two
+    // pixels wide, so a pixel with the same colour two to either side is inside a marker.
+    let (w, h) = img.dimensions();
+    let mut interior = 0;
+    for c in [[30, 150, 60, 255], [230, 140, 20, 255], [200, 40, 40, 255]] {
+        for y in 0..h {
+            for x in 2..w - 2 {
+                if (x - 2..=x + 2).all(|k| img.get_pixel(k, y).0 == c) {
+                    interior += 1;
+                }
+            }
+        }
+    }
+    // 4 criteria x 3 runs, each a 7x7 marker with a 5x5 interior: 5 such pixels apiece.
+    assert!(interior >= 4 * 3 * 5, "{interior} marker-interior pixels");
 
     // An earlier study is never replaced unasked.
     let (ok, _, err) = rotorsim(&[
