@@ -19,7 +19,7 @@ use crate::analysis::linearize;
 use crate::analysis::sweep::SweepConfig;
 use crate::model::{Environment, Helicopter, TrimRequest, trim};
 use crate::pilot::autopilot::AutopilotGains;
-use crate::viz::plot::Canvas;
+use crate::viz::figure::Figure;
 
 /// Which tests a report runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -329,32 +329,41 @@ impl HqReport {
         Ok(rep)
     }
 
-    /// The figures, as (file name, picture): `bode.png`, `bandwidth_chart.png`,
-    /// `quickness.png` where the report has their data.
-    pub fn figures(&self) -> Vec<(&'static str, Canvas)> {
+    /// The figures, as (file stem, figure): `bode`, `bandwidth_chart`, `quickness` where the
+    /// report has their data.
+    pub fn figures(&self) -> Vec<(&'static str, Figure<'_>)> {
         use crate::viz::figures;
         let mut out = Vec::new();
         if let Some(f) = &self.frequency_response
             && !f.is_empty()
         {
             let col = |g: fn(&FrfRow) -> f64| f.iter().map(g).collect::<Vec<f64>>();
-            out.push((
-                "bode.png",
-                figures::bode(
-                    &col(|r| r.omega_rad_s),
-                    &col(|r| r.gain_db),
-                    &col(|r| r.phase_deg),
-                    &col(|r| r.coherence),
-                    &col(|r| r.linear_gain_db),
-                    &col(|r| r.linear_phase_deg),
-                    self.metrics.as_ref(),
-                ),
-            ));
+            let response = match self.axis {
+                HqAxis::Roll => "φ/δlat",
+                HqAxis::Pitch => "θ/δlon",
+                HqAxis::Yaw => "ψ/δped",
+                HqAxis::Heave => "ḣ/δcoll",
+            };
+            let data = figures::hq::BodeData {
+                omega: col(|r| r.omega_rad_s),
+                gain_db: col(|r| r.gain_db),
+                phase_deg: col(|r| r.phase_deg),
+                coherence: col(|r| r.coherence),
+                linear_gain_db: col(|r| r.linear_gain_db),
+                linear_phase_deg: col(|r| r.linear_phase_deg),
+                response: response.to_string(),
+            };
+            out.push(("bode", figures::bode(data, self.metrics.as_ref())));
         }
         if let (Some(c), Some(m)) = (&self.chart, &self.metrics) {
             out.push((
-                "bandwidth_chart.png",
-                figures::bandwidth_chart(c, m.bandwidth_rad_s, m.phase_delay_s),
+                "bandwidth_chart",
+                figures::bandwidth_chart(
+                    c,
+                    &self.bandwidth_provenance,
+                    m.bandwidth_rad_s,
+                    m.phase_delay_s,
+                ),
             ));
         }
         if let (Some(b), Some(q)) = (&self.quickness_boundary, &self.quickness) {
@@ -362,9 +371,36 @@ impl HqReport {
                 .iter()
                 .map(|r| (r.delta_min_deg, r.quickness_per_s))
                 .collect();
-            out.push(("quickness.png", figures::quickness(b, &pts)));
+            out.push(("quickness", figures::quickness(b, pts)));
         }
         out
+    }
+
+    /// Writes the report into `dir` (created): `records/sweep_N.csv` and `capture_N.csv`, the
+    /// figures, `report.md` and `results.json`; returns the JSON.
+    pub fn write_to(
+        &self,
+        dir: &std::path::Path,
+        figures: crate::viz::figure::FigureFormat,
+    ) -> anyhow::Result<String> {
+        use crate::io::files::write_whole;
+        std::fs::create_dir_all(dir.join("records"))
+            .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+        let records = self.sweeps.iter().map(|r| ("sweep", r));
+        for (i, (kind, r)) in records
+            .enumerate()
+            .chain(self.captures.iter().map(|r| ("capture", r)).enumerate())
+        {
+            let path = dir.join(format!("records/{kind}_{i}.csv"));
+            write_whole(&path, r.to_csv().as_bytes())?;
+        }
+        for (name, fig) in self.figures() {
+            fig.save(dir, name, figures)?;
+        }
+        write_whole(&dir.join("report.md"), self.to_markdown(figures).as_bytes())?;
+        let json = serde_json::to_string_pretty(self)?;
+        write_whole(&dir.join("results.json"), json.as_bytes())?;
+        Ok(json)
     }
 
     /// The headline numbers as text lines: metrics, Level, quickness, provenance.
@@ -401,7 +437,8 @@ impl HqReport {
     }
 
     /// The Markdown report (figures referenced by their file names).
-    pub fn to_markdown(&self) -> String {
+    pub fn to_markdown(&self, figures: crate::viz::figure::FigureFormat) -> String {
+        let ext = figures.extension();
         let axis = self.axis;
         let mut md = format!(
             "# Handling-qualities report: {} ({}), {} kt\n\n> **Boundaries are provisional.** {}; {}.\n\n",
@@ -412,7 +449,8 @@ impl HqReport {
             self.quickness_provenance
         );
         if self.frequency_response.is_some() {
-            md += "## Frequency response\n\n![Bode](bode.png)\n\nBlue: nonlinear sweep estimate (composite Hann windows); green: exact Bode of the linearised model (bare airframe, all loops open); red lines: ωBW, ω180, 2ω180.\n\n";
+            md += &format!("## Frequency response\n\n![Bode](bode.{ext})\n\n");
+            md += "Blue: nonlinear sweep estimate (composite Hann windows); green: exact Bode of the linearised model (bare airframe, all loops open); red lines: ωBW, ω180, 2ω180.\n\n";
             match (&self.metrics, &self.error) {
                 (Some(m), _) => {
                     md += &format!(
@@ -445,7 +483,7 @@ impl HqReport {
                         self.level.map_or("no chart".into(), |l| l.to_string()),
                     );
                     if self.chart.is_some() {
-                        md += "![Bandwidth chart](bandwidth_chart.png)\n\n";
+                        md += &format!("![Bandwidth chart](bandwidth_chart.{ext})\n\n");
                     }
                 }
                 (None, Some(e)) => md += &format!("Metrics not available: {e}\n\n"),
@@ -468,7 +506,7 @@ impl HqReport {
                 );
             }
             if self.quickness_boundary.is_some() {
-                md += "\n![Quickness](quickness.png)\n\n";
+                md += &format!("\n![Quickness](quickness.{ext})\n\n");
             }
         }
         md += "Records used: `records/*.csv` (time, inputs, rates, attitude, climb; for other tools).\n";

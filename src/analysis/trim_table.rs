@@ -107,3 +107,22 @@ impl TrimRow {
         ]
     }
 }
+
+/// Writes the trim figure (`trims.png` or `.svg`) of `rows` into `dir` (created), with the
+/// bundled references (TM-85890 Table 4; Ballin Fig. B1 flight test and GENHEL); the
+/// model's conditions and mass (kg) name it in the title. Returns the path.
+pub fn write_plot(
+    rows: &[TrimRow],
+    dir: &std::path::Path,
+    format: crate::viz::figure::FigureFormat,
+    (conditions, mass_kg): (&crate::io::config::Conditions, f64),
+) -> anyhow::Result<std::path::PathBuf> {
+    let condition = format!("{mass_kg:.0} kg, {}", conditions.label());
+    use crate::analysis::validation::{BALLIN_B1_CSV, TM85890_TABLE4_CSV, parse_data};
+    let mut refs = parse_data(TM85890_TABLE4_CSV, "tm85890_table4.csv")?;
+    refs.extend(parse_data(BALLIN_B1_CSV, "ballin_b1.csv")?);
+    std::fs::create_dir_all(dir)
+        .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+    let fig = crate::viz::figures::trim::trim_curves(rows, &refs, &condition);
+    Ok(fig.save(dir, "trims", format)?)
+}

@@ -29,6 +29,9 @@ pub const BALLIN_B1_CSV: &str = include_str!("../../assets/flight-test/ballin_b1
 /// Ballin (1987) Fig. B3, climbs and descents at 100 kt.
 pub const BALLIN_B3_CSV: &str = include_str!("../../assets/flight-test/ballin_b3.csv");
 
+/// GENHEL's level trims, NASA TM-85890 Table 4 (sea level, 16,400 lb), in Ballin's units.
+pub const TM85890_TABLE4_CSV: &str = include_str!("../../assets/flight-test/tm85890_table4.csv");
+
 /// Watts per horsepower (550 ft·lbf/s).
 pub const W_PER_HP: f64 = 745.699_872;
 /// Kilograms per pound.
@@ -722,7 +725,8 @@ impl ValidationReport {
     }
 
     /// The Markdown summary.
-    pub fn to_markdown(&self) -> String {
+    pub fn to_markdown(&self, figures: crate::viz::figure::FigureFormat) -> String {
+        let ext = figures.extension();
         use std::fmt::Write;
         let mut md = String::new();
         let _ = writeln!(
@@ -776,7 +780,7 @@ impl ValidationReport {
         }
         let _ = writeln!(
             md,
-            "\n![p/δlat](bode_p_lat.png) ![q/δlon](bode_q_lon.png)\n"
+            "\n![p/δlat](bode_p_lat.{ext}) ![q/δlon](bode_q_lon.{ext})\n"
         );
         let _ = writeln!(
             md,
@@ -795,7 +799,7 @@ impl ValidationReport {
                         t.quantity, t.unit, t.mean_error, t.worst_error
                     );
                 }
-                let _ = writeln!(md, "\n![trims](trims.png)\n");
+                let _ = writeln!(md, "\n![trims](trims.{ext})\n");
             }
             Err(e) => {
                 let _ = writeln!(md, "failed: {e}\n");
@@ -820,20 +824,20 @@ impl ValidationReport {
         md
     }
 
-    /// The figures: (file name, picture).
-    pub fn figures(&self) -> Vec<(String, crate::viz::plot::Canvas)> {
+    /// The figures: (file stem, figure).
+    pub fn figures(&self) -> Vec<(String, crate::viz::figure::Figure<'_>)> {
         let mut out = Vec::new();
         for (r, m) in self.frequency_responses.iter().zip(&self.model_responses) {
             if let (Ok(e), Some(m)) = (r, m) {
                 out.push((
-                    format!("bode_{}.png", e.response),
+                    format!("bode_{}", e.response),
                     crate::viz::figures::validation_bode(e, m),
                 ));
             }
         }
         if let Ok(t) = &self.level_trims {
             out.push((
-                "trims.png".to_string(),
+                "trims".to_string(),
                 crate::viz::figures::validation_trims(t),
             ));
         }

@@ -3,9 +3,8 @@
 //! [`HqReport`]; this file writes its Markdown, JSON, figures and records.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::Context;
 use clap::ValueEnum;
 use rotorsim::analysis::boundaries::MteCategory;
 use rotorsim::analysis::history::TimeHistory;
@@ -74,10 +73,8 @@ pub struct AnalyzeArgs {
     pub attitude_command: bool,
     #[command(flatten)]
     pub model: ModelArgs,
-}
-
-fn write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    Ok(rotorsim::io::files::write_whole(path, bytes)?)
+    #[command(flatten)]
+    pub figures: rotorsim::viz::figure::FigureArgs,
 }
 
 /// Runs the subcommand.
@@ -91,8 +88,6 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         Some(p) => Some(TimeHistory::from_flight(&Recording::read(p)?)),
         None => None,
     };
-    std::fs::create_dir_all(a.out.join("records"))
-        .with_context(|| format!("cannot create {}", a.out.display()))?;
     let req = HqRequest {
         axis: a.axis,
         airspeed_kt: a.speed,
@@ -113,24 +108,7 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         field_elevation_m: a.model.conditions.trim_field_elevation_m()?,
     };
     let rep = HqReport::run(&a.model.helicopter()?, &req, &mut Progress::labelled())?;
-    for (i, r) in rep.sweeps.iter().enumerate() {
-        write(
-            &a.out.join(format!("records/sweep_{i}.csv")),
-            r.to_csv().as_bytes(),
-        )?;
-    }
-    for (i, r) in rep.captures.iter().enumerate() {
-        write(
-            &a.out.join(format!("records/capture_{i}.csv")),
-            r.to_csv().as_bytes(),
-        )?;
-    }
-    for (name, fig) in rep.figures() {
-        write(&a.out.join(name), &fig.to_png()?)?;
-    }
-    write(&a.out.join("report.md"), rep.to_markdown().as_bytes())?;
-    let json = serde_json::to_string_pretty(&rep)?;
-    write(&a.out.join("results.json"), json.as_bytes())?;
+    let json = rep.write_to(&a.out, a.figures.figure_format)?;
     let mut so = std::io::stdout().lock();
     match a.format {
         OutFormat::Json => writeln!(so, "{json}")?,

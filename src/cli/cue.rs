@@ -16,7 +16,7 @@ pub struct CueArgs {
     /// Platform: hexapod, cms (assets/motion/) or a platform file (TOML).
     #[arg(long, default_value = "hexapod")]
     pub platform: String,
-    /// Output directory: cues.csv, cue_force.png, cue_rate.png, workspace.png, summary.json.
+    /// Output directory: cues.csv, cue_force, cue_rate and workspace figures, summary.json.
     #[arg(long)]
     pub out: PathBuf,
     /// Summary on stdout: per-axis cue errors and false cues, workspace use, within_limits.
@@ -24,6 +24,8 @@ pub struct CueArgs {
     pub format: Format,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub figures: rotorsim::viz::figure::FigureArgs,
 }
 
 /// Runs `cue`.
@@ -32,6 +34,6 @@ pub fn run(a: &CueArgs) -> anyhow::Result<()> {
     let heli = a.model.or_recorded(&rec.meta).helicopter()?;
     let platform = Platform::by_name_or_file(&a.platform)?;
     let (rows, report) = wash_recording(&rec, &heli, &platform)?;
-    write_outputs(&a.out, &rows, &report)?;
+    write_outputs(&a.out, &rows, &report, a.figures.figure_format)?;
     Ok(rotorsim::out!("{}", report.render(a.format)?)?)
 }

@@ -117,6 +117,8 @@ pub struct ScoreArgs {
     /// Write `score.png` (ground track, height, heading and speed with the tolerance bands) here.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub figures: rotorsim::viz::figure::FigureArgs,
 }
 
 /// Runs `score`.
@@ -137,9 +139,8 @@ pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
     let s = score(&c, &samples).with_context(|| format!("scoring {}", a.run.display()))?;
     if let Some(dir) = &a.plot {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        let path = dir.join("score.png");
-        let png = rotorsim::viz::figures::score_figure(&c, &samples, &s).to_png()?;
-        rotorsim::io::files::write_whole(&path, &png)?;
+        let fig = rotorsim::viz::figures::score_figure(&c, &samples, &s);
+        let path = fig.save(dir, "score", a.figures.figure_format)?;
         eprintln!("plot -> {}", path.display());
     }
     print_score(&s, &r, a.format)

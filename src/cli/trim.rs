@@ -1,6 +1,6 @@
 //! `rotorsim trim`.
 
-use rotorsim::analysis::trim_table::{COLUMNS, TrimRow};
+use rotorsim::analysis::trim_table::{COLUMNS, TrimRow, write_plot};
 use rotorsim::io::units::{MPS_PER_FPM, MPS_PER_KT};
 use rotorsim::model::{Environment, TrimRequest, trim_sequence};
 
@@ -24,6 +24,11 @@ pub struct TrimArgs {
     pub format: Format,
     #[command(flatten)]
     pub model: ModelArgs,
+    /// Also draw the trims against GENHEL and flight test into this folder (trims.png).
+    #[arg(long)]
+    pub plot: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub figures: rotorsim::viz::figure::FigureArgs,
 }
 
 /// Runs the subcommand; a trim that does not converge is an error with its report.
@@ -56,6 +61,11 @@ pub fn run(a: &TrimArgs) -> anyhow::Result<()> {
         .zip(&trims)
         .map(|(&kt, t)| TrimRow::new(kt, twist, t))
         .collect();
+    if let Some(dir) = &a.plot {
+        let cond = (&a.model.conditions, heli.params().mass.mass);
+        let path = write_plot(&rows, dir, a.figures.figure_format, cond)?;
+        eprintln!("plot -> {}", path.display());
+    }
     let cells: Vec<Vec<String>> = rows.iter().map(TrimRow::cells).collect();
     print_table(a.format, &COLUMNS, &cells, &rows)
 }

@@ -11,7 +11,7 @@ use super::{Format, ModelArgs};
 /// Arguments of `rotorsim validate`.
 #[derive(Debug, clap::Args)]
 pub struct ValidateArgs {
-    /// Output directory: summary.md, results.json, bode_*.png, trims.png (created).
+    /// Output directory: summary.md, results.json, bode_*.png|svg, trims.png|svg (created).
     #[arg(long)]
     pub out: PathBuf,
     /// Summary on stdout: the Markdown table (table) or the JSON.
@@ -19,6 +19,8 @@ pub struct ValidateArgs {
     pub format: Format,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub figures: rotorsim::viz::figure::FigureArgs,
 }
 
 /// Runs the subcommand.
@@ -26,17 +28,22 @@ pub fn run(a: &ValidateArgs) -> anyhow::Result<()> {
     let src = a.model.config_source()?;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
+    // Four stages (two sweeps, the trims, the climbs): a bar, or a line per stage off a tty.
+    let (mut bar, mut done) = (rotorsim::io::table::Progress::new("validate"), 0.0);
     let rep = ValidationReport::run(&src.text, &src.name, a.model.conditions.model, &mut |s| {
-        eprintln!("validate: {s}")
+        bar.update(done / 4.0, s);
+        done += 1.0;
     })?;
+    bar.update(1.0, "done");
     let write = |name: &str, bytes: &[u8]| {
         let p = a.out.join(name);
         rotorsim::io::files::write_whole(&p, bytes)
     };
     for (name, fig) in rep.figures() {
-        write(&name, &fig.to_png()?)?;
+        fig.save(&a.out, &name, a.figures.figure_format)?;
     }
-    let (md, json) = (rep.to_markdown(), serde_json::to_string_pretty(&rep)?);
+    let md = rep.to_markdown(a.figures.figure_format);
+    let json = serde_json::to_string_pretty(&rep)?;
     write("summary.md", md.as_bytes())?;
     write("results.json", json.as_bytes())?;
     match a.format {

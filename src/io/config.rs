@@ -185,6 +185,22 @@ impl Conditions {
         }
     }
 
+    /// The air and CG for a figure title: "density altitude 5250 ft, CG FS 351.0 in" (sea
+    /// level and the file's CG when not given).
+    pub fn label(&self) -> String {
+        let mut s = match self.effective_density_altitude_ft() {
+            Some(d) => format!("density altitude {d:.0} ft"),
+            None => "sea level".to_string(),
+        };
+        if let Some(fs) = self.cg_fs_in {
+            s += &format!(", CG FS {fs:.1} in");
+        }
+        if let Some(wl) = self.cg_wl_in {
+            s += &format!(", CG WL {wl:.1} in");
+        }
+        s
+    }
+
     /// Checks every given value is finite and in range.
     pub fn validate(&self) -> Result<(), ConditionError> {
         for ((_, option, lo, hi, unit), v) in CONDITION_KEYS.iter().zip(self.values()) {

@@ -338,31 +338,35 @@ impl CueReport {
     }
 }
 
-/// Writes `dir/cues.csv`, the figures `cue_force.png`, `cue_rate.png`, `workspace.png` and
+/// Writes `dir/cues.csv`, the figures `cue_force`, `cue_rate`, `workspace` (PNG or SVG) and
 /// `summary.json` (each whole, through a `.partial` file); returns the paths.
 pub fn write_outputs(
     dir: &std::path::Path,
     rows: &[CueRow],
     report: &CueReport,
+    figures: crate::viz::figure::FigureFormat,
 ) -> anyhow::Result<Vec<std::path::PathBuf>> {
     use crate::viz::figures::motion::{cue_figure, workspace_figure};
     std::fs::create_dir_all(dir)
         .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
-    let files: [(&str, Vec<u8>); 5] = [
+    let mut out = Vec::new();
+    for (name, bytes) in [
         ("cues.csv", cues_csv(rows).into_bytes()),
-        ("cue_force.png", cue_figure(rows, report, false).to_png()?),
-        ("cue_rate.png", cue_figure(rows, report, true).to_png()?),
-        ("workspace.png", workspace_figure(report).to_png()?),
         (
             "summary.json",
             (serde_json::to_string_pretty(report)? + "\n").into_bytes(),
         ),
-    ];
-    let mut out = Vec::new();
-    for (name, bytes) in files {
+    ] {
         let p = dir.join(name);
         crate::io::files::write_whole(&p, &bytes)?;
         out.push(p);
+    }
+    for (stem, fig) in [
+        ("cue_force", cue_figure(rows, report, false)),
+        ("cue_rate", cue_figure(rows, report, true)),
+        ("workspace", workspace_figure(report)),
+    ] {
+        out.push(fig.save(dir, stem, figures)?);
     }
     Ok(out)
 }

@@ -28,6 +28,9 @@ pub struct BatchArgs {
     /// Replace the recordings and summary of an earlier study in the folder.
     #[arg(long)]
     pub force: bool,
+    /// The figure's format.
+    #[command(flatten)]
+    pub figures: crate::viz::figure::FigureArgs,
 }
 
 impl BatchArgs {
@@ -72,7 +75,7 @@ impl BatchArgs {
         let started = std::time::Instant::now();
         let results = run_study(&study, &config, runs, &self.out, jobs, self.force, &tell)?;
         let wall = started.elapsed().as_secs_f64();
-        let [csv, png] = write_summary(&study, &results, &self.out)?;
+        let [csv, png] = write_summary(&study, &results, &self.out, self.figures.figure_format)?;
         for r in &results {
             if let Err(e) = &r.outcome {
                 eprintln!("run {:03}: {e}", r.spec.index);

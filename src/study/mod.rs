@@ -610,15 +610,16 @@ pub fn tally(results: &[RunResult]) -> [usize; 4] {
     n
 }
 
-/// Writes `summary.csv` and `summary.png` into `dir`; returns their paths.
+/// Writes `summary.csv` and the figure `summary.png` (or `.svg`) into `dir`; returns their
+/// paths.
 pub fn write_summary(
     study: &Study,
     results: &[RunResult],
     dir: &Path,
+    figure: crate::viz::figure::FigureFormat,
 ) -> anyhow::Result<[PathBuf; 2]> {
     let csv = dir.join("summary.csv");
     write_whole(&csv, summary_csv(study, results).as_bytes())?;
-    let png = dir.join("summary.png");
-    write_whole(&png, &summary_figure(study, results).to_png()?)?;
-    Ok([csv, png])
+    let fig = summary_figure(study, results).save(dir, "summary", figure)?;
+    Ok([csv, fig])
 }

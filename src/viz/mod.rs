@@ -1,7 +1,8 @@
-//! Pictures drawn on the CPU: the raster plot kit ([`plot`]: canvas, bitmap font, axes), the
-//! heads-up display ([`hud`]) and the report figures ([`figures`]: score, Bode, bandwidth
-//! chart, quickness).
+//! Pictures drawn on the CPU: report figures on `plotters` ([`figure`]: PNG or SVG with the
+//! embedded font; [`figures`]: score, Bode, bandwidth chart, quickness, validation, cues), the
+//! RGBA canvas and its text ([`plot`]) and the heads-up display drawn on it ([`hud`]).
 
+pub mod figure;
 pub mod figures;
 pub mod hud;
 pub mod plot;

@@ -153,12 +153,43 @@ fn score_plot_writes_a_readable_png() {
     let (ok, table, err) = rotorsim(&["score", run_s, "--plot", plots.to_str().expect("utf8")]);
     assert!(ok, "{err}");
     assert!(table.contains("overall"), "{table}");
-    let img = image::open(plots.join("score.png")).expect("score.png decodes");
+    let img = image::open(plots.join("score.png"))
+        .expect("score.png decodes")
+        .to_rgb8();
     assert!(
         img.width() >= 800 && img.height() >= 600,
         "{}x{}",
         img.width(),
         img.height()
+    );
+    // Below the ground track: each limit line (gold desired, red adequate) spans its
+    // criterion's window (pale blue) and no more.
+    let columns = |c: [u8; 3]| -> Vec<u32> {
+        let mut xs: Vec<u32> = img
+            .enumerate_pixels()
+            .filter(|(_, y, p)| *y > 380 && p.0 == c)
+            .map(|(x, _, _)| x)
+            .collect();
+        xs.sort_unstable();
+        xs.dedup();
+        xs
+    };
+    let window = columns([228, 236, 250]);
+    let gold = columns([225, 175, 20]);
+    assert!(
+        !window.is_empty() && !gold.is_empty(),
+        "window and limits drawn"
+    );
+    let (w0, w1) = (window[0], window[window.len() - 1]);
+    assert!(
+        gold[0] + 2 >= w0 && gold[gold.len() - 1] <= w1 + 2,
+        "limit lines at x {}..{} outside the window {w0}..{w1}",
+        gold[0],
+        gold[gold.len() - 1]
+    );
+    assert!(
+        w1 - w0 < img.width() * 3 / 4,
+        "the window ({w0}..{w1}) is not the whole run"
     );
     // An unwritable plot directory is a clear error naming it.
     let blocker = d.join("not_a_dir");
@@ -460,6 +491,30 @@ fn validate_writes_its_report_and_names_a_bad_output() {
             .expect("parses");
     let worst = j["frequency_responses"][0]["Ok"]["worst_phase_error_deg"].as_f64();
     assert!(worst.is_some_and(f64::is_finite), "{j}");
+    // Off a terminal the progress is whole lines (one per stage), never a carriage return.
+    assert!(
+        !err.contains('\r') && err.contains("validate 100% done"),
+        "{err}"
+    );
+    // --figure-format svg: the same figures as SVG, and the summary links them.
+    let svg = d.join("svg");
+    let (ok, _, err) = rotorsim(&[
+        "validate",
+        "--out",
+        svg.to_str().expect("utf8"),
+        "--figure-format",
+        "svg",
+    ]);
+    assert!(ok, "{err}");
+    for f in ["bode_p_lat.svg", "bode_q_lon.svg", "trims.svg"] {
+        let text = std::fs::read_to_string(svg.join(f)).expect(f);
+        assert!(
+            text.starts_with("<svg") && text.contains("flight test"),
+            "{f}"
+        );
+    }
+    let md = std::fs::read_to_string(svg.join("summary.md")).expect("summary");
+    assert!(md.contains("(trims.svg)") && !md.contains(".png"), "{md}");
     let blocker = d.join("file");
     std::fs::write(&blocker, "x").expect("write");
     let (ok, _, err) = rotorsim(&["validate", "--out", blocker.to_str().expect("utf8")]);

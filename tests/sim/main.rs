@@ -7,6 +7,7 @@ mod cli;
 mod common;
 mod determinism;
 mod drive;
+mod figures;
 mod gear;
 mod hostile;
 mod hq;

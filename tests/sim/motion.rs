@@ -417,6 +417,16 @@ fn the_bundled_remask_stays_within_the_hexapod_and_cms_limits() {
         ] {
             assert!(out.join(f).exists(), "{platform}: {f}");
         }
+        // One bar per actuator and axis (blue inside its limit: within_limits is true).
+        let img = image::open(out.join("workspace.png"))
+            .expect("png")
+            .to_rgb8();
+        let blue = img.pixels().filter(|p| p.0 == [31, 90, 180]).count();
+        let red = img.pixels().filter(|p| p.0 == [200, 40, 40]).count();
+        assert!(
+            blue > 2_000 && red == 0,
+            "{platform}: bars {blue} blue, {red} red px"
+        );
         let csv = std::fs::read_to_string(out.join("cues.csv")).expect("csv");
         let cols = csv.lines().next().expect("header").split(',').count();
         assert_eq!(cols, if platform == "hexapod" { 25 } else { 19 });

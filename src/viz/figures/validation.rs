@@ -1,116 +1,178 @@
 //! Validation figures: the model's hover response against Fletcher's flight data, and the
 //! level trims against Ballin's flight test.
 
-use crate::analysis::validation::{FrfErrors, ModelFrf, TrimErrors};
-use crate::viz::plot::{Axes, Canvas, colors};
+use plotters::prelude::*;
 
-fn range(v: impl Iterator<Item = f64>, step: f64) -> (f64, f64) {
-    let (lo, hi) = v
-        .filter(|x| x.is_finite())
-        .fold((f64::MAX, f64::MIN), |a, b| (a.0.min(b), a.1.max(b)));
-    (
-        (lo / step).floor() * step,
-        ((hi / step).ceil() * step).max(lo + step),
-    )
+use crate::analysis::validation::{FrfErrors, ModelFrf, TrimErrors};
+use crate::viz::figure::{
+    Figure, finite_runs, fmt_tick, label_font, palette, stepped_range, tick_font, title_font,
+};
+
+/// The response's name as printed: `p_lat` → "p/δlat".
+fn response_name(r: &str) -> String {
+    match r.split_once('_') {
+        Some((out, inp)) => format!("{out}/δ{inp}"),
+        None => r.to_string(),
+    }
 }
 
-/// Gain and phase of the model (blue line) against flight (red points, γ² ≥ 0.6, in the
+/// Gain and phase of the model (blue line) against flight (red points: γ² ≥ 0.6, in the
 /// compared band) for one response.
-pub fn validation_bode(e: &FrfErrors, m: &ModelFrf) -> Canvas {
-    let mut c = Canvas::new(900, 620, colors::WHITE);
-    let x = (1.0, 12.0);
-    let in_x = |w: f64| (x.0..=x.1).contains(&w);
-    let model_pts = |vals: &[f64], shift: f64| -> Vec<(f64, f64)> {
-        m.omega
-            .iter()
-            .zip(vals)
-            .filter(|(w, _)| in_x(**w))
-            .map(|(w, v)| (*w, v + shift))
-            .collect()
-    };
-    // The model's phase on the flight data's branch (as compared).
-    let shift = e.rows.first().map_or(0.0, |r| {
-        let mp = m
-            .omega
-            .iter()
-            .zip(&m.phase_deg)
-            .min_by(|a, b| (a.0 - r[0]).abs().total_cmp(&(b.0 - r[0]).abs()))
-            .map_or(0.0, |p| *p.1);
-        360.0 * ((r[4] - mp) / 360.0).round()
-    });
-    let g = model_pts(&m.gain_db, 0.0);
-    let p = model_pts(&m.phase_deg, shift);
-    let gy = range(
-        g.iter().map(|q| q.1).chain(e.rows.iter().map(|r| r[1])),
-        10.0,
-    );
-    let py = range(
-        p.iter().map(|q| q.1).chain(e.rows.iter().map(|r| r[3])),
-        45.0,
-    );
-    let panels = [
-        (
-            Axes {
-                rect: [70.0, 30.0, 870.0, 280.0],
-                x,
-                y: gy,
-                log_x: true,
-            },
-            10.0,
-            "GAIN DB OF (RAD/S)/IN",
-            1,
-            g,
-        ),
-        (
-            Axes {
-                rect: [70.0, 330.0, 870.0, 580.0],
-                x,
-                y: py,
-                log_x: true,
-            },
-            45.0,
-            "PHASE DEG VS RAD/S",
-            3,
-            p,
-        ),
-    ];
-    for (ax, step, title, col, model) in panels {
-        ax.draw_frame(
-            &mut c,
-            step,
-            &format!("{} {title}", e.response.to_uppercase()),
+pub fn validation_bode<'a>(e: &'a FrfErrors, m: &'a ModelFrf) -> Figure<'a> {
+    Figure::new((900, 680), move |root| {
+        let title = format!(
+            "{} in hover: model against flight test (Fletcher 1995, Fig. 3)",
+            response_name(&e.response)
         );
-        ax.polyline(&mut c, &model, 2.0, colors::BLUE);
-        for r in &e.rows {
-            c.marker(ax.px(r[0]), ax.py(r[col]), 3, colors::RED);
+        let root = root.titled(&title, title_font())?;
+        let x = 1.0..12.0;
+        let model = |vals: &[f64], shift: f64| -> Vec<(f64, f64)> {
+            m.omega
+                .iter()
+                .zip(vals)
+                .filter(|(w, _)| x.contains(*w))
+                .map(|(w, v)| (*w, v + shift))
+                .collect()
+        };
+        // The model's phase on the flight data's branch (as compared).
+        let shift = e.rows.first().map_or(0.0, |r| {
+            let mp = m
+                .omega
+                .iter()
+                .zip(&m.phase_deg)
+                .min_by(|a, b| (a.0 - r[0]).abs().total_cmp(&(b.0 - r[0]).abs()))
+                .map_or(0.0, |p| *p.1);
+            360.0 * ((r[4] - mp) / 360.0).round()
+        });
+        let g = model(&m.gain_db, 0.0);
+        let p = model(&m.phase_deg, shift);
+        let panels = root.split_evenly((2, 1));
+        let specs = [
+            ("gain (dB of (rad/s)/in)", 10.0, 1usize, g),
+            ("phase (deg)", 45.0, 3usize, p),
+        ];
+        for (k, (area, (name, step, col, line))) in panels.iter().zip(specs).enumerate() {
+            let y = stepped_range(
+                line.iter()
+                    .map(|q| q.1)
+                    .chain(e.rows.iter().map(|r| r[col])),
+                step,
+            );
+            let mut chart = ChartBuilder::on(area)
+                .margin(8)
+                .x_label_area_size(if k == 1 { 40 } else { 22 })
+                .y_label_area_size(60)
+                .build_cartesian_2d(x.clone().log_scale(), y.0..y.1)?;
+            let mut mesh = chart.configure_mesh();
+            mesh.y_desc(name)
+                .x_label_formatter(&|v| fmt_tick(*v))
+                .y_label_formatter(&|v| fmt_tick(*v))
+                .label_style(tick_font())
+                .axis_desc_style(label_font())
+                .bold_line_style(palette::GRID)
+                .light_line_style(palette::GRID_FINE);
+            if k == 1 {
+                mesh.x_desc("frequency ω (rad/s)");
+            }
+            mesh.draw()?;
+            for (i, run) in finite_runs(&line).into_iter().enumerate() {
+                let s = chart.draw_series(LineSeries::new(run, palette::BLUE.stroke_width(2)))?;
+                if i == 0 {
+                    s.label("model").legend(|(x, y)| {
+                        PathElement::new([(x, y), (x + 20, y)], palette::BLUE.stroke_width(2))
+                    });
+                }
+            }
+            chart
+                .draw_series(
+                    e.rows
+                        .iter()
+                        .map(|r| Circle::new((r[0], r[col]), 4, palette::RED.filled())),
+                )?
+                .label("flight test (γ² ≥ 0.6)")
+                .legend(|(x, y)| Circle::new((x + 10, y), 4, palette::RED.filled()));
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::LowerLeft)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(label_font())
+                .draw()?;
         }
+        Ok(())
+    })
+}
+
+/// The unit a trim quantity is plotted in (the error units are per cent of flight for power).
+fn trim_unit(quantity: &str, error_unit: &str) -> &'static str {
+    match (quantity, error_unit) {
+        ("main_rotor_power", _) => "hp",
+        ("longitudinal_cyclic", _) => "% travel (0 = full forward)",
+        (_, "deg") => "deg",
+        _ => "% travel",
     }
-    c
 }
 
 /// Six panels (collective, longitudinal, lateral, pedal, pitch, power) against airspeed:
 /// model (blue line and points) and flight (red points).
-pub fn validation_trims(t: &[TrimErrors]) -> Canvas {
-    let (w, h) = (1200u32, 720u32);
-    let mut c = Canvas::new(w, h, colors::WHITE);
-    for (i, q) in t.iter().enumerate() {
-        let (col, row) = ((i % 3) as f64, (i / 3) as f64);
-        let (x0, y0) = (60.0 + col * 390.0, 30.0 + row * 350.0);
-        let y = range(q.rows.iter().flat_map(|r| [r[1], r[2]]), 5.0);
-        let ax = Axes {
-            rect: [x0, y0, x0 + 330.0, y0 + 280.0],
-            x: (40.0, 160.0),
-            y,
-            log_x: false,
-        };
-        let title = format!("{} VS KT", q.quantity.replace('_', " ").to_uppercase());
-        ax.draw_frame(&mut c, (y.1 - y.0) / 5.0, &title);
-        let model: Vec<(f64, f64)> = q.rows.iter().map(|r| (r[0], r[2])).collect();
-        ax.polyline(&mut c, &model, 2.0, colors::BLUE);
-        for r in &q.rows {
-            c.marker(ax.px(r[0]), ax.py(r[2]), 3, colors::BLUE);
-            c.marker(ax.px(r[0]), ax.py(r[1]), 4, colors::RED);
+pub fn validation_trims(t: &[TrimErrors]) -> Figure<'_> {
+    Figure::new((1200, 780), move |root| {
+        let root = root.titled(
+            "Level trims: model against flight test (Ballin 1987, Fig. B1; 16,000 lb, 5,250 ft)",
+            title_font(),
+        )?;
+        let panels = root.split_evenly((2, 3));
+        for (area, q) in panels.iter().zip(t) {
+            let y = stepped_range(q.rows.iter().flat_map(|r| [r[1], r[2]]), 5.0);
+            let pad = 0.05 * (y.1 - y.0);
+            let mut chart = ChartBuilder::on(area)
+                .caption(q.quantity.replace('_', " "), label_font())
+                .margin(8)
+                .x_label_area_size(38)
+                .y_label_area_size(55)
+                .build_cartesian_2d(40.0..160.0, (y.0 - pad)..(y.1 + pad))?;
+            chart
+                .configure_mesh()
+                .x_desc("true airspeed (kt)")
+                .y_desc(trim_unit(&q.quantity, &q.unit))
+                .x_label_formatter(&|v| fmt_tick(*v))
+                .y_label_formatter(&|v| fmt_tick(*v))
+                .label_style(tick_font())
+                .axis_desc_style(label_font())
+                .bold_line_style(palette::GRID)
+                .light_line_style(palette::GRID_FINE)
+                .draw()?;
+            let model: Vec<(f64, f64)> = q.rows.iter().map(|r| (r[0], r[2])).collect();
+            chart
+                .draw_series(LineSeries::new(
+                    model.clone(),
+                    palette::BLUE.stroke_width(2),
+                ))?
+                .label("model")
+                .legend(|(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], palette::BLUE.stroke_width(2))
+                });
+            chart.draw_series(
+                model
+                    .iter()
+                    .map(|p| Circle::new(*p, 3, palette::BLUE.filled())),
+            )?;
+            chart
+                .draw_series(
+                    q.rows
+                        .iter()
+                        .map(|r| Circle::new((r[0], r[1]), 4, palette::RED.filled())),
+                )?
+                .label("flight test")
+                .legend(|(x, y)| Circle::new((x + 10, y), 4, palette::RED.filled()));
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperLeft)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(tick_font())
+                .draw()?;
         }
-    }
-    c
+        Ok(())
+    })
 }

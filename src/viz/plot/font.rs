@@ -1,384 +1,112 @@
-//! A built-in 5×7 bitmap font (ASCII digits, capitals, punctuation; lower case is drawn in
-//! capitals, unknown characters as `?`), so that plots need no system fonts.
+//! Text on the RGBA [`Canvas`] in the embedded DejaVu Sans (the figures' font), through
+//! `ab_glyph`: antialiased, with kerning, any character the subset holds (Latin-1, Greek,
+//! arrows, maths; others draw as the font's missing-glyph box).
+
+use std::sync::OnceLock;
+
+use ab_glyph::{Font, FontRef, PxScale, ScaleFont};
 
 use super::{Canvas, Rgba};
 
-/// Glyph advance in font pixels (5 wide + 1 space).
-pub const ADVANCE: i64 = 6;
-/// Glyph height in font pixels.
-pub const HEIGHT: i64 = 7;
+/// Pixel height of the font at scale 1 (capitals about 8 px; a line of text every 10 px).
+const PX_PER_SCALE: f32 = 11.0;
+/// Coverage at or above which a pixel takes the text colour exactly (crisp stems; the HUD's
+/// colour-coded text stays its colour).
+const SOLID_COVERAGE: f32 = 0.7;
 
-const GLYPHS: &[(char, [u8; 7])] = &[
-    (
-        ' ',
-        [
-            0b00000, 0b00000, 0b00000, 0b00000, 0b00000, 0b00000, 0b00000,
-        ],
-    ),
-    (
-        '!',
-        [
-            0b00100, 0b00100, 0b00100, 0b00100, 0b00100, 0b00000, 0b00100,
-        ],
-    ),
-    (
-        '#',
-        [
-            0b01010, 0b01010, 0b11111, 0b01010, 0b11111, 0b01010, 0b01010,
-        ],
-    ),
-    (
-        '%',
-        [
-            0b11000, 0b11001, 0b00010, 0b00100, 0b01000, 0b10011, 0b00011,
-        ],
-    ),
-    (
-        '\'',
-        [
-            0b00100, 0b00100, 0b01000, 0b00000, 0b00000, 0b00000, 0b00000,
-        ],
-    ),
-    (
-        '(',
-        [
-            0b00010, 0b00100, 0b01000, 0b01000, 0b01000, 0b00100, 0b00010,
-        ],
-    ),
-    (
-        ')',
-        [
-            0b01000, 0b00100, 0b00010, 0b00010, 0b00010, 0b00100, 0b01000,
-        ],
-    ),
-    (
-        '*',
-        [
-            0b00000, 0b10101, 0b01110, 0b11111, 0b01110, 0b10101, 0b00000,
-        ],
-    ),
-    (
-        '+',
-        [
-            0b00000, 0b00100, 0b00100, 0b11111, 0b00100, 0b00100, 0b00000,
-        ],
-    ),
-    (
-        ',',
-        [
-            0b00000, 0b00000, 0b00000, 0b00000, 0b01100, 0b00100, 0b01000,
-        ],
-    ),
-    (
-        '-',
-        [
-            0b00000, 0b00000, 0b00000, 0b11111, 0b00000, 0b00000, 0b00000,
-        ],
-    ),
-    (
-        '.',
-        [
-            0b00000, 0b00000, 0b00000, 0b00000, 0b00000, 0b01100, 0b01100,
-        ],
-    ),
-    (
-        '/',
-        [
-            0b00001, 0b00010, 0b00010, 0b00100, 0b01000, 0b01000, 0b10000,
-        ],
-    ),
-    (
-        '0',
-        [
-            0b01110, 0b10001, 0b10011, 0b10101, 0b11001, 0b10001, 0b01110,
-        ],
-    ),
-    (
-        '1',
-        [
-            0b00100, 0b01100, 0b00100, 0b00100, 0b00100, 0b00100, 0b01110,
-        ],
-    ),
-    (
-        '2',
-        [
-            0b01110, 0b10001, 0b00001, 0b00010, 0b00100, 0b01000, 0b11111,
-        ],
-    ),
-    (
-        '3',
-        [
-            0b11110, 0b00001, 0b00001, 0b01110, 0b00001, 0b00001, 0b11110,
-        ],
-    ),
-    (
-        '4',
-        [
-            0b00010, 0b00110, 0b01010, 0b10010, 0b11111, 0b00010, 0b00010,
-        ],
-    ),
-    (
-        '5',
-        [
-            0b11111, 0b10000, 0b11110, 0b00001, 0b00001, 0b10001, 0b01110,
-        ],
-    ),
-    (
-        '6',
-        [
-            0b00110, 0b01000, 0b10000, 0b11110, 0b10001, 0b10001, 0b01110,
-        ],
-    ),
-    (
-        '7',
-        [
-            0b11111, 0b00001, 0b00010, 0b00100, 0b01000, 0b01000, 0b01000,
-        ],
-    ),
-    (
-        '8',
-        [
-            0b01110, 0b10001, 0b10001, 0b01110, 0b10001, 0b10001, 0b01110,
-        ],
-    ),
-    (
-        '9',
-        [
-            0b01110, 0b10001, 0b10001, 0b01111, 0b00001, 0b00010, 0b01100,
-        ],
-    ),
-    (
-        ':',
-        [
-            0b00000, 0b01100, 0b01100, 0b00000, 0b01100, 0b01100, 0b00000,
-        ],
-    ),
-    (
-        '<',
-        [
-            0b00010, 0b00100, 0b01000, 0b10000, 0b01000, 0b00100, 0b00010,
-        ],
-    ),
-    (
-        '=',
-        [
-            0b00000, 0b00000, 0b11111, 0b00000, 0b11111, 0b00000, 0b00000,
-        ],
-    ),
-    (
-        '>',
-        [
-            0b01000, 0b00100, 0b00010, 0b00001, 0b00010, 0b00100, 0b01000,
-        ],
-    ),
-    (
-        '?',
-        [
-            0b01110, 0b10001, 0b00001, 0b00010, 0b00100, 0b00000, 0b00100,
-        ],
-    ),
-    (
-        'A',
-        [
-            0b01110, 0b10001, 0b10001, 0b11111, 0b10001, 0b10001, 0b10001,
-        ],
-    ),
-    (
-        'B',
-        [
-            0b11110, 0b10001, 0b10001, 0b11110, 0b10001, 0b10001, 0b11110,
-        ],
-    ),
-    (
-        'C',
-        [
-            0b01110, 0b10001, 0b10000, 0b10000, 0b10000, 0b10001, 0b01110,
-        ],
-    ),
-    (
-        'D',
-        [
-            0b11100, 0b10010, 0b10001, 0b10001, 0b10001, 0b10010, 0b11100,
-        ],
-    ),
-    (
-        'E',
-        [
-            0b11111, 0b10000, 0b10000, 0b11110, 0b10000, 0b10000, 0b11111,
-        ],
-    ),
-    (
-        'F',
-        [
-            0b11111, 0b10000, 0b10000, 0b11110, 0b10000, 0b10000, 0b10000,
-        ],
-    ),
-    (
-        'G',
-        [
-            0b01110, 0b10001, 0b10000, 0b10111, 0b10001, 0b10001, 0b01111,
-        ],
-    ),
-    (
-        'H',
-        [
-            0b10001, 0b10001, 0b10001, 0b11111, 0b10001, 0b10001, 0b10001,
-        ],
-    ),
-    (
-        'I',
-        [
-            0b01110, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100, 0b01110,
-        ],
-    ),
-    (
-        'J',
-        [
-            0b00111, 0b00010, 0b00010, 0b00010, 0b00010, 0b10010, 0b01100,
-        ],
-    ),
-    (
-        'K',
-        [
-            0b10001, 0b10010, 0b10100, 0b11000, 0b10100, 0b10010, 0b10001,
-        ],
-    ),
-    (
-        'L',
-        [
-            0b10000, 0b10000, 0b10000, 0b10000, 0b10000, 0b10000, 0b11111,
-        ],
-    ),
-    (
-        'M',
-        [
-            0b10001, 0b11011, 0b10101, 0b10101, 0b10001, 0b10001, 0b10001,
-        ],
-    ),
-    (
-        'N',
-        [
-            0b10001, 0b10001, 0b11001, 0b10101, 0b10011, 0b10001, 0b10001,
-        ],
-    ),
-    (
-        'O',
-        [
-            0b01110, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b01110,
-        ],
-    ),
-    (
-        'P',
-        [
-            0b11110, 0b10001, 0b10001, 0b11110, 0b10000, 0b10000, 0b10000,
-        ],
-    ),
-    (
-        'Q',
-        [
-            0b01110, 0b10001, 0b10001, 0b10001, 0b10101, 0b10010, 0b01101,
-        ],
-    ),
-    (
-        'R',
-        [
-            0b11110, 0b10001, 0b10001, 0b11110, 0b10100, 0b10010, 0b10001,
-        ],
-    ),
-    (
-        'S',
-        [
-            0b01111, 0b10000, 0b10000, 0b01110, 0b00001, 0b00001, 0b11110,
-        ],
-    ),
-    (
-        'T',
-        [
-            0b11111, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100,
-        ],
-    ),
-    (
-        'U',
-        [
-            0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b01110,
-        ],
-    ),
-    (
-        'V',
-        [
-            0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b01010, 0b00100,
-        ],
-    ),
-    (
-        'W',
-        [
-            0b10001, 0b10001, 0b10001, 0b10101, 0b10101, 0b10101, 0b01010,
-        ],
-    ),
-    (
-        'X',
-        [
-            0b10001, 0b10001, 0b01010, 0b00100, 0b01010, 0b10001, 0b10001,
-        ],
-    ),
-    (
-        'Y',
-        [
-            0b10001, 0b10001, 0b01010, 0b00100, 0b00100, 0b00100, 0b00100,
-        ],
-    ),
-    (
-        'Z',
-        [
-            0b11111, 0b00001, 0b00010, 0b00100, 0b01000, 0b10000, 0b11111,
-        ],
-    ),
-    (
-        '[',
-        [
-            0b01110, 0b01000, 0b01000, 0b01000, 0b01000, 0b01000, 0b01110,
-        ],
-    ),
-    (
-        ']',
-        [
-            0b01110, 0b00010, 0b00010, 0b00010, 0b00010, 0b00010, 0b01110,
-        ],
-    ),
-    (
-        '_',
-        [
-            0b00000, 0b00000, 0b00000, 0b00000, 0b00000, 0b00000, 0b11111,
-        ],
-    ),
-];
-
-fn glyph(c: char) -> [u8; 7] {
-    let c = c.to_ascii_uppercase();
-    GLYPHS
-        .iter()
-        .find(|g| g.0 == c)
-        .or_else(|| GLYPHS.iter().find(|g| g.0 == '?'))
-        .map_or([0; 7], |g| g.1)
+fn font() -> Option<&'static FontRef<'static>> {
+    static FONT: OnceLock<Option<FontRef<'static>>> = OnceLock::new();
+    FONT.get_or_init(|| FontRef::try_from_slice(crate::viz::figure::FONT).ok())
+        .as_ref()
 }
 
-/// Width in pixels of `text` at `scale`.
-pub fn text_width(text: &str, scale: i64) -> i64 {
-    text.chars().count() as i64 * ADVANCE * scale
+fn scale(s: i64) -> PxScale {
+    PxScale::from(PX_PER_SCALE * s.max(1) as f32)
 }
 
-/// Draws `text` with its top-left corner at (x, y), each font pixel `scale` px square.
-pub fn draw_text(canvas: &mut Canvas, x: i64, y: i64, text: &str, scale: i64, color: Rgba) {
-    for (i, ch) in text.chars().enumerate() {
-        let g = glyph(ch);
-        let x0 = x + i as i64 * ADVANCE * scale;
-        for (row, bits) in g.iter().enumerate() {
-            for col in 0..5 {
-                if bits & (1 << (4 - col)) != 0 {
-                    let (px, py) = (x0 + col * scale, y + row as i64 * scale);
-                    canvas.fill_rect(px, py, px + scale - 1, py + scale - 1, color);
-                }
-            }
+/// Width in pixels of `text` at `scale` (advances and kerning).
+pub fn text_width(text: &str, scale_factor: i64) -> i64 {
+    let Some(f) = font() else { return 0 };
+    let sf = f.as_scaled(scale(scale_factor));
+    let mut w = 0.0f32;
+    let mut prev = None;
+    for ch in text.chars() {
+        let id = sf.glyph_id(ch);
+        if let Some(p) = prev {
+            w += sf.kern(p, id);
         }
+        w += sf.h_advance(id);
+        prev = Some(id);
+    }
+    w.ceil() as i64
+}
+
+/// Draws `text` with its top-left corner at (x, y), `scale` × 11 px high, blending its
+/// coverage over the canvas (alpha included, for the transparent window overlay).
+pub fn draw_text(canvas: &mut Canvas, x: i64, y: i64, text: &str, scale_factor: i64, color: Rgba) {
+    let Some(f) = font() else { return };
+    let sf = f.as_scaled(scale(scale_factor));
+    let baseline = y as f32 + sf.ascent();
+    let mut pen = x as f32;
+    let mut prev = None;
+    for ch in text.chars() {
+        let id = sf.glyph_id(ch);
+        if let Some(p) = prev {
+            pen += sf.kern(p, id);
+        }
+        let glyph = id.with_scale_and_position(sf.scale(), ab_glyph::point(pen, baseline));
+        pen += sf.h_advance(id);
+        prev = Some(id);
+        let Some(outline) = f.outline_glyph(glyph) else {
+            continue;
+        };
+        let b = outline.px_bounds();
+        outline.draw(|gx, gy, cov| {
+            let (px, py) = (b.min.x as i64 + gx as i64, b.min.y as i64 + gy as i64);
+            blend(canvas, px, py, color, cov);
+        });
+    }
+}
+
+/// Lays `color` over one pixel with `coverage` (0–1).
+fn blend(c: &mut Canvas, x: i64, y: i64, color: Rgba, coverage: f32) {
+    if x < 0 || y < 0 || x >= i64::from(c.width) || y >= i64::from(c.height) || coverage <= 0.0 {
+        return;
+    }
+    let i = ((y as u32 * c.width + x as u32) * 4) as usize;
+    if coverage >= SOLID_COVERAGE {
+        c.pixels[i..i + 4].copy_from_slice(&color);
+        return;
+    }
+    let a = coverage * f32::from(color[3]) / 255.0;
+    let dst_a = f32::from(c.pixels[i + 3]) / 255.0;
+    let out_a = a + dst_a * (1.0 - a);
+    for (k, &channel) in color.iter().take(3).enumerate() {
+        let src = f32::from(channel) * a;
+        let dst = f32::from(c.pixels[i + k]) * dst_a * (1.0 - a);
+        c.pixels[i + k] = if out_a > 0.0 {
+            ((src + dst) / out_a).round().clamp(0.0, 255.0) as u8
+        } else {
+            0
+        };
+    }
+    c.pixels[i + 3] = (out_a * 255.0).round().clamp(0.0, 255.0) as u8;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_font_parses_and_draws_lower_case_and_greek() {
+        assert!(font().is_some());
+        let mut c = Canvas::new(200, 30, [255, 255, 255, 255]);
+        draw_text(&mut c, 2, 2, "rotor speed ω 100 %", 1, [0, 0, 0, 255]);
+        let dark = c.pixels.chunks(4).filter(|p| p[0] < 100).count();
+        assert!(dark > 60, "{dark} dark pixels");
+        assert!(text_width("ab", 1) > 0 && text_width("abab", 2) > 3 * text_width("ab", 1));
+        // Nothing drawn off the canvas, no panic.
+        draw_text(&mut c, 190, 25, "far off the edge", 3, [0, 0, 0, 255]);
+        draw_text(&mut c, -500, -500, "far off the edge", 1, [0, 0, 0, 255]);
     }
 }
