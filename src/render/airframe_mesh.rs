@@ -171,6 +171,22 @@ pub fn airframe() -> MeshBuilder {
     m
 }
 
+/// Half the side of one instrument's square face (m).
+pub const INSTRUMENT_HALF_M: f64 = 0.060;
+
+/// Centre of instrument (column 0–2 left to right, row 0–1 top to bottom) on the plane its
+/// gauge is drawn in, body axes (m): the "basic T" 0.78 m ahead of the pilot's eye, rows 23°
+/// and 31° below the line of sight: the top row clears the glare shield's lip, the bottom row
+/// ends at 33.8°, inside the cockpit camera's 35° half field of view.
+pub fn instrument_face_centre(col: u32, row: u32) -> DVec3 {
+    let eye = DVec3::from_array(PILOT_EYE_BODY_M);
+    DVec3::new(
+        eye.x + 0.7798,
+        eye.y + 0.15 * (f64::from(col) - 1.0),
+        eye.z + 0.33 + 0.133 * f64::from(row),
+    )
+}
+
 /// The cockpit seen from the pilot's eye: glare shield, instrument panel and window posts.
 pub fn cockpit_frame() -> MeshBuilder {
     let mut m = MeshBuilder::new();
@@ -190,22 +206,22 @@ pub fn cockpit_frame() -> MeshBuilder {
         DVec3::new(eye.x + 0.82, 1.0, eye.z + 0.24),
         srgb(0.05, 0.05, 0.05, 1.0),
     );
-    // Instruments in front of the pilot (right seat): dark faces with grey bezels.
+    // Instruments in front of the pilot (right seat): grey bezels around dark faces; the
+    // renderer maps the live gauges onto the faces (`render::instruments`).
     let bezel = srgb(0.30, 0.31, 0.31, 1.0);
     let face = srgb(0.03, 0.04, 0.05, 1.0);
     for row in 0..2 {
         for col in 0..3 {
-            let y = eye.y - 0.25 + 0.25 * f64::from(col);
-            let z = eye.z + 0.40 + 0.22 * f64::from(row);
-            let x = eye.x + 0.79;
+            let c = instrument_face_centre(col, row);
+            let (b, f) = (INSTRUMENT_HALF_M + 0.006, INSTRUMENT_HALF_M);
             m.aabb(
-                DVec3::new(x, y - 0.09, z - 0.09),
-                DVec3::new(x + 0.01, y + 0.09, z + 0.09),
+                DVec3::new(c.x + 0.0102, c.y - b, c.z - b),
+                DVec3::new(c.x + 0.0202, c.y + b, c.z + b),
                 bezel,
             );
             m.aabb(
-                DVec3::new(x - 0.01, y - 0.07, z - 0.07),
-                DVec3::new(x, y + 0.07, z + 0.07),
+                DVec3::new(c.x + 0.0002, c.y - f, c.z - f),
+                DVec3::new(c.x + 0.0102, c.y + f, c.z + f),
                 face,
             );
         }

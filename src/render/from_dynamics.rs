@@ -71,5 +71,12 @@ pub fn scene_of(
     scene.camera = camera;
     scene.show_forces = show_forces;
     scene.time_s = time_s;
+    let hud = crate::viz::hud::HudFrame::flight(
+        state,
+        eval,
+        heli.wheel_height(state),
+        &crate::model::PilotInputs::default(),
+    );
+    scene.instruments = Some(crate::viz::instruments::InstrumentReadings::from_hud(&hud));
     scene
 }

@@ -21,6 +21,7 @@ pub mod force_mesh;
 pub mod frames;
 mod from_dynamics;
 pub mod gpu;
+pub mod instruments;
 pub mod mesh;
 pub mod offscreen;
 pub mod overlay;

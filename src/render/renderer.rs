@@ -7,6 +7,7 @@ use crate::render::environment_mesh::{self, REFERENCE_SEED};
 use crate::render::force_mesh;
 use crate::render::frames::{GPU_FROM_NED, gpu_from_body, gpu_from_ned_mat4, heading_rad};
 use crate::render::gpu::check_size;
+use crate::render::instruments::InstrumentPanel;
 use crate::render::mesh::{MeshBuilder, Vertex};
 use crate::render::rotor_mesh;
 use crate::render::scene::{CameraKind, SceneSnapshot};
@@ -123,6 +124,7 @@ pub struct Renderer {
     mesh_translucent: wgpu::RenderPipeline,
     airframe: GpuMesh,
     cockpit: GpuMesh,
+    instruments: InstrumentPanel,
     world: GpuMesh,
     world_course: Option<Option<Course>>,
     blades: GpuMesh,
@@ -315,6 +317,14 @@ impl Renderer {
         };
         let airframe = static_mesh("airframe", &airframe_mesh::airframe());
         let cockpit = static_mesh("cockpit", &airframe_mesh::cockpit_frame());
+        let instruments = InstrumentPanel::new(
+            device,
+            queue,
+            color_format,
+            sample_count,
+            (&globals_layout, &model_layout),
+            DEPTH_FORMAT,
+        );
         Renderer {
             color_format,
             sample_count,
@@ -328,6 +338,7 @@ impl Renderer {
             mesh_translucent,
             airframe,
             cockpit,
+            instruments,
             world: GpuMesh::new(device, "world", 1 << 20),
             world_course: None,
             blades: GpuMesh::new(device, "blades", 1 << 14),
@@ -428,6 +439,12 @@ impl Renderer {
         rotor_mesh::rotor_discs(&pose.rotor, &mut self.scratch);
         self.discs.upload(device, queue, &self.scratch);
 
+        let panel = scene
+            .instruments
+            .filter(|_| scene.camera == CameraKind::Cockpit);
+        if let Some(r) = &panel {
+            self.instruments.upload(queue, r);
+        }
         let Some(targets) = &self.targets else {
             return Ok(());
         };
@@ -481,6 +498,10 @@ impl Renderer {
         slot(&mut pass, Slot::Body);
         if scene.camera == CameraKind::Cockpit {
             self.cockpit.draw(&mut pass);
+            if panel.is_some() {
+                self.instruments.draw(&mut pass);
+                pass.set_pipeline(&self.mesh_opaque);
+            }
         } else {
             self.airframe.draw(&mut pass);
         }

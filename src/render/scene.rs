@@ -18,6 +18,8 @@ pub struct SceneSnapshot {
     pub show_forces: bool,
     /// Simulation time (s); animates nothing by itself (the blades follow `rotor.azimuth_rad`).
     pub time_s: f64,
+    /// What the cockpit instruments read (drawn in the cockpit camera; `None`: blank faces).
+    pub instruments: Option<crate::viz::instruments::InstrumentReadings>,
 }
 
 /// Pose and rotor state of the helicopter.
@@ -155,6 +157,7 @@ impl SceneSnapshot {
             camera: CameraKind::Chase,
             show_forces: false,
             time_s: 0.0,
+            instruments: None,
         }
     }
 }

@@ -4,11 +4,15 @@
 pub const COMMON: &str = include_str!("../../shaders/common.wgsl");
 
 /// The pass shaders: (file name, source without the common prelude).
-pub const PASSES: [(&str, &str); 4] = [
+pub const PASSES: [(&str, &str); 5] = [
     ("sky.wgsl", include_str!("../../shaders/sky.wgsl")),
     ("ground.wgsl", include_str!("../../shaders/ground.wgsl")),
     ("mesh.wgsl", include_str!("../../shaders/mesh.wgsl")),
     ("overlay.wgsl", include_str!("../../shaders/overlay.wgsl")),
+    (
+        "instruments.wgsl",
+        include_str!("../../shaders/instruments.wgsl"),
+    ),
 ];
 
 /// The full source the GPU compiles for a pass file name (`sky.wgsl`, `ground.wgsl`, `mesh.wgsl`),

@@ -167,6 +167,12 @@ fn replay_never_leaves_stale_frames() {
     let (ok, _, err) = rotorsim(&args("0.5"));
     assert!(ok, "{err}");
     assert_eq!(frames(&dir).len(), 5);
+    // stderr is a pipe here, not a terminal: progress comes as whole lines (a CI log or a
+    // redirected file gets no carriage return, no overwritten bar).
+    assert!(
+        !err.contains('\r') && err.contains("replay 100%"),
+        "{err:?}"
+    );
     // Frames are written whole: no partial file is left beside them.
     assert!(std::fs::read_dir(&dir).expect("dir").all(|e| {
         !e.expect("entry")

@@ -6,6 +6,7 @@ use rotorsim::render::airframe_mesh::{
 use rotorsim::render::{
     CameraKind, Component, ForceArrow, HelicopterPose, RotorState, SceneSnapshot,
 };
+use rotorsim::viz::instruments::InstrumentReadings;
 use rotorsim::world::course::Course;
 
 /// CG z (NED, m) for a wheel height (m).
@@ -29,6 +30,21 @@ pub fn hover_remask(camera: CameraKind) -> SceneSnapshot {
         camera,
         show_forces: false,
         time_s: 0.0,
+        instruments: Some(remask_hover_readings()),
+    }
+}
+
+/// A fixed instrument state for the goldens: the remask start hover, drifting slightly.
+pub fn remask_hover_readings() -> InstrumentReadings {
+    InstrumentReadings {
+        pitch_deg: 5.0,
+        roll_deg: -2.5,
+        heading_deg: 12.0,
+        airspeed_kt: 35.0,
+        radar_altitude_ft: 75.0,
+        vertical_speed_fpm: 400.0,
+        rotor_speed_pct: 100.0,
+        engine_torque_pct: [72.0, 70.0],
     }
 }
 
@@ -74,6 +90,7 @@ pub fn forces_low_hover() -> SceneSnapshot {
         camera: CameraKind::Chase,
         show_forces: true,
         time_s: 0.0,
+        instruments: None,
     }
 }
 
@@ -100,5 +117,6 @@ pub fn accel_decel_ground() -> SceneSnapshot {
         camera: CameraKind::Ground,
         show_forces: false,
         time_s: 0.0,
+        instruments: None,
     }
 }

@@ -57,6 +57,47 @@ fn cockpit_hover_over_vertical_remask() {
         "below the horizon should be ground or mask, is {below:?}"
     );
     compare_to_snapshot("cockpit_hover_remask", &img, SCENE);
+    // The live gauges: the panel differs from blank faces across all six instruments.
+    let mut blank = scenes::hover_remask(CameraKind::Cockpit);
+    blank.instruments = None;
+    let without = render(&blank, W, H);
+    let changed: Vec<(u32, u32)> = img
+        .enumerate_pixels()
+        .filter(|(x, y, p)| max_channel_diff(p, without.get_pixel(*x, *y)) > 40)
+        .map(|(x, y, _)| (x, y))
+        .collect();
+    assert!(
+        changed.len() > 400,
+        "{} panel pixels changed",
+        changed.len()
+    );
+    assert!(
+        changed.iter().all(|(_, y)| *y > H / 2),
+        "only the panel changes (below the horizon)"
+    );
+    // Left, middle and right instruments, top and bottom rows.
+    for (x0, x1) in [(0, W / 2 - 20), (W / 2 - 12, W / 2 + 12), (W / 2 + 20, W)] {
+        for (y0, y1) in [(H / 2, 166), (166, H)] {
+            let n = changed
+                .iter()
+                .filter(|(x, y)| (x0..x1).contains(x) && (y0..y1).contains(y))
+                .count();
+            assert!(n > 20, "instrument at x {x0}..{x1}, y {y0}..{y1}: {n} px");
+        }
+    }
+}
+
+#[test]
+fn instrument_panel_of_a_fixed_state() {
+    // The CPU-drawn gauge atlas the cockpit maps onto its faces (pure, no GPU): same pixels
+    // on every machine up to the font rasteriser's rounding (2 levels on 0.05 % of pixels).
+    let canvas = rotorsim::viz::instruments::draw_panel(&scenes::remask_hover_readings());
+    let img = RgbaImage::from_raw(canvas.width, canvas.height, canvas.pixels).expect("size");
+    let tol = crate::golden::Tolerance {
+        per_channel: 2,
+        failed_fraction: 0.0005,
+    };
+    compare_to_snapshot("instruments_remask_hover", &img, tol);
 }
 
 #[test]

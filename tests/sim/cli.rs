@@ -468,6 +468,40 @@ fn pressure_altitude_and_temperature_give_the_density_altitude() {
 }
 
 #[test]
+fn trim_plot_draws_the_model_over_genhel_and_flight_test() {
+    let d = Scratch::new("trim-plot");
+    let dir = d.join("plots");
+    let (ok, _, err) = rotorsim(&[
+        "trim",
+        "--speeds",
+        "0,40,80,120",
+        "--plot",
+        dir.to_str().expect("utf8"),
+    ]);
+    assert!(ok, "{err}");
+    let img = image::open(dir.join("trims.png")).expect("png").to_rgb8();
+    let n = |c: [u8; 3]| img.pixels().filter(|p| p.0 == c).count();
+    // Model line (blue), Table 4 squares (green: 6 speeds × 5 panels of 9 × 9 px, each at
+    // least half visible where the model's line crosses it, and the legend's), Ballin's flight
+    // points (red) and GENHEL curve (orange), in every panel.
+    assert!(n([31, 90, 180]) > 6 * 400, "model {} px", n([31, 90, 180]));
+    let green = n([30, 150, 60]);
+    assert!((30 * 40..=31 * 81).contains(&green), "Table 4: {green} px");
+    assert!(
+        n([200, 40, 40]) > 6 * 5 * 30,
+        "flight test {} px",
+        n([200, 40, 40])
+    );
+    assert!(
+        n([230, 140, 20]) > 6 * 300,
+        "GENHEL {} px",
+        n([230, 140, 20])
+    );
+    let (ok, _, err) = rotorsim(&["trim", "--speeds", "0", "--plot", "/proc/no/such/dir"]);
+    assert!(!ok && err.contains("/proc/no/such/dir"), "{err}");
+}
+
+#[test]
 fn validate_writes_its_report_and_names_a_bad_output() {
     let d = Scratch::new("validate");
     let out = d.join("v");

@@ -66,6 +66,37 @@ fn trim_matches_tm85890_table4() {
 }
 
 #[test]
+fn the_bundled_table4_file_holds_the_table_in_percent_of_travel() {
+    // `trim --plot` draws Table 4 from assets/flight-test/tm85890_table4.csv (Ballin's units);
+    // it must say what the table above says, converted with 10 in of collective and cyclic
+    // travel and ±2.69 in of pedal.
+    let pts = rotorsim::analysis::validation::parse_data(
+        rotorsim::analysis::validation::TM85890_TABLE4_CSV,
+        "tm85890_table4.csv",
+    )
+    .expect("parses");
+    assert_eq!(pts.len(), TABLE4.len() * 6);
+    for (kt, coll, lon, lat, ped, pitch) in TABLE4 {
+        let at = |q: &str| {
+            pts.iter()
+                .find(|p| p.quantity == q && p.x == kt)
+                .map(|p| p.y)
+                .unwrap_or(f64::NAN)
+        };
+        let want = [
+            ("collective", 10.0 * coll),
+            ("longitudinal_cyclic", 50.0 - 10.0 * lon),
+            ("lateral_cyclic", 50.0 + 10.0 * lat),
+            ("pedal", 50.0 + 100.0 * ped / 5.38),
+            ("pitch_attitude", pitch),
+        ];
+        for (q, v) in want {
+            assert!((at(q) - v).abs() < 1e-3, "{kt} kt {q}: {} vs {v}", at(q));
+        }
+    }
+}
+
+#[test]
 fn hover_blade_angles_are_near_the_thesis() {
     // Thesis ch. 3: θ0 = 8.1° (read as the 0.75 R collective, uh60a.md §2.3) and θ0T ≈ 0.4 rad;
     // GENHEL gives 8.75° at 0.75 R and a root TR pitch of 0.401 rad. Bands from the issue.
