@@ -32,8 +32,9 @@
 //!   FRF, bandwidth / phase delay, quickness) ending in a serializable
 //!   [`analysis::report::HqReport`], and the model against UH-60A flight test
 //!   ([`analysis::validation`], `rotorsim validate`).
-//! - [`viz`]: CPU pictures — plot kit, HUD ([`viz::hud`]) and report figures
-//!   ([`viz::figures`]).
+//! - [`viz`]: CPU pictures — report figures on plotters, PNG or SVG ([`viz::figure`],
+//!   [`viz::figures`]), the RGBA canvas ([`viz::plot`]) with the HUD ([`viz::hud`]) and the
+//!   cockpit gauge atlas ([`viz::instruments`]).
 //! - `render` (feature `render`): the wgpu renderer; one entry point
 //!   (`render::Renderer::render`) draws a `render::SceneSnapshot` into any texture view, used
 //!   by the off-screen PNG path and the window.

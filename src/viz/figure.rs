@@ -125,9 +125,19 @@ impl<'a> Figure<'a> {
 
     /// PNG bytes.
     pub fn to_png(&self) -> Result<Vec<u8>, FigureError> {
+        use image::ImageEncoder;
+        use image::codecs::png::{CompressionType, FilterType, PngEncoder};
         let img = self.rgb()?;
         let mut out = Vec::new();
-        img.write_to(&mut std::io::Cursor::new(&mut out), image::ImageFormat::Png)?;
+        // Best compression: figures are few and flat-coloured, and they get committed and
+        // attached to papers (the HQ Bode figure: 314 kB with the default, 73 kB).
+        PngEncoder::new_with_quality(&mut out, CompressionType::Best, FilterType::Adaptive)
+            .write_image(
+                img.as_raw(),
+                img.width(),
+                img.height(),
+                image::ExtendedColorType::Rgb8,
+            )?;
         Ok(out)
     }
 

@@ -95,3 +95,38 @@ fn missing_file_is_a_clear_error() {
     assert!(matches!(e, ConfigError::Read(_)));
     assert!(e.to_string().contains("/nonexistent/heli.toml"));
 }
+
+#[test]
+fn readme_pictures_are_small_valid_pngs_that_the_readme_shows() {
+    // Issue 14: the README's pictures are committed small (PNG, at most 200 kB each) under
+    // assets/screenshots/, written by `bash .ci/demo`; the README shows every one of them.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/screenshots");
+    let readme =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+            .expect("README.md");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .expect("assets/screenshots")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    let want = [
+        "bandwidth_chart.png",
+        "bode.png",
+        "chase.png",
+        "cockpit.png",
+        "replay.png",
+        "score.png",
+    ];
+    assert_eq!(names, want, "the README's picture set");
+    for n in want {
+        let path = dir.join(n);
+        let bytes = std::fs::metadata(&path).expect("size").len();
+        assert!(bytes <= 200_000, "{n}: {bytes} bytes");
+        let img = image::open(&path).expect("decodes");
+        assert!(img.width() >= 600, "{n}: {} px wide", img.width());
+        assert!(
+            readme.contains(&format!("(assets/screenshots/{n})")),
+            "README shows {n}"
+        );
+    }
+}
