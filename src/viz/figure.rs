@@ -43,6 +43,13 @@ impl FigureFormat {
 #[error("drawing the figure: {0}")]
 pub struct FigureError(String);
 
+impl FigureError {
+    /// An error with this message.
+    pub fn new(message: impl Into<String>) -> Self {
+        Self(message.into())
+    }
+}
+
 impl<E: Error + Send + Sync> From<DrawingAreaErrorKind<E>> for FigureError {
     fn from(e: DrawingAreaErrorKind<E>) -> Self {
         Self(e.to_string())
@@ -364,6 +371,54 @@ pub fn title_font() -> TextStyle<'static> {
 /// Font of figure titles.
 pub fn heading_font() -> TextStyle<'static> {
     (FAMILY, 20).into_font().into()
+}
+
+fn tick_label(v: &f64) -> String {
+    fmt_tick(*v)
+}
+
+/// The figures' axes: tick labels through [`fmt_tick`] in the tick font, axis descriptions in
+/// the label font, and a light grid (with the minor lines when `fine`).
+pub fn style_axes<'m, 'a, 'b, X, Y, DB>(
+    m: &'m mut plotters::chart::MeshStyle<'a, 'b, X, Y, DB>,
+    fine: bool,
+) -> &'m mut plotters::chart::MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    DB: DrawingBackend,
+{
+    let light: ShapeStyle = if fine {
+        palette::GRID_FINE.into()
+    } else {
+        TRANSPARENT.into()
+    };
+    m.x_label_formatter(&tick_label)
+        .y_label_formatter(&tick_label)
+        .label_style(tick_font())
+        .axis_desc_style(label_font())
+        .bold_line_style(palette::GRID)
+        .light_line_style(light)
+}
+
+/// Draws the chart's legend at `pos` on a translucent white box with a black border.
+pub fn draw_legend<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    pos: SeriesLabelPosition,
+    font: TextStyle,
+) -> DrawResult
+where
+    DB: DrawingBackend + 'a,
+    CT: plotters::coord::CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .position(pos)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(font)
+        .draw()?;
+    Ok(())
 }
 
 /// A tick label: rounded to two decimals first, and −0 made 0 (a tick a hair below zero from

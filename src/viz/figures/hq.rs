@@ -6,8 +6,8 @@ use plotters::prelude::*;
 use crate::analysis::bandwidth::Bandwidth;
 use crate::analysis::boundaries::{BandwidthChart, ChartAxis, MteCategory};
 use crate::viz::figure::{
-    DrawResult, Figure, finite_runs, fmt_tick, label_font, palette, stepped_range, text, tick_font,
-    title_font,
+    DrawResult, Figure, FigureError, draw_legend, finite_runs, fmt_tick, label_font, palette,
+    stepped_range, style_axes, text, tick_font, title_font,
 };
 
 /// The sweep's frequency response and the linear model's, for [`bode`].
@@ -41,7 +41,14 @@ pub fn bode(d: BodeData, m: Option<&Bandwidth>) -> Figure<'_> {
             title_font(),
         )?;
         let panels = root.split_evenly((3, 1));
-        let x = d.omega[0]..d.omega[d.omega.len() - 1];
+        let x = match (d.omega.first(), d.omega.last()) {
+            (Some(&a), Some(&b)) if a > 0.0 && b > a && b.is_finite() => a..b,
+            _ => {
+                return Err(FigureError::new(
+                    "the Bode figure needs increasing frequencies above 0",
+                ));
+            }
+        };
         let gains = d.gain_db.iter().chain(&d.linear_gain_db).copied();
         let phases = d.phase_deg.iter().chain(&d.linear_phase_deg).copied();
         let specs: [Panel; 3] = [
@@ -66,13 +73,7 @@ pub fn bode(d: BodeData, m: Option<&Bandwidth>) -> Figure<'_> {
                 .y_label_area_size(60)
                 .build_cartesian_2d(x.clone().log_scale(), y.0..y.1)?;
             let mut mesh = chart.configure_mesh();
-            mesh.y_desc(name)
-                .x_label_formatter(&|v| fmt_tick(*v))
-                .y_label_formatter(&|v| fmt_tick(*v))
-                .label_style(tick_font())
-                .axis_desc_style(label_font())
-                .bold_line_style(palette::GRID)
-                .light_line_style(palette::GRID_FINE);
+            style_axes(&mut mesh, true).y_desc(name);
             if k == 2 {
                 mesh.x_desc("frequency ω (rad/s)");
             }
@@ -117,13 +118,7 @@ pub fn bode(d: BodeData, m: Option<&Bandwidth>) -> Figure<'_> {
             if k == 1 {
                 continue;
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::LowerLeft)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(label_font())
-                .draw()?;
+            draw_legend(&mut chart, SeriesLabelPosition::LowerLeft, label_font())?;
         }
         if let Some(m) = m {
             let s = format!(
@@ -315,13 +310,7 @@ pub fn quickness(boundary: &[[f64; 2]], pts: Vec<(f64, f64)>) -> Figure<'_> {
             )?
             .label("measured")
             .legend(|(x, y)| Circle::new((x + 10, y), 5, palette::RED.filled()));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(label_font())
-            .draw()?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, label_font())?;
         Ok(())
     })
 }

@@ -5,7 +5,9 @@ use plotters::prelude::*;
 
 use crate::model::G0;
 use crate::motion::report::{CueReport, CueRow};
-use crate::viz::figure::{Figure, fmt_tick, label_font, palette, text, tick_font, title_font};
+use crate::viz::figure::{
+    Figure, draw_legend, fmt_tick, label_font, palette, style_axes, text, tick_font, title_font,
+};
 
 /// Specific force (`rates = false`: x, y and z + 1 g, m/s²) or angular rate (`rates = true`:
 /// p, q, r, deg/s) against time: aircraft blue, delivered red, thresholds orange.
@@ -70,13 +72,7 @@ pub fn cue_figure<'a>(rows: &'a [CueRow], report: &'a CueReport, rates: bool) ->
                 .y_label_area_size(60)
                 .build_cartesian_2d(t.0..t.1, (-1.1 * peak)..(1.1 * peak))?;
             let mut mesh = chart.configure_mesh();
-            mesh.y_desc(name)
-                .x_label_formatter(&|v| fmt_tick(*v))
-                .y_label_formatter(&|v| fmt_tick(*v))
-                .label_style(tick_font())
-                .axis_desc_style(label_font())
-                .bold_line_style(palette::GRID)
-                .light_line_style(palette::GRID_FINE);
+            style_axes(&mut mesh, true).y_desc(name);
             if i == 2 {
                 mesh.x_desc("time (s)");
             }
@@ -101,13 +97,7 @@ pub fn cue_figure<'a>(rows: &'a [CueRow], report: &'a CueReport, rates: bool) ->
                 .legend(|(x, y)| {
                     PathElement::new([(x, y), (x + 20, y)], palette::RED.stroke_width(2))
                 });
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(tick_font())
-                .draw()?;
+            draw_legend(&mut chart, SeriesLabelPosition::UpperRight, tick_font())?;
         }
         Ok(())
     })

@@ -6,7 +6,8 @@ use plotters::prelude::*;
 
 use crate::scoring::{Rating, Sample, Score, applies_at, instantaneous_rating, signal_value};
 use crate::viz::figure::{
-    Area, DrawResult, Figure, fmt_tick, heading_font, label_font, palette, text, tick_font,
+    Area, DrawResult, Figure, draw_legend, fmt_tick, heading_font, label_font, palette, text,
+    tick_font,
 };
 use crate::world::course::{Bound, Course, Signal, Tolerance, Window};
 
@@ -249,13 +250,7 @@ fn track(area: &Area, course: &Course, samples: &[Sample]) -> DrawResult {
             .label("course end point")
             .legend(|(x, y)| Circle::new((x + 10, y), 5, palette::GREEN.filled()));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(tick_font())
-        .draw()?;
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, tick_font())?;
     Ok(())
 }
 

@@ -8,9 +8,7 @@ use plotters::prelude::*;
 
 use crate::analysis::trim_table::TrimRow;
 use crate::analysis::validation::{DataPoint, W_PER_HP};
-use crate::viz::figure::{
-    Figure, fmt_tick, label_font, palette, stepped_range, tick_font, title_font,
-};
+use crate::viz::figure::{Figure, label_font, palette, stepped_range, style_axes, title_font};
 
 /// One panel: title, axis unit, the model's value of a row, and the reference quantity with
 /// its conversion into rotorsim's convention.
@@ -125,16 +123,9 @@ pub fn trim_curves<'a>(
                 .x_label_area_size(38)
                 .y_label_area_size(58)
                 .build_cartesian_2d(0.0..x1, y.0..y.1)?;
-            chart
-                .configure_mesh()
+            style_axes(&mut chart.configure_mesh(), true)
                 .x_desc("airspeed (kt)")
                 .y_desc(spec.unit)
-                .x_label_formatter(&|v| fmt_tick(*v))
-                .y_label_formatter(&|v| fmt_tick(*v))
-                .label_style(tick_font())
-                .axis_desc_style(tick_font())
-                .bold_line_style(palette::GRID)
-                .light_line_style(palette::GRID_FINE)
                 .draw()?;
             let genhel_ballin: Vec<(f64, f64)> = refs
                 .iter()

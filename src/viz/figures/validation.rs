@@ -5,7 +5,8 @@ use plotters::prelude::*;
 
 use crate::analysis::validation::{FrfErrors, ModelFrf, TrimErrors};
 use crate::viz::figure::{
-    Figure, finite_runs, fmt_tick, label_font, palette, stepped_range, tick_font, title_font,
+    Figure, draw_legend, finite_runs, label_font, palette, stepped_range, style_axes, tick_font,
+    title_font,
 };
 
 /// The response's name as printed: `p_lat` → "p/δlat".
@@ -64,13 +65,7 @@ pub fn validation_bode<'a>(e: &'a FrfErrors, m: &'a ModelFrf) -> Figure<'a> {
                 .y_label_area_size(60)
                 .build_cartesian_2d(x.clone().log_scale(), y.0..y.1)?;
             let mut mesh = chart.configure_mesh();
-            mesh.y_desc(name)
-                .x_label_formatter(&|v| fmt_tick(*v))
-                .y_label_formatter(&|v| fmt_tick(*v))
-                .label_style(tick_font())
-                .axis_desc_style(label_font())
-                .bold_line_style(palette::GRID)
-                .light_line_style(palette::GRID_FINE);
+            style_axes(&mut mesh, true).y_desc(name);
             if k == 1 {
                 mesh.x_desc("frequency ω (rad/s)");
             }
@@ -91,13 +86,7 @@ pub fn validation_bode<'a>(e: &'a FrfErrors, m: &'a ModelFrf) -> Figure<'a> {
                 )?
                 .label("flight test (γ² ≥ 0.6)")
                 .legend(|(x, y)| Circle::new((x + 10, y), 4, palette::RED.filled()));
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::LowerLeft)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(label_font())
-                .draw()?;
+            draw_legend(&mut chart, SeriesLabelPosition::LowerLeft, label_font())?;
         }
         Ok(())
     })
@@ -131,16 +120,9 @@ pub fn validation_trims(t: &[TrimErrors]) -> Figure<'_> {
                 .x_label_area_size(38)
                 .y_label_area_size(55)
                 .build_cartesian_2d(40.0..160.0, (y.0 - pad)..(y.1 + pad))?;
-            chart
-                .configure_mesh()
+            style_axes(&mut chart.configure_mesh(), true)
                 .x_desc("true airspeed (kt)")
                 .y_desc(trim_unit(&q.quantity, &q.unit))
-                .x_label_formatter(&|v| fmt_tick(*v))
-                .y_label_formatter(&|v| fmt_tick(*v))
-                .label_style(tick_font())
-                .axis_desc_style(label_font())
-                .bold_line_style(palette::GRID)
-                .light_line_style(palette::GRID_FINE)
                 .draw()?;
             let model: Vec<(f64, f64)> = q.rows.iter().map(|r| (r[0], r[2])).collect();
             chart
@@ -165,13 +147,7 @@ pub fn validation_trims(t: &[TrimErrors]) -> Figure<'_> {
                 )?
                 .label("flight test")
                 .legend(|(x, y)| Circle::new((x + 10, y), 4, palette::RED.filled()));
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(tick_font())
-                .draw()?;
+            draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, tick_font())?;
         }
         Ok(())
     })
