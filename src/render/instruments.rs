@@ -7,8 +7,9 @@ use glam::DVec3;
 
 use crate::render::airframe_mesh::{INSTRUMENT_HALF_M, instrument_face_centre};
 use crate::render::mesh::Vertex;
+use crate::render::overlay::{texture_group, texture_layout};
 use crate::render::shaders::full_source;
-use crate::viz::instruments::{CELL, GRID, InstrumentReadings, draw_panel};
+use crate::viz::instruments::{CELL, GRID, InstrumentReadings, PanelPainter};
 
 /// The panel pipeline, its atlas texture and the six textured quads.
 #[derive(Debug)]
@@ -18,6 +19,7 @@ pub struct InstrumentPanel {
     group: wgpu::BindGroup,
     quads: wgpu::Buffer,
     count: u32,
+    painter: PanelPainter,
 }
 
 /// The six quads in body axes, with the atlas uv in the vertex colour's x and y.
@@ -72,27 +74,7 @@ impl InstrumentPanel {
             label: Some("instruments.wgsl"),
             source: wgpu::ShaderSource::Wgsl(source.into()),
         });
-        let tex_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("instruments"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
-        });
+        let tex_layout = texture_layout(device, "instruments");
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("instruments"),
             bind_group_layouts: &[Some(layouts.0), Some(layouts.1), Some(&tex_layout)],
@@ -163,20 +145,7 @@ impl InstrumentPanel {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("instruments"),
-            layout: &tex_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::Sampler(&sampler),
-                },
-            ],
-        });
+        let group = texture_group(device, "instruments", &tex_layout, &view, &sampler);
         let vertices = panel_vertices();
         let bytes: &[u8] = bytemuck::cast_slice(&vertices);
         let quads = device.create_buffer(&wgpu::BufferDescriptor {
@@ -192,12 +161,13 @@ impl InstrumentPanel {
             group,
             quads,
             count: vertices.len() as u32,
+            painter: PanelPainter::new(),
         }
     }
 
     /// Draws the gauges of `r` into the atlas (before the scene pass).
-    pub fn upload(&self, queue: &wgpu::Queue, r: &InstrumentReadings) {
-        let canvas = draw_panel(r);
+    pub fn upload(&mut self, queue: &wgpu::Queue, r: &InstrumentReadings) {
+        let canvas = self.painter.paint(r);
         queue.write_texture(
             wgpu::TexelCopyTextureInfo {
                 texture: &self.texture,

@@ -70,21 +70,66 @@ const R: f64 = 118.0;
 /// Attitude indicator: pixels per degree of pitch.
 const PX_PER_DEG: f64 = 3.2;
 
-/// The panel atlas for `r`: [`GRID`] cells of [`CELL`] px.
-pub fn draw_panel(r: &InstrumentReadings) -> Canvas {
-    let mut c = Canvas::new(CELL * GRID.0, CELL * GRID.1, [0, 0, 0, 255]);
-    airspeed(&mut c, cell_centre(0, 0), r.airspeed_kt);
-    attitude(&mut c, cell_centre(1, 0), r.pitch_deg, r.roll_deg);
-    radar_altitude(&mut c, cell_centre(2, 0), r.radar_altitude_ft);
+/// Which part of a gauge to draw: what never changes (faces, scales, labels), or what the
+/// readings move (needles, the attitude indicator, the heading card, readouts, torque bars).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Part {
+    Fixed,
+    Moving,
+}
+
+fn draw(c: &mut Canvas, r: &InstrumentReadings, part: Part) {
+    airspeed(c, cell_centre(0, 0), r.airspeed_kt, part);
+    attitude(c, cell_centre(1, 0), r.pitch_deg, r.roll_deg, part);
+    radar_altitude(c, cell_centre(2, 0), r.radar_altitude_ft, part);
     rotor_torque(
-        &mut c,
+        c,
         cell_centre(0, 1),
         r.rotor_speed_pct,
         r.engine_torque_pct,
+        part,
     );
-    heading(&mut c, cell_centre(1, 1), r.heading_deg);
-    vertical_speed(&mut c, cell_centre(2, 1), r.vertical_speed_fpm);
-    c
+    heading(c, cell_centre(1, 1), r.heading_deg, part);
+    vertical_speed(c, cell_centre(2, 1), r.vertical_speed_fpm, part);
+}
+
+/// Draws panel frames, keeping the fixed parts from its construction: a frame copies them (a
+/// 1.5 MB copy) and draws only the moving parts, about a quarter of the whole panel's work.
+/// The gauges never overlap, so a frame has exactly the pixels of [`draw_panel`].
+#[derive(Debug, Clone)]
+pub struct PanelPainter {
+    fixed: Canvas,
+    frame: Canvas,
+}
+
+impl Default for PanelPainter {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl PanelPainter {
+    /// A painter with the fixed parts drawn.
+    pub fn new() -> Self {
+        let mut fixed = Canvas::new(CELL * GRID.0, CELL * GRID.1, [0, 0, 0, 255]);
+        draw(&mut fixed, &InstrumentReadings::default(), Part::Fixed);
+        Self {
+            frame: fixed.clone(),
+            fixed,
+        }
+    }
+
+    /// The panel for `r`.
+    pub fn paint(&mut self, r: &InstrumentReadings) -> &Canvas {
+        self.frame.pixels.copy_from_slice(&self.fixed.pixels);
+        draw(&mut self.frame, r, Part::Moving);
+        &self.frame
+    }
+}
+
+/// The panel atlas for `r`: [`GRID`] cells of [`CELL`] px.
+pub fn draw_panel(r: &InstrumentReadings) -> Canvas {
+    PanelPainter::new().paint(r).clone()
 }
 
 /// Centre (px) of cell (column, row).
@@ -161,7 +206,18 @@ pub fn airspeed_angle(kt: f64) -> f64 {
     (kt.clamp(0.0, 200.0) / 200.0 * 320.0).to_radians()
 }
 
-fn airspeed(c: &mut Canvas, o: (f64, f64), kt: f64) {
+fn airspeed(c: &mut Canvas, o: (f64, f64), kt: f64, part: Part) {
+    if part == Part::Moving {
+        label(
+            c,
+            (o.0, o.1 + 58.0),
+            &format!("{:.0}", kt.max(0.0)),
+            2,
+            YELLOW,
+        );
+        needle(c, o, airspeed_angle(kt), R - 14.0, NEEDLE);
+        return;
+    }
     face(c, o);
     for k in (0..=200).step_by(10) {
         let major = k % 20 == 0;
@@ -180,20 +236,15 @@ fn airspeed(c: &mut Canvas, o: (f64, f64), kt: f64) {
         }
     }
     label(c, (o.0, o.1 + 36.0), "KNOTS", 1, MARK);
-    label(
-        c,
-        (o.0, o.1 + 58.0),
-        &format!("{:.0}", kt.max(0.0)),
-        2,
-        YELLOW,
-    );
-    needle(c, o, airspeed_angle(kt), R - 14.0, NEEDLE);
 }
 
 /// The attitude indicator: horizon rolled and shifted by pitch, a ladder every 5°, the bank
 /// scale and the fixed aircraft symbol.
-fn attitude(c: &mut Canvas, o: (f64, f64), pitch_deg: f64, roll_deg: f64) {
-    disc(c, o, R + 8.0, |_, _| Some(BEZEL));
+fn attitude(c: &mut Canvas, o: (f64, f64), pitch_deg: f64, roll_deg: f64, part: Part) {
+    if part == Part::Fixed {
+        disc(c, o, R + 8.0, |_, _| Some(BEZEL));
+        return;
+    }
     let (s, co) = roll_deg.to_radians().sin_cos();
     let shift = pitch_deg.clamp(-60.0, 60.0) * PX_PER_DEG;
     disc(c, o, R, |dx, dy| {
@@ -284,7 +335,18 @@ pub fn radar_altitude_angle(ft: f64) -> f64 {
     deg.to_radians()
 }
 
-fn radar_altitude(c: &mut Canvas, o: (f64, f64), ft: f64) {
+fn radar_altitude(c: &mut Canvas, o: (f64, f64), ft: f64, part: Part) {
+    if part == Part::Moving {
+        label(
+            c,
+            (o.0, o.1 + 40.0),
+            &format!("{:.0}", ft.max(0.0)),
+            2,
+            YELLOW,
+        );
+        needle(c, o, radar_altitude_angle(ft), R - 14.0, NEEDLE);
+        return;
+    }
     face(c, o);
     for k in (0..=100).step_by(10) {
         let a = radar_altitude_angle(f64::from(k));
@@ -309,14 +371,6 @@ fn radar_altitude(c: &mut Canvas, o: (f64, f64), ft: f64) {
         label(c, at(o, R - 34.0, a), s, 1, MARK);
     }
     label(c, (o.0, o.1 - 44.0), "RAD ALT FT", 1, MARK);
-    label(
-        c,
-        (o.0, o.1 + 40.0),
-        &format!("{:.0}", ft.max(0.0)),
-        2,
-        YELLOW,
-    );
-    needle(c, o, radar_altitude_angle(ft), R - 14.0, NEEDLE);
 }
 
 /// Vertical speed dial angle: 0 at 9 o'clock, ±2,000 ft/min at ±160° (climb clockwise).
@@ -324,7 +378,11 @@ pub fn vertical_speed_angle(fpm: f64) -> f64 {
     (-90.0 + fpm.clamp(-2000.0, 2000.0) / 2000.0 * 160.0).to_radians()
 }
 
-fn vertical_speed(c: &mut Canvas, o: (f64, f64), fpm: f64) {
+fn vertical_speed(c: &mut Canvas, o: (f64, f64), fpm: f64, part: Part) {
+    if part == Part::Moving {
+        needle(c, o, vertical_speed_angle(fpm), R - 14.0, NEEDLE);
+        return;
+    }
     face(c, o);
     for k in -20i32..=20 {
         let a = vertical_speed_angle(f64::from(k) * 100.0);
@@ -354,11 +412,13 @@ fn vertical_speed(c: &mut Canvas, o: (f64, f64), fpm: f64) {
     label(c, (o.0 + 18.0, o.1 - 26.0), "UP", 1, MARK);
     label(c, (o.0 + 18.0, o.1 + 26.0), "DOWN", 1, MARK);
     label(c, (o.0 + 28.0, o.1 + 50.0), "1000 FT/MIN", 1, MARK);
-    needle(c, o, vertical_speed_angle(fpm), R - 14.0, NEEDLE);
 }
 
-fn heading(c: &mut Canvas, o: (f64, f64), hdg: f64) {
-    face(c, o);
+fn heading(c: &mut Canvas, o: (f64, f64), hdg: f64, part: Part) {
+    if part == Part::Fixed {
+        face(c, o);
+        return;
+    }
     // The card turns: the heading is under the lubber line at the top.
     for k in (0..360).step_by(5) {
         let a = (f64::from(k) - hdg).to_radians();
@@ -403,7 +463,43 @@ pub fn rotor_speed_angle(pct: f64) -> f64 {
     ((pct.clamp(80.0, 120.0) - 100.0) / 20.0 * 120.0).to_radians()
 }
 
-fn rotor_torque(c: &mut Canvas, o: (f64, f64), nr: f64, tq: [f64; 2]) {
+fn rotor_torque(c: &mut Canvas, o: (f64, f64), nr: f64, tq: [f64; 2], part: Part) {
+    let (h, w) = (80.0, 16.0);
+    let base = o.1 + 70.0;
+    if part == Part::Fixed {
+        rotor_torque_fixed(c, o, base);
+        return;
+    }
+    label(c, (o.0 + 42.0, o.1 - 44.0), &format!("{nr:.0}"), 2, YELLOW);
+    // Engine torque: two bars, 0–120 %, the 100 % line red.
+    for (i, q) in tq.iter().enumerate() {
+        let x = o.0 - 34.0 + 52.0 * i as f64;
+        c.rect(
+            x as i64,
+            (base - h) as i64,
+            (x + w) as i64,
+            base as i64,
+            MARK,
+        );
+        let top = base - h * (q.clamp(0.0, 120.0) / 120.0);
+        let col = if *q > 100.0 { RED } else { GREEN };
+        c.fill_rect(
+            x as i64 + 2,
+            top as i64,
+            (x + w) as i64 - 2,
+            base as i64 - 2,
+            col,
+        );
+        let y100 = base - h * 100.0 / 120.0;
+        c.line(x - 4.0, y100, x + w + 4.0, y100, 2.0, RED);
+        label(c, (x + w / 2.0, base + 14.0), &format!("{q:.0}"), 1, MARK);
+    }
+    needle(c, o, rotor_speed_angle(nr), R - 14.0, NEEDLE);
+    disc(c, o, 9.0, |_, _| Some(BEZEL));
+}
+
+/// The rotor-speed dial's bands, scale and labels.
+fn rotor_torque_fixed(c: &mut Canvas, o: (f64, f64), base: f64) {
     face(c, o);
     // Rotor speed on the dial: the normal band green, beyond 107 % red.
     arc(
@@ -429,35 +525,7 @@ fn rotor_torque(c: &mut Canvas, o: (f64, f64), nr: f64, tq: [f64; 2]) {
     }
     // Beside the needle's 100 % position, so the needle never covers them.
     label(c, (o.0 - 40.0, o.1 - 46.0), "NR %", 1, MARK);
-    label(c, (o.0 + 42.0, o.1 - 44.0), &format!("{nr:.0}"), 2, YELLOW);
-    // Engine torque: two bars, 0–120 %, the 100 % line red.
-    let (h, w) = (80.0, 16.0);
-    let base = o.1 + 70.0;
-    for (i, q) in tq.iter().enumerate() {
-        let x = o.0 - 34.0 + 52.0 * i as f64;
-        c.rect(
-            x as i64,
-            (base - h) as i64,
-            (x + w) as i64,
-            base as i64,
-            MARK,
-        );
-        let top = base - h * (q.clamp(0.0, 120.0) / 120.0);
-        let col = if *q > 100.0 { RED } else { GREEN };
-        c.fill_rect(
-            x as i64 + 2,
-            top as i64,
-            (x + w) as i64 - 2,
-            base as i64 - 2,
-            col,
-        );
-        let y100 = base - h * 100.0 / 120.0;
-        c.line(x - 4.0, y100, x + w + 4.0, y100, 2.0, RED);
-        label(c, (x + w / 2.0, base + 14.0), &format!("{q:.0}"), 1, MARK);
-    }
     label(c, (o.0, base + 28.0), "TQ %", 1, MARK);
-    needle(c, o, rotor_speed_angle(nr), R - 14.0, NEEDLE);
-    disc(c, o, 9.0, |_, _| Some(BEZEL));
 }
 
 #[cfg(test)]

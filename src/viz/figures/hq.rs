@@ -6,8 +6,8 @@ use plotters::prelude::*;
 use crate::analysis::bandwidth::Bandwidth;
 use crate::analysis::boundaries::{BandwidthChart, ChartAxis, MteCategory};
 use crate::viz::figure::{
-    DrawResult, Figure, FigureError, draw_legend, finite_runs, fmt_tick, label_font, palette,
-    stepped_range, style_axes, text, tick_font, title_font,
+    DrawResult, Figure, FigureError, draw_legend, finite_runs, label_font, palette, stepped_range,
+    style_axes, text, tick_font, title_font,
 };
 
 /// The sweep's frequency response and the linear model's, for [`bode`].
@@ -193,16 +193,11 @@ pub fn bandwidth_chart<'a>(
             let b = corner.min_bandwidth_rad_s;
             region(&mut chart, vec![(b, 0.0), (x1, 0.0), (x1, t), (b, t)], col)?;
         }
-        chart
-            .configure_mesh()
+        // A translucent grid over the shaded regions.
+        style_axes(&mut chart.configure_mesh(), false)
             .x_desc("bandwidth ωBW (rad/s)")
             .y_desc("phase delay τp (s)")
-            .x_label_formatter(&|v| fmt_tick(*v))
-            .y_label_formatter(&|v| fmt_tick(*v))
-            .label_style(tick_font())
-            .axis_desc_style(label_font())
             .bold_line_style(palette::GRID.mix(0.6))
-            .light_line_style(TRANSPARENT)
             .draw()?;
         let l1 = chart_data.level_1_2;
         let l2 = chart_data.level_2_3;
@@ -283,16 +278,11 @@ pub fn quickness(boundary: &[[f64; 2]], pts: Vec<(f64, f64)>) -> Figure<'_> {
             above.push((0.0, ymax));
             region(&mut chart, above, palette::SHADE_GOOD)?;
         }
-        chart
-            .configure_mesh()
+        // A translucent grid over the shaded regions.
+        style_axes(&mut chart.configure_mesh(), false)
             .x_desc("minimum attitude change Δmin (deg)")
             .y_desc("quickness Q (1/s)")
-            .x_label_formatter(&|v| fmt_tick(*v))
-            .y_label_formatter(&|v| fmt_tick(*v))
-            .label_style(tick_font())
-            .axis_desc_style(label_font())
             .bold_line_style(palette::GRID.mix(0.6))
-            .light_line_style(TRANSPARENT)
             .draw()?;
         chart
             .draw_series(LineSeries::new(

@@ -6,7 +6,7 @@ use plotters::prelude::*;
 
 use crate::scoring::{Rating, Sample, Score, applies_at, instantaneous_rating, signal_value};
 use crate::viz::figure::{
-    Area, DrawResult, Figure, draw_legend, fmt_tick, heading_font, label_font, palette, text,
+    Area, DrawResult, Figure, draw_legend, heading_font, label_font, palette, style_axes, text,
     tick_font,
 };
 use crate::world::course::{Bound, Course, Signal, Tolerance, Window};
@@ -119,14 +119,9 @@ fn panel(
             )))?;
         }
     }
-    chart
-        .configure_mesh()
-        .y_label_formatter(&|v| fmt_tick(*v))
-        .x_label_formatter(&|v| fmt_tick(*v))
-        .label_style(tick_font())
+    style_axes(&mut chart.configure_mesh(), false)
         .y_labels(6)
         .bold_line_style(palette::GRID.mix(0.5))
-        .light_line_style(TRANSPARENT)
         .y_desc(title.split(" vs ").next().unwrap_or(title))
         .axis_desc_style(tick_font())
         .draw()?;
@@ -194,16 +189,11 @@ fn track(area: &Area, course: &Course, samples: &[Sample]) -> DrawResult {
         .x_label_area_size(36)
         .y_label_area_size(60)
         .build_cartesian_2d(ex.clone(), ny.clone())?;
-    chart
-        .configure_mesh()
+    style_axes(&mut chart.configure_mesh(), false)
         .x_desc("east (m)")
         .y_desc("north (m)")
-        .x_label_formatter(&|v| fmt_tick(*v))
-        .y_label_formatter(&|v| fmt_tick(*v))
-        .label_style(tick_font())
         .axis_desc_style(tick_font())
         .bold_line_style(palette::GRID.mix(0.5))
-        .light_line_style(TRANSPARENT)
         .draw()?;
     // A box per limit: the north band crossed with the east band (or the whole width).
     type Limit = (fn(&Tolerance) -> f64, RGBColor);
