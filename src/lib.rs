@@ -39,7 +39,9 @@
 //!   (`render::Renderer::render`) draws a `render::SceneSnapshot` into any texture view, used
 //!   by the off-screen PNG path and the window.
 //! - [`io`]: parameter files with errors naming the file and key, bounded reads and outputs
-//!   that never replace an earlier file unasked ([`io::files`]), and unit conversions.
+//!   that never replace an earlier file unasked ([`io::files`]), every CSV read or written
+//!   (one dialect on the `csv` crate, columns by name, `#` comments: [`io::csvfile`]), and
+//!   unit conversions.
 //!
 //! The `rotorsim` binary (`src/main.rs`, `src/cli/`) parses arguments, calls these and
 //! writes files; `fly` adds only the winit window and the gilrs/keyboard adapters.

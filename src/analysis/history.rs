@@ -4,8 +4,6 @@
 //! read by [`crate::record::Recording::read`] only. [`TimeHistory::to_csv`] exports one
 //! for other tools.
 
-use std::fmt::Write;
-
 /// A time history sampled at a constant step (SI inside: s, %, rad/s, rad, m/s).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct TimeHistory {
@@ -55,32 +53,46 @@ impl TimeHistory {
         self.climb_rate.push(climb);
     }
 
-    /// The CSV text (header + one line per sample), in the recording's column names and units.
-    pub fn to_csv(&self) -> String {
-        let mut s = String::from(
-            "time_s,collective_pct,lon_cyclic_pct,lat_cyclic_pct,pedal_pct,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,yaw_deg,climb_m_s\n",
-        );
-        for k in 0..self.len() {
-            let d = f64::to_degrees;
-            let (u, r, e) = (self.inputs[k], self.rates[k], self.euler[k]);
-            let _ = writeln!(
-                s,
-                "{},{},{},{},{},{},{},{},{},{},{},{}",
-                self.time[k],
-                u[0],
-                u[1],
-                u[2],
-                u[3],
-                d(r[0]),
-                d(r[1]),
-                d(r[2]),
-                d(e[0]),
-                d(e[1]),
-                d(e[2]),
-                self.climb_rate[k]
-            );
+    /// The CSV text (header + one line per sample, [`crate::io::csvfile`]), in the
+    /// recording's column names and units.
+    pub fn to_csv(&self) -> Result<String, csv::Error> {
+        /// One sample in the export's units.
+        #[derive(serde::Serialize)]
+        struct Sample {
+            time_s: f64,
+            collective_pct: f64,
+            lon_cyclic_pct: f64,
+            lat_cyclic_pct: f64,
+            pedal_pct: f64,
+            p_deg_s: f64,
+            q_deg_s: f64,
+            r_deg_s: f64,
+            roll_deg: f64,
+            pitch_deg: f64,
+            yaw_deg: f64,
+            climb_m_s: f64,
         }
-        s
+        let d = f64::to_degrees;
+        crate::io::csvfile::write_rows(
+            &[],
+            (0..self.len()).map(|k| {
+                let (u, r, e) = (self.inputs[k], self.rates[k], self.euler[k]);
+                Sample {
+                    time_s: self.time[k],
+                    collective_pct: u[0],
+                    lon_cyclic_pct: u[1],
+                    lat_cyclic_pct: u[2],
+                    pedal_pct: u[3],
+                    p_deg_s: d(r[0]),
+                    q_deg_s: d(r[1]),
+                    r_deg_s: d(r[2]),
+                    roll_deg: d(e[0]),
+                    pitch_deg: d(e[1]),
+                    yaw_deg: d(e[2]),
+                    climb_m_s: self.climb_rate[k],
+                }
+            }),
+        )
     }
 }
 

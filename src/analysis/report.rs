@@ -392,7 +392,7 @@ impl HqReport {
             .chain(self.captures.iter().map(|r| ("capture", r)).enumerate())
         {
             let path = dir.join(format!("records/{kind}_{i}.csv"));
-            write_whole(&path, r.to_csv().as_bytes())?;
+            write_whole(&path, r.to_csv()?.as_bytes())?;
         }
         for (name, fig) in self.figures() {
             fig.save(dir, name, figures)?;

@@ -41,17 +41,8 @@ pub const MIN_COHERENCE: f64 = 0.6;
 /// The band compared (rad/s): the issue's, inside the data's coherent range.
 pub const BAND_RAD_S: (f64, f64) = (1.5, 10.0);
 
-/// A flight-test data file that cannot be read.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{file}:{line}: {reason}")]
-pub struct DataError {
-    /// File name.
-    pub file: String,
-    /// 1-based line.
-    pub line: usize,
-    /// What is wrong.
-    pub reason: String,
-}
+/// A flight-test data file that cannot be read (file, line, the column and what is wrong).
+pub type DataError = crate::io::csvfile::CsvError;
 
 /// One digitized point: `series`/`response`, `quantity`, x, y and flag.
 #[derive(Debug, Clone, PartialEq)]
@@ -70,74 +61,63 @@ pub struct DataPoint {
     pub flag: String,
 }
 
-/// Parses a flight-test CSV (`#` citation lines, one header line). Fletcher's layout is
-/// `response,quantity,frequency_rad_s,value,flag`; Ballin's
-/// `panel,quantity,unit,x_quantity,x_unit,series,x,y,flag`.
+/// A row of Fletcher's layout: `response,quantity,frequency_rad_s,value,flag`.
+#[derive(serde::Deserialize)]
+struct FletcherRow {
+    response: String,
+    quantity: String,
+    frequency_rad_s: f64,
+    value: f64,
+    #[serde(default)]
+    flag: String,
+}
+
+/// A row of Ballin's layout: `panel,quantity,unit,x_quantity,x_unit,series,x,y,flag` (the
+/// unit columns are for people).
+#[derive(serde::Deserialize)]
+struct BallinRow {
+    panel: String,
+    quantity: String,
+    series: String,
+    x: f64,
+    y: f64,
+    #[serde(default)]
+    flag: String,
+}
+
+/// Parses a flight-test CSV ([`crate::io::csvfile`]: `#` citation lines, one header line,
+/// columns by name): Fletcher's layout when the header has a `response` column, else
+/// Ballin's (as the TM-85890 table is written).
 pub fn parse_data(text: &str, file: &str) -> Result<Vec<DataPoint>, DataError> {
-    let err = |line: usize, reason: String| DataError {
-        file: file.into(),
-        line,
-        reason,
-    };
-    let mut header: Option<Vec<String>> = None;
-    let mut out = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        let Some(h) = &header else {
-            header = Some(cells.iter().map(|c| c.to_string()).collect());
-            continue;
-        };
-        if cells.len() != h.len() {
-            return Err(err(
-                i + 1,
-                format!("{} fields, the header has {}", cells.len(), h.len()),
-            ));
-        }
-        let col = |name: &str| h.iter().position(|c| c == name).map(|j| cells[j]);
-        let num = |name: &str| -> Result<f64, DataError> {
-            let v = col(name).ok_or_else(|| err(i + 1, format!("no column '{name}'")))?;
-            v.parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| {
-                    err(
-                        i + 1,
-                        format!("column '{name}': '{v}' is not a finite number"),
-                    )
-                })
-        };
-        let (group, x, y, series) = if h.iter().any(|c| c == "response") {
-            (
-                col("response"),
-                num("frequency_rad_s")?,
-                num("value")?,
-                "flight",
-            )
-        } else {
-            (
-                col("panel"),
-                num("x")?,
-                num("y")?,
-                col("series").unwrap_or(""),
-            )
-        };
-        out.push(DataPoint {
-            group: group.unwrap_or("").to_string(),
-            quantity: col("quantity").unwrap_or("").to_string(),
-            series: series.to_string(),
-            x,
-            y,
-            flag: col("flag").unwrap_or("").to_string(),
-        });
-    }
-    if out.is_empty() {
-        return Err(err(0, "no data rows".into()));
-    }
-    Ok(out)
+    use crate::io::csvfile::{headers, read_rows, reader};
+    let fletcher = headers(&mut reader(text), file)?
+        .iter()
+        .any(|c| c == "response");
+    Ok(if fletcher {
+        read_rows::<FletcherRow>(text, file)?
+            .into_iter()
+            .map(|(_, r)| DataPoint {
+                group: r.response,
+                quantity: r.quantity,
+                series: "flight".into(),
+                x: r.frequency_rad_s,
+                y: r.value,
+                flag: r.flag,
+            })
+            .collect()
+    } else {
+        read_rows::<BallinRow>(text, file)?
+            .into_iter()
+            .map(|(_, r)| DataPoint {
+                group: r.panel,
+                quantity: r.quantity,
+                series: r.series,
+                x: r.x,
+                y: r.y,
+                flag: r.flag,
+            })
+            .collect()
+    })
 }
 
 /// Linear interpolation of `pts` (sorted by x) at `x`, in log x when `log_x`; `None` outside.

@@ -115,10 +115,11 @@ pub fn print_table<T: serde::Serialize>(
     match format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(rows)?)?,
         Format::Csv => {
-            writeln!(out, "{}", columns.join(","))?;
+            let mut t = crate::io::csvfile::Table::new(columns.iter().copied());
             for r in cells {
-                writeln!(out, "{}", r.join(","))?;
+                t.push(r.iter().map(String::as_str));
             }
+            write!(out, "{}", t.to_csv()?)?;
         }
         Format::Table => {
             let widths: Vec<usize> = columns.iter().map(|c| c.len().max(8) + 1).collect();

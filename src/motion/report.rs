@@ -231,34 +231,49 @@ pub fn summarise(rows: &[CueRow], platform: &Platform, dt: f64) -> CueReport {
 
 /// `cues.csv`: per step the aircraft cue, the platform command and the delivered cue (and the
 /// leg lengths of a hexapod), SI units in the column names.
-pub fn cues_csv(rows: &[CueRow]) -> String {
-    use std::fmt::Write;
-    let mut s = String::from(
-        "time_s,ac_fx_m_s2,ac_fy_m_s2,ac_fz_m_s2,ac_p_rad_s,ac_q_rad_s,ac_r_rad_s,\
-cmd_surge_m,cmd_sway_m,cmd_heave_m,cmd_roll_rad,cmd_pitch_rad,cmd_yaw_rad,\
-del_fx_m_s2,del_fy_m_s2,del_fz_m_s2,del_p_rad_s,del_q_rad_s,del_r_rad_s",
+pub fn cues_csv(rows: &[CueRow]) -> Result<String, csv::Error> {
+    use crate::io::csvfile::Table;
+    let legs = rows.first().map_or(0, |r| r.legs.len());
+    let mut t = Table::new(
+        [
+            "time_s",
+            "ac_fx_m_s2",
+            "ac_fy_m_s2",
+            "ac_fz_m_s2",
+            "ac_p_rad_s",
+            "ac_q_rad_s",
+            "ac_r_rad_s",
+            "cmd_surge_m",
+            "cmd_sway_m",
+            "cmd_heave_m",
+            "cmd_roll_rad",
+            "cmd_pitch_rad",
+            "cmd_yaw_rad",
+            "del_fx_m_s2",
+            "del_fy_m_s2",
+            "del_fz_m_s2",
+            "del_p_rad_s",
+            "del_q_rad_s",
+            "del_r_rad_s",
+        ]
+        .map(String::from)
+        .into_iter()
+        .chain((1..=legs).map(|i| format!("leg{i}_m"))),
     );
-    for i in 0..rows.first().map_or(0, |r| r.legs.len()) {
-        let _ = write!(s, ",leg{}_m", i + 1);
-    }
-    s.push('\n');
     for r in rows {
         let c = &r.aircraft;
         let d = &r.command;
-        let _ = write!(s, "{}", c.time);
-        let vals: [f64; 18] = std::array::from_fn(|k| match k {
-            0..=2 => c.specific_force[k],
-            3..=5 => c.angular_rate[k - 3],
-            6..=11 => d.pose[k - 6],
-            12..=14 => d.delivered_specific_force[k - 12],
-            _ => d.delivered_angular_rate[k - 15],
+        let vals: [f64; 19] = std::array::from_fn(|k| match k {
+            0 => c.time,
+            1..=3 => c.specific_force[k - 1],
+            4..=6 => c.angular_rate[k - 4],
+            7..=12 => d.pose[k - 7],
+            13..=15 => d.delivered_specific_force[k - 13],
+            _ => d.delivered_angular_rate[k - 16],
         });
-        for x in vals.iter().chain(&r.legs) {
-            let _ = write!(s, ",{x}");
-        }
-        s.push('\n');
+        t.push(vals.iter().chain(&r.legs).map(|&x| Table::num(x)));
     }
-    s
+    t.to_csv()
 }
 
 /// The poses of `rows` (for figures).
@@ -269,32 +284,49 @@ pub fn poses(rows: &[CueRow]) -> Vec<Pose> {
 impl CueReport {
     /// The summary as `format` shows it: aligned text, JSON, or CSV (one row per axis, then
     /// one per actuator).
-    pub fn render(&self, format: crate::io::table::Format) -> Result<String, serde_json::Error> {
+    pub fn render(&self, format: crate::io::table::Format) -> anyhow::Result<String> {
         use crate::io::table::Format;
-        use std::fmt::Write;
         Ok(match format {
             Format::Table => self.to_table(),
             Format::Json => serde_json::to_string_pretty(self)? + "\n",
             Format::Csv => {
-                let mut t = String::from(
-                    "kind,name,unit,rms_error,peak_error,false_cues,peak,limit,use_ratio\n",
-                );
-                for a in &self.axes {
-                    let _ = writeln!(
-                        t,
-                        "axis,{},{},{},{},{},,,",
-                        a.axis, a.unit, a.rms_error, a.peak_error, a.false_cues
-                    );
+                /// A row of the summary's CSV: an axis, an actuator or the verdict.
+                #[derive(Serialize, Default)]
+                struct SummaryRow<'a> {
+                    kind: &'a str,
+                    name: String,
+                    unit: &'a str,
+                    rms_error: Option<f64>,
+                    peak_error: Option<f64>,
+                    false_cues: Option<usize>,
+                    peak: Option<f64>,
+                    limit: Option<f64>,
+                    use_ratio: Option<f64>,
                 }
-                for u in &self.workspace {
-                    let _ = writeln!(
-                        t,
-                        "actuator,{},{},,,,{},{},{}",
-                        u.name, u.unit, u.peak, u.limit, u.use_ratio
-                    );
-                }
-                let _ = writeln!(t, "within_limits,{},,,,,,,", self.within_limits);
-                t
+                let axes = self.axes.iter().map(|a| SummaryRow {
+                    kind: "axis",
+                    name: a.axis.clone(),
+                    unit: &a.unit,
+                    rms_error: Some(a.rms_error),
+                    peak_error: Some(a.peak_error),
+                    false_cues: Some(a.false_cues),
+                    ..Default::default()
+                });
+                let actuators = self.workspace.iter().map(|u| SummaryRow {
+                    kind: "actuator",
+                    name: u.name.clone(),
+                    unit: &u.unit,
+                    peak: Some(u.peak),
+                    limit: Some(u.limit),
+                    use_ratio: Some(u.use_ratio),
+                    ..Default::default()
+                });
+                let verdict = SummaryRow {
+                    kind: "within_limits",
+                    name: self.within_limits.to_string(),
+                    ..Default::default()
+                };
+                crate::io::csvfile::write_rows(&[], axes.chain(actuators).chain([verdict]))?
             }
         })
     }
@@ -351,7 +383,7 @@ pub fn write_outputs(
         .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
     let mut out = Vec::new();
     for (name, bytes) in [
-        ("cues.csv", cues_csv(rows).into_bytes()),
+        ("cues.csv", cues_csv(rows)?.into_bytes()),
         (
             "summary.json",
             (serde_json::to_string_pretty(report)? + "\n").into_bytes(),

@@ -110,7 +110,7 @@ impl BackgroundRecorder {
                 }
                 // The physics side went away without finishing (a panic): keep what was
                 // written, with no end marker, so the file reads as cut off.
-                rec.out.flush()
+                rec.flush()
             },
         )?;
         Ok(Self {

@@ -337,9 +337,14 @@ pub enum RecordError {
     },
 }
 
-/// Streams rows to a writer.
+/// Streams rows to a writer: the `#` header lines, then the column header and one line per
+/// row formatted by the `csv` writer, with `# reset` and `# end` lines written between.
 pub struct Recorder<W: Write> {
     out: W,
+    /// Formats each row (quoting a field that needs it) into a buffer of one row, which is
+    /// then written to `out` in one `write_all`, as the rows were before the csv crate: a
+    /// failed write leaves no part of a row in the file, and the end marker still follows.
+    csv: csv::Writer<RowBuf>,
     rows: u64,
     bytes: u64,
     /// Why the run stopped early ([`Sink::stopped`]), for the end marker.
@@ -348,7 +353,9 @@ pub struct Recorder<W: Write> {
     rows_since_flush: usize,
     wheel_offset: f64,
     /// The row being formatted (reused).
-    line: Vec<u8>,
+    record: csv::ByteRecord,
+    /// The phase and event fields being formatted (reused).
+    text: Vec<u8>,
     /// Steps per row ([`Meta::output_every`]) and steps seen since the start or a reset.
     every: u64,
     seen: u64,
@@ -382,17 +389,24 @@ impl<W: Write> Recorder<W> {
         for (k, v) in &meta.extra {
             writeln!(out, "# {k} = {v}")?;
         }
-        writeln!(out, "{}", COLUMNS.join(","))?;
+        let mut csv = csv::WriterBuilder::new()
+            .has_headers(false)
+            .from_writer(RowBuf::default());
+        csv.write_record(COLUMNS)?;
+        csv.flush()?;
+        out.write_all(&csv.get_ref().0.take())?;
         out.flush()?;
         Ok(Self {
             out,
+            csv,
             rows: 0,
             bytes: 0,
             stopped: None,
             ended: false,
             rows_since_flush: 0,
             wheel_offset: heli.params().gear.cg_above_wheels,
-            line: Vec::with_capacity(2048),
+            record: csv::ByteRecord::with_capacity(2048, COLUMNS.len()),
+            text: Vec::with_capacity(64),
             every: u64::from(meta.output_every()),
             seen: 0,
             pending: Events::NONE,
@@ -437,43 +451,54 @@ impl<W: Write> Recorder<W> {
             merged.push(*e);
         }
         let events = &merged;
-        // One reused buffer, shortest round-trip digits (zmij: parsing them gives the same
-        // f64 bit for bit), one write per row: no allocation per value or row. Zeros (a third
-        // of a hover row: calm wind, unloaded gear) skip the formatter: "0.0" and "-0.0" are
-        // its own digits for them.
-        let line = &mut self.line;
-        line.clear();
+        // One reused record, shortest round-trip digits (zmij: parsing them gives the same
+        // f64 bit for bit), one csv write per row: no allocation per value or row. Zeros (a
+        // third of a hover row: calm wind, unloaded gear) skip the formatter: "0.0" and "-0.0"
+        // are its own digits for them.
+        let record = &mut self.record;
+        record.clear();
         let mut digits = zmij::Buffer::new();
         for &v in values {
             if v == 0.0 {
-                line.extend_from_slice(if v.is_sign_negative() {
-                    b"-0.0,"
+                record.push_field(if v.is_sign_negative() {
+                    b"-0.0"
                 } else {
-                    b"0.0,"
+                    b"0.0"
                 });
             } else {
-                line.extend_from_slice(digits.format(v).as_bytes());
-                line.push(b',');
+                record.push_field(digits.format(v).as_bytes());
             }
         }
-        line.extend(phase.bytes().map(|c| {
-            if matches!(c, b',' | b'\n' | b'\r') {
-                b' '
-            } else {
-                c
-            }
-        }));
-        line.push(b',');
-        write!(line, "{events}")?;
-        line.push(b'\n');
+        // The phase with line ends blanked (a recording's lines are its records); a comma
+        // or quote in it is quoted by the writer.
+        let text = &mut self.text;
+        text.clear();
+        text.extend(
+            phase
+                .bytes()
+                .map(|c| if matches!(c, b'\n' | b'\r') { b' ' } else { c }),
+        );
+        record.push_field(text);
+        text.clear();
+        write!(text, "{events}")?;
+        record.push_field(text);
+        self.csv.write_byte_record(record)?;
+        self.csv.flush()?;
+        let cell = &self.csv.get_ref().0;
+        let mut line = cell.take();
         self.bytes += line.len() as u64;
-        if self.bytes > WRITE_LIMIT {
-            return Err(std::io::Error::other(format!(
+        let written = if self.bytes > WRITE_LIMIT {
+            Err(std::io::Error::other(format!(
                 "the recording reached {} MB, the most rotorsim reads back; the run stops here",
                 WRITE_LIMIT / 1_000_000
-            )));
-        }
-        self.out.write_all(line)?;
+            )))
+        } else {
+            self.out.write_all(&line)
+        };
+        // The buffer goes back, emptied, for the next row (no allocation per row).
+        line.clear();
+        cell.set(line);
+        written?;
         self.rows += 1;
         self.rows_since_flush += 1;
         if self.rows_since_flush >= FLUSH_EVERY {
@@ -509,6 +534,11 @@ impl<W: Write> Recorder<W> {
         self.out.flush()
     }
 
+    /// Writes what is buffered to the file, with no end marker.
+    pub(crate) fn flush(&mut self) -> std::io::Result<()> {
+        self.out.flush()
+    }
+
     /// Writes the end marker, flushes and returns the writer.
     pub fn finish(mut self) -> std::io::Result<W> {
         self.end()?;
@@ -516,141 +546,198 @@ impl<W: Write> Recorder<W> {
     }
 }
 
+/// What the csv writer of a recording formats into: one row, taken out by the recorder
+/// (a `Cell`: the writer lends only a shared reference to it).
+#[derive(Default)]
+struct RowBuf(std::cell::Cell<Vec<u8>>);
+
+impl Write for RowBuf {
+    fn write(&mut self, bytes: &[u8]) -> std::io::Result<usize> {
+        self.0.get_mut().extend_from_slice(bytes);
+        Ok(bytes.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
 /// Parses a recording; `file` names it in errors.
+///
+/// Two passes over the text: the `#` lines (not CSV: metadata before the column header,
+/// `# reset` and `# end` lines among the rows, ratings after them), then the rows through the
+/// `csv` reader ([`crate::io::csvfile`]), columns found by name in the header line. The last
+/// line of a file that does not end in a newline was cut off mid-write: it is dropped and the
+/// recording marked `truncated`.
 pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
+    use crate::io::csvfile;
     // Reasons quote file content: keep them short, whatever the file holds.
-    let err = |line: usize, reason: String| RecordError::Line {
+    let err = |line: u64, reason: String| RecordError::Line {
         file: file.to_string(),
-        line,
+        line: line as usize,
         reason: excerpt(&reason, 300),
     };
     let mut meta = Meta::default();
-    let mut header: Option<(usize, Vec<&str>)> = None;
-    let mut rows = Vec::new();
     let mut truncated = false;
     let mut course_hash = None;
     let mut end = None;
-    let mut resets = 0;
     let ends_with_newline = text.ends_with('\n');
-    let lines: Vec<&str> = text.lines().collect();
+    // Pass 1: the `#` lines, and where the column header and the last line are.
+    let mut header_line: Option<u64> = None;
+    let mut reset_lines: Vec<u64> = Vec::new();
+    let mut last_line = 0;
     let mut version_seen = false;
-    for (i, raw) in lines.iter().enumerate() {
-        let line_no = i + 1;
+    let mut lines = text.lines().enumerate().peekable();
+    while let Some((i, raw)) = lines.next() {
+        let line_no = i as u64 + 1;
+        last_line = line_no;
         let line = raw.trim_end_matches('\r');
         if line.trim().is_empty() {
             continue;
         }
-        let is_last = i == lines.len() - 1;
-        if is_last && !ends_with_newline && line.starts_with('#') {
-            // A header or end line cut off mid-write.
+        let Some(rest) = line.strip_prefix('#') else {
+            if header_line.is_none() && !version_seen {
+                return Err(err(line_no, "no '# format_version = N' line before the column header: not a rotorsim recording".into()));
+            }
+            header_line.get_or_insert(line_no);
+            continue;
+        };
+        if lines.peek().is_none() && !ends_with_newline {
+            // A header, reset or end line cut off mid-write.
             truncated = true;
             break;
         }
-        if let Some(rest) = line.strip_prefix('#') {
-            if let Some((k, v)) = rest.split_once('=') {
-                let (k, v) = (k.trim(), v.trim());
-                match k {
-                    "format_version" => {
-                        let n: u32 = v.parse().map_err(|_| {
-                            err(line_no, format!("format_version '{v}' is not a number"))
-                        })?;
-                        if n != FORMAT_VERSION {
-                            return Err(err(
-                                line_no,
-                                format!(
-                                    "format version {n} is not supported (this rotorsim reads version {FORMAT_VERSION}); re-record or use a matching rotorsim"
-                                ),
-                            ));
-                        }
-                        meta.format_version = n;
-                        version_seen = true;
-                    }
-                    "rotorsim_version" => meta.rotorsim_version = v.into(),
-                    "model_config_hash" => meta.model_config_hash = v.into(),
-                    "model_config" => meta.model_config = v.into(),
-                    "dt_s" => {
-                        meta.dt_s = v
-                            .parse()
-                            .ok()
-                            .filter(|x: &f64| x.is_finite() && *x > 0.0)
-                            .ok_or_else(|| {
-                                err(line_no, format!("dt_s '{v}' is not a positive number"))
-                            })?
-                    }
-                    "course" => meta.course = v.into(),
-                    "course_hash" => course_hash = Some(v.to_string()),
-                    "course_toml" => {
-                        meta.course_toml = v
-                            .strip_prefix('"')
-                            .and_then(|v| v.strip_suffix('"'))
-                            .and_then(unescape)
-                            .ok_or_else(|| {
-                                err(line_no, "course_toml is not a quoted, escaped text".into())
-                            })?
-                    }
-                    // The host reset the run (fly's R): the last attempt is the recording;
-                    // the earlier ones stay in the file.
-                    "reset" if header.is_some() => {
-                        resets += 1;
-                        rows.clear();
-                    }
-                    "end" if v.starts_with("complete") || v.starts_with("stopped") => {
-                        end = Some(v.to_string())
-                    }
-                    "start" => meta.start = v.into(),
-                    "seed" => {
-                        meta.seed = v
-                            .parse()
-                            .map_err(|_| err(line_no, format!("seed '{v}' is not an integer")))?
-                    }
-                    "source" => meta.source = v.into(),
-                    "output_every" if !v.parse::<u32>().is_ok_and(|n| n >= 1) => {
-                        return Err(err(
-                            line_no,
-                            format!("output_every '{v}' is not a whole number of steps >= 1"),
-                        ));
-                    }
-                    _ => meta.extra.push((k.to_string(), v.to_string())),
-                }
-            }
+        let Some((k, v)) = rest.split_once('=') else {
             continue;
-        }
-        let fields: Vec<&str> = line.split(',').collect();
-        let Some((_, cols)) = &header else {
-            if !version_seen {
-                return Err(err(line_no, "no '# format_version = N' line before the column header: not a rotorsim recording".into()));
-            }
-            for (j, c) in COLUMNS.iter().enumerate() {
-                if fields.get(j).map(|f| f.trim()) != Some(*c) {
+        };
+        let (k, v) = (k.trim(), v.trim());
+        match k {
+            "format_version" => {
+                let n: u32 = v
+                    .parse()
+                    .map_err(|_| err(line_no, format!("format_version '{v}' is not a number")))?;
+                if n != FORMAT_VERSION {
                     return Err(err(
                         line_no,
                         format!(
-                            "column {} should be '{c}', found '{}'",
-                            j + 1,
-                            fields.get(j).unwrap_or(&"")
+                            "format version {n} is not supported (this rotorsim reads version {FORMAT_VERSION}); re-record or use a matching rotorsim"
                         ),
                     ));
                 }
+                meta.format_version = n;
+                version_seen = true;
             }
-            header = Some((line_no, fields));
-            continue;
-        };
-        if fields.len() != cols.len() {
-            if is_last && !ends_with_newline {
+            "rotorsim_version" => meta.rotorsim_version = v.into(),
+            "model_config_hash" => meta.model_config_hash = v.into(),
+            "model_config" => meta.model_config = v.into(),
+            "dt_s" => {
+                meta.dt_s = v
+                    .parse()
+                    .ok()
+                    .filter(|x: &f64| x.is_finite() && *x > 0.0)
+                    .ok_or_else(|| err(line_no, format!("dt_s '{v}' is not a positive number")))?
+            }
+            "course" => meta.course = v.into(),
+            "course_hash" => course_hash = Some(v.to_string()),
+            "course_toml" => {
+                meta.course_toml = v
+                    .strip_prefix('"')
+                    .and_then(|v| v.strip_suffix('"'))
+                    .and_then(unescape)
+                    .ok_or_else(|| {
+                        err(line_no, "course_toml is not a quoted, escaped text".into())
+                    })?
+            }
+            // The host reset the run (fly's R): the last attempt is the recording; the
+            // earlier ones stay in the file.
+            "reset" if header_line.is_some() => reset_lines.push(line_no),
+            "end" if v.starts_with("complete") || v.starts_with("stopped") => {
+                end = Some(v.to_string())
+            }
+            "start" => meta.start = v.into(),
+            "seed" => {
+                meta.seed = v
+                    .parse()
+                    .map_err(|_| err(line_no, format!("seed '{v}' is not an integer")))?
+            }
+            "source" => meta.source = v.into(),
+            "output_every" if !v.parse::<u32>().is_ok_and(|n| n >= 1) => {
+                return Err(err(
+                    line_no,
+                    format!("output_every '{v}' is not a whole number of steps >= 1"),
+                ));
+            }
+            _ => meta.extra.push((k.to_string(), v.to_string())),
+        }
+    }
+    let no_rows = || RecordError::File {
+        file: file.into(),
+        reason: "the recording holds no complete data row".into(),
+    };
+    let Some(header_line) = header_line else {
+        return Err(RecordError::File {
+            file: file.into(),
+            reason: "no column header line: empty or not a rotorsim recording".into(),
+        });
+    };
+    if header_line == last_line && !ends_with_newline {
+        return Err(no_rows());
+    }
+    // Pass 2: the rows.
+    let lines = csvfile::Lines::new(text);
+    let mut rd = csvfile::untrimmed_reader(text);
+    let headers = csvfile::headers(&mut rd, file).map_err(|e| err(e.line, e.reason))?;
+    let mut index = [0usize; COLUMNS.len()];
+    for (slot, c) in index.iter_mut().zip(COLUMNS) {
+        *slot = headers.iter().position(|h| h.trim() == c).ok_or_else(|| {
+            err(
+                header_line,
+                format!(
+                    "the column header has no column '{c}' (format version {FORMAT_VERSION} names {} columns): re-record, or restore the header line",
+                    COLUMNS.len()
+                ),
+            )
+        })?;
+    }
+    let mut rows: Vec<Row> = Vec::new();
+    let mut resets = 0;
+    // Bytes, not strings: the text is UTF-8 already; a field is checked where it is used.
+    let mut record = csv::ByteRecord::new();
+    fn field<'r>(record: &'r csv::ByteRecord, index: &[usize], j: usize) -> &'r str {
+        std::str::from_utf8(&record[index[j]]).unwrap_or("\u{fffd}")
+    }
+    loop {
+        match rd.read_byte_record(&mut record) {
+            Ok(true) => {}
+            Ok(false) => break,
+            Err(e) => {
+                let e = csvfile::describe(&e, file, &headers, &lines);
+                return Err(err(e.line, e.reason));
+            }
+        }
+        let line_no = lines.at(record.position());
+        while reset_lines.get(resets).is_some_and(|&r| r < line_no) {
+            resets += 1;
+            rows.clear();
+        }
+        let cut = line_no == last_line && !ends_with_newline;
+        if record.len() != headers.len() {
+            if cut {
                 truncated = true;
                 break;
             }
             return Err(err(
                 line_no,
-                format!("{} fields, the header has {}", fields.len(), cols.len()),
+                format!("{} fields, the header has {}", record.len(), headers.len()),
             ));
         }
         let mut v = [0.0f64; NUMERIC];
         for (j, x) in v.iter_mut().enumerate() {
-            let f = fields[j].trim();
-            let parsed: f64 = match f.parse() {
+            let f = field(&record, &index, j);
+            // Trimmed only when needed: rotorsim writes no spaces, a hand-edited file may.
+            let parsed: f64 = match f.parse().or_else(|_| f.trim().parse()) {
                 Ok(p) => p,
-                Err(_) if is_last && !ends_with_newline => {
+                Err(_) if cut => {
                     truncated = true;
                     break;
                 }
@@ -672,10 +759,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             }
             *x = parsed;
         }
-        if truncated {
-            break;
-        }
-        if is_last && !ends_with_newline {
+        if truncated || cut {
             truncated = true;
             break;
         }
@@ -706,17 +790,16 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             ));
         }
         let engines_failed = [mask == 1.0 || mask == 3.0, mask >= 2.0];
-        if let Some(prev) = rows.last() {
-            let prev: &Row = prev;
-            if state.time <= prev.state.time {
-                return Err(err(
-                    line_no,
-                    format!(
-                        "time {} s does not increase (previous row {} s)",
-                        state.time, prev.state.time
-                    ),
-                ));
-            }
+        if let Some(prev) = rows.last()
+            && state.time <= prev.state.time
+        {
+            return Err(err(
+                line_no,
+                format!(
+                    "time {} s does not increase (previous row {} s)",
+                    state.time, prev.state.time
+                ),
+            ));
         }
         rows.push(Row {
             state,
@@ -727,25 +810,19 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             heading_rad: v[30].to_radians(),
             wheel_height_m: v[32],
             flapping: [v[33], v[34], v[35]],
-            phase: fields[NUMERIC].to_string(),
-            events: fields[NUMERIC + 1]
-                .parse()
-                .map_err(|e: crate::session::EventParseError| {
-                    err(line_no, format!("column 'event': {e}"))
-                })?,
+            phase: field(&record, &index, NUMERIC).trim().to_string(),
+            events: field(&record, &index, NUMERIC + 1).trim().parse().map_err(
+                |e: crate::session::EventParseError| err(line_no, format!("column 'event': {e}")),
+            )?,
         });
     }
-    if header.is_none() {
-        return Err(RecordError::File {
-            file: file.into(),
-            reason: "no column header line: empty or not a rotorsim recording".into(),
-        });
+    // Resets after the last row read.
+    if reset_lines.len() > resets {
+        resets = reset_lines.len();
+        rows.clear();
     }
     if rows.is_empty() {
-        return Err(RecordError::File {
-            file: file.into(),
-            reason: "the recording holds no complete data row".into(),
-        });
+        return Err(no_rows());
     }
     if course_hash.as_deref()
         != (!meta.course_toml.is_empty())

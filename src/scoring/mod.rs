@@ -348,7 +348,7 @@ impl Score {
         format: crate::io::table::Format,
         ratings: &[&str],
         incomplete: Option<&str>,
-    ) -> Result<String, serde_json::Error> {
+    ) -> anyhow::Result<String> {
         use crate::io::table::Format;
         let warning = incomplete.map(|w| format!("warning: the recording is incomplete: {w}\n"));
         Ok(match format {
@@ -359,31 +359,43 @@ impl Score {
                 serde_json::to_string_pretty(&v)? + "\n"
             }
             Format::Table => warning.unwrap_or_default() + &self.to_table(ratings),
-            Format::Csv => self.to_csv(),
+            Format::Csv => self.to_csv()?,
         })
     }
 
     /// One CSV row per criterion (header first), then an `overall` row: the criteria columns
-    /// of [`Score::to_table`], machine-readable.
-    pub fn to_csv(&self) -> String {
-        use std::fmt::Write;
-        let mut t = String::from("criterion,desired,adequate,worst,at_s,result,unit\n");
-        let clean = |s: &str| s.replace([',', '\n', '\r'], " ");
-        for c in &self.criteria {
-            let _ = writeln!(
-                t,
-                "{},{},{},{},{},{},{}",
-                clean(&c.name),
-                c.limit_desired,
-                c.limit_adequate,
-                c.worst,
-                c.at_s,
-                c.result,
-                clean(&c.unit)
-            );
+    /// of [`Score::to_table`], machine-readable ([`crate::io::csvfile`]).
+    pub fn to_csv(&self) -> Result<String, csv::Error> {
+        /// A row of the score's CSV (the overall row has only `criterion` and `result`).
+        #[derive(Serialize)]
+        struct ScoreRow<'a> {
+            criterion: &'a str,
+            desired: Option<f64>,
+            adequate: Option<f64>,
+            worst: Option<f64>,
+            at_s: Option<f64>,
+            result: Rating,
+            unit: &'a str,
         }
-        let _ = writeln!(t, "overall,,,,,{},", self.overall);
-        t
+        let rows = self.criteria.iter().map(|c| ScoreRow {
+            criterion: &c.name,
+            desired: Some(c.limit_desired),
+            adequate: Some(c.limit_adequate),
+            worst: Some(c.worst),
+            at_s: Some(c.at_s),
+            result: c.result,
+            unit: &c.unit,
+        });
+        let overall = ScoreRow {
+            criterion: "overall",
+            desired: None,
+            adequate: None,
+            worst: None,
+            at_s: None,
+            result: self.overall,
+            unit: "",
+        };
+        crate::io::csvfile::write_rows(&[], rows.chain([overall]))
     }
 }
 

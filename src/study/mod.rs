@@ -512,44 +512,54 @@ pub fn run_study(
 /// `summary.csv`: one row per run (conditions, result, each criterion's worst value and
 /// result, the recording, the error). Numbers in shortest round-trip form; no timings, so the
 /// file does not depend on how many jobs flew it.
-pub fn summary_csv(study: &Study, results: &[RunResult]) -> String {
-    use std::fmt::Write;
-    let criteria: Vec<String> = study
+pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::Error> {
+    use crate::io::csvfile::Table;
+    let criteria: Vec<&str> = study
         .course
         .tolerances
         .iter()
-        .map(|t| t.quantity.clone())
+        .map(|t| t.quantity.as_str())
         .collect();
-    let clean = |s: &str| s.replace([',', '\n', '\r', '"'], " ");
-    let mut t = String::from(
-        "run,turbulence,turbulence_seed,weight_kg,density_altitude_ft,cg_fs_in,cg_wl_in,pilot_speed_scale,pilot_gain_scale,status,overall,route_finished_s,duration_s",
-    );
+    let mut header: Vec<String> = [
+        "run",
+        "turbulence",
+        "turbulence_seed",
+        "weight_kg",
+        "density_altitude_ft",
+        "cg_fs_in",
+        "cg_wl_in",
+        "pilot_speed_scale",
+        "pilot_gain_scale",
+        "status",
+        "overall",
+        "route_finished_s",
+        "duration_s",
+    ]
+    .map(String::from)
+    .into();
     for c in &criteria {
-        let c = clean(c);
-        let _ = write!(t, ",{c}_worst,{c}_result");
+        header.extend([format!("{c}_worst"), format!("{c}_result")]);
     }
-    t.push_str(",recording,error\n");
-    let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+    header.extend(["recording".into(), "error".into()]);
+    let mut t = Table::new(header);
     for r in results {
         let s = &r.spec;
         let c = &s.conditions;
-        let _ = write!(
-            t,
-            "{},{},{},{},{},{},{},{},{}",
-            s.index,
-            s.turbulence.map_or("none", |i| i.as_str()),
+        let mut row = vec![
+            s.index.to_string(),
+            s.turbulence.map_or("none", |i| i.as_str()).to_string(),
             if s.turbulence.is_some() {
                 s.turbulence_seed.to_string()
             } else {
                 String::new()
             },
-            opt(c.weight_kg),
-            opt(c.density_altitude_ft),
-            opt(c.cg_fs_in),
-            opt(c.cg_wl_in),
-            s.pilot_speed_scale,
-            s.pilot_gain_scale,
-        );
+            Table::num(c.weight_kg),
+            Table::num(c.density_altitude_ft),
+            Table::num(c.cg_fs_in),
+            Table::num(c.cg_wl_in),
+            Table::num(s.pilot_speed_scale),
+            Table::num(s.pilot_gain_scale),
+        ];
         let file = r
             .recording
             .as_ref()
@@ -558,39 +568,37 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> String {
             .unwrap_or_default();
         match &r.outcome {
             Ok(o) => {
-                let _ = write!(
-                    t,
-                    ",ok,{},{},{}",
-                    o.score.overall,
-                    opt(o.route_finished_s),
-                    o.duration_s
-                );
+                row.extend([
+                    "ok".to_string(),
+                    o.score.overall.to_string(),
+                    Table::num(o.route_finished_s),
+                    Table::num(o.duration_s),
+                ]);
                 for name in &criteria {
-                    match o.score.criteria.iter().find(|x| &x.name == name) {
-                        Some(x) => {
-                            let _ = write!(t, ",{},{}", x.worst, x.result);
-                        }
-                        None => t.push_str(",,"),
+                    match o.score.criteria.iter().find(|x| x.name == *name) {
+                        Some(x) => row.extend([Table::num(x.worst), x.result.to_string()]),
+                        None => row.extend([String::new(), String::new()]),
                     }
                 }
-                let _ = writeln!(t, ",{},", clean(&file));
+                row.extend([file, String::new()]);
             }
             Err(e) => {
-                let _ = write!(t, ",error,,,");
+                row.extend([
+                    "error".to_string(),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                ]);
                 for _ in &criteria {
-                    t.push_str(",,");
+                    row.extend([String::new(), String::new()]);
                 }
-                // The error in full, quoted as RFC 4180 has it (it may hold commas).
-                let _ = writeln!(
-                    t,
-                    ",{},\"{}\"",
-                    clean(&file),
-                    e.replace('"', "\"\"").replace(['\n', '\r'], " ")
-                );
+                // The error in full (quoted by the writer: it may hold commas).
+                row.extend([file, e.replace(['\n', '\r'], " ")]);
             }
         }
+        t.push(row);
     }
-    t
+    t.to_csv()
 }
 
 /// Counts of desired / adequate / not adequate / failed runs.
@@ -619,7 +627,7 @@ pub fn write_summary(
     figure: crate::viz::figure::FigureFormat,
 ) -> anyhow::Result<[PathBuf; 2]> {
     let csv = dir.join("summary.csv");
-    write_whole(&csv, summary_csv(study, results).as_bytes())?;
+    write_whole(&csv, summary_csv(study, results)?.as_bytes())?;
     let fig = summary_figure(study, results).save(dir, "summary", figure)?;
     Ok([csv, fig])
 }

@@ -31,7 +31,7 @@ fn main() {
             })
         });
         let r = run_study(&study, &config, runs, &dir, jobs, true, &|_, _| {}).expect("study");
-        summaries.push(summary_csv(&study, &r));
+        summaries.push(summary_csv(&study, &r).expect("summary"));
     }
     assert_eq!(summaries[0], summaries[1], "--jobs changed the results");
     let _ = std::fs::remove_dir_all(&dir);

@@ -220,3 +220,137 @@ fn a_thinned_recording_keeps_every_kth_row_and_is_never_replayed() {
     );
     assert!(!d.join("bad.csv").exists());
 }
+
+/// A recording written before the CSV went through the `csv` crate (commit ac698cc, hand-
+/// written rows): `rotorsim autopilot --course hover --start-hover-s 0.03 --max-duration-s
+/// 0.08 --turbulence light` (the course text, phases, an extra metadata line), with a
+/// `# reset` line inserted by hand after row 10 and a rating appended by hand.
+const BEFORE_CSV_CRATE: &str = include_str!("../snapshots/recording_format4_ac698cc.csv");
+
+/// The numbers, phase and events of each data line of `text`.
+fn raw_rows(text: &str) -> Vec<(rotorsim::record::RowValues, String, Events)> {
+    let mut rd = rotorsim::io::csvfile::reader(text);
+    let _ = rd.headers().expect("header");
+    let mut rows = Vec::new();
+    for record in rd.records() {
+        let record = record.expect("record");
+        let mut v = [0.0; rotorsim::record::NUMERIC];
+        for (x, f) in v.iter_mut().zip(record.iter()) {
+            *x = f.parse().expect("number");
+        }
+        let n = rotorsim::record::NUMERIC;
+        rows.push((
+            v,
+            record[n].to_string(),
+            record[n + 1].parse().expect("events"),
+        ));
+    }
+    rows
+}
+
+#[test]
+fn the_csv_writer_writes_the_old_recording_bytes_and_the_reader_reads_them() {
+    let old = BEFORE_CSV_CRATE;
+    let r = parse(old, "old.csv").expect("the old recording reads");
+    assert_eq!(r.resets, 1);
+    assert!(r.incomplete().is_none(), "{:?}", r.incomplete());
+    // Rewritten from its own numbers with the csv-crate writer: the same bytes, line for line.
+    let reset_at = old.find("# reset").expect("reset line");
+    let (first, second) = old.split_at(reset_at);
+    let after_reset = &second[second.find('\n').expect("nl") + 1..];
+    let h = heli();
+    // The rating was appended after the end marker, not written with the header.
+    let mut meta = r.meta.clone();
+    meta.extra.retain(|(k, _)| k != "rating");
+    let mut rec = Recorder::new(Vec::new(), &meta, &h).expect("header");
+    let attempts = [
+        raw_rows(first),
+        raw_rows(&format!("{}\n{after_reset}", COLUMNS.join(","))),
+    ];
+    assert!(attempts.iter().all(|a| a.len() > 3));
+    assert_eq!(attempts[1].len(), r.rows.len());
+    for (k, attempt) in attempts.iter().enumerate() {
+        if k == 1 {
+            rotorsim::session::Sink::reset(&mut rec).expect("reset");
+        }
+        for (v, phase, events) in attempt {
+            rec.write_values(v, phase, events).expect("row");
+        }
+    }
+    let new = String::from_utf8(rec.finish().expect("finish")).expect("utf8");
+    let rating = old.lines().last().expect("rating line");
+    assert!(rating.starts_with("# rating"));
+    let expected = &old[..old.len() - rating.len() - 1];
+    for (i, (a, b)) in new.lines().zip(expected.lines()).enumerate() {
+        assert_eq!(a, b, "line {}", i + 1);
+    }
+    assert_eq!(new, expected);
+    // Every value read is the written digits' f64, bit for bit.
+    for (row, (v, _, _)) in r.rows.iter().zip(&attempts[1]) {
+        assert_eq!(row.state.time.to_bits(), v[0].to_bits());
+        assert_eq!(row.state.velocity_body.x.to_bits(), v[13].to_bits());
+    }
+}
+
+#[test]
+fn columns_are_found_by_name_in_any_order_with_extra_columns() {
+    let (text, _) = recording(20);
+    let original = parse(&text, "run.csv").expect("parse");
+    // Every data line and the header reversed, and a column added by another tool.
+    let edited: String = text
+        .lines()
+        .map(|l| {
+            if l.starts_with('#') {
+                format!("{l}\n")
+            } else {
+                let extra = if l.starts_with("time_s") { "note" } else { "x" };
+                let mut cells: Vec<&str> = l.split(',').rev().collect();
+                cells.insert(3, extra);
+                cells.join(",") + "\n"
+            }
+        })
+        .collect();
+    let reordered = parse(&edited, "edited.csv").expect("reordered columns read");
+    assert_eq!(reordered.rows, original.rows);
+    // A column missing is named.
+    let header = text
+        .lines()
+        .find(|l| l.starts_with("time_s"))
+        .expect("header");
+    let missing = text.replace(header, &header.replace("v_m_s", "v_mps"));
+    let e = parse(&missing, "missing.csv").unwrap_err().to_string();
+    assert!(e.contains("missing.csv:") && e.contains("'v_m_s'"), "{e}");
+}
+
+#[test]
+fn a_phase_with_a_comma_or_quote_is_quoted_and_reads_back() {
+    let h = heli();
+    let env = Environment::default();
+    let t = trim_at(&h, 0.0);
+    let meta = Meta {
+        dt_s: DT,
+        ..Default::default()
+    };
+    let mut rec = Recorder::new(Vec::new(), &meta, &h).expect("header");
+    let phase = "approach, \"low\"\nthen # hover";
+    let mut s = t.state;
+    for _ in 0..3 {
+        let out = h.step(&s, &t.inputs, &env, DT).expect("step");
+        rec.write(&s, &t.inputs, &out.at_start, &env, phase, &Events::NONE)
+            .expect("row");
+        s = out.state;
+    }
+    let text = String::from_utf8(rec.finish().expect("finish")).expect("utf8");
+    assert!(
+        text.contains(",\"approach, \"\"low\"\" then # hover\","),
+        "{text}"
+    );
+    let r = parse(&text, "quoted.csv").expect("parse");
+    assert_eq!(r.rows.len(), 3);
+    // Line ends become spaces (a recording's lines are its records); the rest is kept.
+    assert!(
+        r.rows
+            .iter()
+            .all(|row| row.phase == "approach, \"low\" then # hover")
+    );
+}
