@@ -53,8 +53,8 @@ impl TimeHistory {
         self.climb_rate.push(climb);
     }
 
-    /// The CSV text (header + one line per sample, [`crate::io::csvfile`]), in the
-    /// recording's column names and units.
+    /// The CSV text (header + one line per sample, [`crate::io::csvfile`]; empty for no
+    /// samples), in the recording's column names and units.
     pub fn to_csv(&self) -> Result<String, csv::Error> {
         /// One sample in the export's units.
         #[derive(serde::Serialize)]

@@ -2,8 +2,8 @@
 //!
 //! - a header line of named columns (readers find columns by name: extra columns are
 //!   ignored, the order is free);
-//! - `#` lines are comments (citations, metadata): a reader skips them, and a writer quotes a
-//!   field that starts with `#` so no data line reads as one;
+//! - `#` lines are comments (citations, metadata): a reader skips them (and blank lines), and
+//!   a writer quotes a field that holds a `#` so no data line reads as one;
 //! - `,` separators, `\n` line ends (a reader also takes `\r\n`), RFC 4180 quoting where a
 //!   field needs it, fields trimmed on reading;
 //! - floats in shortest round-trip form (reading them gives the same `f64` bit for bit); a
@@ -59,34 +59,62 @@ pub fn writer<W: std::io::Write>(out: W) -> csv::Writer<W> {
         .from_writer(out)
 }
 
-/// Where each line of a text starts and whether it holds data, to name the line of a record
-/// or error: the `csv` reader gives the offset where it began reading a record, which is
-/// before any comment or blank lines it skipped to reach it (its own line count skips them).
+/// The lines of a text: where each starts and ends and whether it holds data (not blank, not
+/// a `#` comment), to name the line of a record or error from the `csv` reader's byte
+/// position. That position is where the reader began reading the record, which can be
+/// before comment or blank lines it skipped, or on the `\n` of a `\r\n` it stopped at (its
+/// own line count is off across comment lines between records). The table is read from its
+/// header line ([`Lines::table`]), so blank or space-only lines before it are skipped too.
 #[derive(Debug, Clone)]
 pub struct Lines {
     starts: Vec<u64>,
+    ends: Vec<u64>,
     data: Vec<bool>,
+    /// Byte offset of the first data line (the header), or the text's length.
+    base: u64,
 }
 
 impl Lines {
     /// The lines of `text`.
     pub fn new(text: &str) -> Self {
-        let (mut starts, mut data) = (Vec::new(), Vec::new());
+        let (mut starts, mut ends, mut data) = (Vec::new(), Vec::new(), Vec::new());
         let mut start = 0;
         for line in text.split_inclusive('\n') {
-            starts.push(start as u64);
             let body = line.trim_end_matches(['\n', '\r']);
-            data.push(!body.is_empty() && !body.starts_with('#'));
+            starts.push(start as u64);
+            ends.push((start + body.len()) as u64);
+            data.push(!body.trim().is_empty() && !body.starts_with('#'));
             start += line.len();
         }
-        Self { starts, data }
+        let base = data
+            .iter()
+            .position(|&d| d)
+            .map_or(text.len() as u64, |i| starts[i]);
+        Self {
+            starts,
+            ends,
+            data,
+            base,
+        }
     }
 
-    /// The 1-based line of the record that the reader began reading at `pos` (0: no
-    /// position).
+    /// The part of `text` (the text these lines are of) from its header line on.
+    pub fn table<'t>(&self, text: &'t str) -> &'t str {
+        text.get(self.base as usize..).unwrap_or("")
+    }
+
+    /// The 1-based line of the record that a reader of [`Lines::table`] began reading at
+    /// `pos` (0: no position).
     pub fn at(&self, pos: Option<&csv::Position>) -> u64 {
         let Some(p) = pos else { return 0 };
-        let mut i = self.starts.partition_point(|&s| s <= p.byte()).max(1) - 1;
+        let byte = self.base + p.byte();
+        let Some(mut i) = self.starts.partition_point(|&s| s <= byte).checked_sub(1) else {
+            return 0;
+        };
+        // On the line end of line i: the record is on a later line.
+        if byte >= self.ends[i] && i + 1 < self.data.len() {
+            i += 1;
+        }
         while i + 1 < self.data.len() && !self.data[i] {
             i += 1;
         }
@@ -97,6 +125,12 @@ impl Lines {
     pub fn of(&self, record: &csv::StringRecord) -> u64 {
         self.at(record.position())
     }
+}
+
+/// Whether a record is a blank or space-only line (the `csv` reader returns it as one
+/// field).
+pub fn is_blank(record: &csv::ByteRecord) -> bool {
+    record.len() == 1 && record[0].trim_ascii().is_empty()
 }
 
 /// An error at `line` of `file`.
@@ -201,11 +235,14 @@ pub fn check_finite(
 /// field that does not parse, a NaN or infinity, and a table without rows are errors.
 pub fn read_rows<T: DeserializeOwned>(text: &str, file: &str) -> Result<Vec<(u64, T)>, CsvError> {
     let lines = Lines::new(text);
-    let mut rd = reader(text);
+    let mut rd = reader(lines.table(text));
     let headers = headers(&mut rd, file)?;
     let mut rows = Vec::new();
     for record in rd.records() {
         let record = record.map_err(|e| describe(&e, file, &headers, &lines))?;
+        if record.len() == 1 && record[0].is_empty() {
+            continue; // a space-only line (fields are trimmed)
+        }
         check_length(&record, &headers, file, &lines)?;
         check_finite(&record, &headers, file, &lines)?;
         let row = record
@@ -268,10 +305,11 @@ impl Table {
         self.rows.push(cells.into_iter().map(Into::into).collect());
     }
 
-    /// A number as a cell: shortest round-trip digits (empty for `None`).
+    /// A number as a cell: shortest round-trip digits, as the serde rows write them (ryu,
+    /// the `csv` crate's own); empty for `None`.
     pub fn num(v: impl Into<Option<f64>>) -> String {
         v.into()
-            .map_or(String::new(), |v| zmij::Buffer::new().format(v).to_string())
+            .map_or(String::new(), |v| ryu::Buffer::new().format(v).to_string())
     }
 
     /// The CSV text. A row of another length than the header is an error.
@@ -306,6 +344,16 @@ mod tests {
         assert_eq!(rows[0].1.x_m, 2.5);
         assert_eq!(rows[1].1.name, "b, c");
         assert_eq!(rows[1].1.note, "# not a comment");
+    }
+
+    #[test]
+    fn crlf_blank_and_space_only_lines_keep_the_line_numbers() {
+        let text = "  \r\n# c\r\nname,x_m,note\r\na,1,\r\n\r\n   \r\n# c\r\nb,2,\r\nc,x,\r\n";
+        let e = read_rows::<Point>(text, "t.csv").unwrap_err();
+        assert_eq!(e.line, 9, "{e}");
+        let rows = read_rows::<Point>(&text.replace("c,x,", "c,3,"), "t.csv").expect("read");
+        let lines: Vec<u64> = rows.iter().map(|r| r.0).collect();
+        assert_eq!(lines, [4, 8, 9]);
     }
 
     #[test]

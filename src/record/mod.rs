@@ -685,7 +685,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
     }
     // Pass 2: the rows.
     let lines = csvfile::Lines::new(text);
-    let mut rd = csvfile::untrimmed_reader(text);
+    let mut rd = csvfile::untrimmed_reader(lines.table(text));
     let headers = csvfile::headers(&mut rd, file).map_err(|e| err(e.line, e.reason))?;
     let mut index = [0usize; COLUMNS.len()];
     for (slot, c) in index.iter_mut().zip(COLUMNS) {
@@ -714,6 +714,9 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                 let e = csvfile::describe(&e, file, &headers, &lines);
                 return Err(err(e.line, e.reason));
             }
+        }
+        if csvfile::is_blank(&record) {
+            continue;
         }
         let line_no = lines.at(record.position());
         while reset_lines.get(resets).is_some_and(|&r| r < line_no) {
@@ -810,7 +813,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             heading_rad: v[30].to_radians(),
             wheel_height_m: v[32],
             flapping: [v[33], v[34], v[35]],
-            phase: field(&record, &index, NUMERIC).trim().to_string(),
+            phase: field(&record, &index, NUMERIC).to_string(),
             events: field(&record, &index, NUMERIC + 1).trim().parse().map_err(
                 |e: crate::session::EventParseError| err(line_no, format!("column 'event': {e}")),
             )?,

@@ -354,3 +354,37 @@ fn a_phase_with_a_comma_or_quote_is_quoted_and_reads_back() {
             .all(|row| row.phase == "approach, \"low\" then # hover")
     );
 }
+
+#[test]
+fn crlf_line_ends_and_blank_lines_read_the_same_rows_resets_and_cuts() {
+    let lf = BEFORE_CSV_CRATE;
+    let want = parse(lf, "lf.csv").expect("parse");
+    let crlf = lf.replace('\n', "\r\n");
+    // Blank and space-only lines before the header and among the rows change nothing.
+    let spaced =
+        lf.replacen("time_s,", "\n   \ntime_s,", 1)
+            .replacen("# reset", "  \n\n# reset", 1);
+    for (name, text) in [("crlf", crlf.as_str()), ("spaced", spaced.as_str())] {
+        let r = parse(text, name).expect("parse");
+        assert_eq!(r.rows, want.rows, "{name}");
+        assert_eq!(
+            (r.resets, r.truncated, &r.end),
+            (1, false, &want.end),
+            "{name}"
+        );
+        // Cut mid-row: the rows before it stay, and the file says it was cut.
+        let last_row = text.rfind("\n0.").expect("a row") + 40;
+        let cut = parse(&text[..last_row], name).expect("cut");
+        assert!(cut.truncated, "{name}");
+        assert_eq!(cut.rows.len(), want.rows.len() - 1, "{name}");
+    }
+    // An error names the line the damage is on, CRLF or not.
+    let bad_line = 20;
+    for text in [lf.to_string(), crlf] {
+        let eol = if text.contains('\r') { "\r\n" } else { "\n" };
+        let mut lines: Vec<String> = text.split(eol).map(str::to_string).collect();
+        lines[bad_line - 1] = lines[bad_line - 1].replacen(',', ",x", 1);
+        let e = parse(&lines.join(eol), "bad.csv").unwrap_err().to_string();
+        assert!(e.contains(&format!("bad.csv:{bad_line}:")), "{e}");
+    }
+}
