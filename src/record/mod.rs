@@ -338,12 +338,18 @@ pub enum RecordError {
 }
 
 /// Streams rows to a writer: the `#` header lines, then the column header and one line per
-/// row formatted by the `csv` writer, with `# reset` and `# end` lines written between.
+/// row, with `# reset` and `# end` lines written between.
+///
+/// A row's 95 numbers never need quoting: their shortest round-trip digits go straight into
+/// the line. The column header and each row's two text fields (phase, events) go through the
+/// `csv` writer, which quotes a field that needs it. Formatting the whole row through the
+/// csv writer cost twice as much per row (`cargo bench --bench record`: 4.9 against 2.5 µs),
+/// which made the writer thread, not the physics, set the pace of a recorded run. Each
+/// line is written to `out` in one `write_all`: a failed write leaves no part of a row in
+/// the file, and the end marker still follows.
 pub struct Recorder<W: Write> {
     out: W,
-    /// Formats each row (quoting a field that needs it) into a buffer of one row, which is
-    /// then written to `out` in one `write_all`, as the rows were before the csv crate: a
-    /// failed write leaves no part of a row in the file, and the end marker still follows.
+    /// Formats the header and the text fields into a buffer, taken out for each line.
     csv: csv::Writer<RowBuf>,
     rows: u64,
     bytes: u64,
@@ -353,9 +359,10 @@ pub struct Recorder<W: Write> {
     rows_since_flush: usize,
     wheel_offset: f64,
     /// The row being formatted (reused).
-    record: csv::ByteRecord,
+    line: Vec<u8>,
     /// The phase and event fields being formatted (reused).
-    text: Vec<u8>,
+    phase: Vec<u8>,
+    events: Vec<u8>,
     /// Steps per row ([`Meta::output_every`]) and steps seen since the start or a reset.
     every: u64,
     seen: u64,
@@ -391,6 +398,7 @@ impl<W: Write> Recorder<W> {
         }
         let mut csv = csv::WriterBuilder::new()
             .has_headers(false)
+            .flexible(true)
             .from_writer(RowBuf::default());
         csv.write_record(COLUMNS)?;
         csv.flush()?;
@@ -405,8 +413,9 @@ impl<W: Write> Recorder<W> {
             ended: false,
             rows_since_flush: 0,
             wheel_offset: heli.params().gear.cg_above_wheels,
-            record: csv::ByteRecord::with_capacity(2048, COLUMNS.len()),
-            text: Vec::with_capacity(64),
+            line: Vec::with_capacity(2048),
+            phase: Vec::with_capacity(64),
+            events: Vec::with_capacity(64),
             every: u64::from(meta.output_every()),
             seen: 0,
             pending: Events::NONE,
@@ -451,54 +460,51 @@ impl<W: Write> Recorder<W> {
             merged.push(*e);
         }
         let events = &merged;
-        // One reused record, shortest round-trip digits (zmij: parsing them gives the same
-        // f64 bit for bit), one csv write per row: no allocation per value or row. Zeros (a
+        // One reused buffer, shortest round-trip digits (zmij: parsing them gives the same
+        // f64 bit for bit), one write per row: no allocation per value or row. Zeros (a
         // third of a hover row: calm wind, unloaded gear) skip the formatter: "0.0" and "-0.0"
         // are its own digits for them.
-        let record = &mut self.record;
-        record.clear();
+        let line = &mut self.line;
+        line.clear();
         let mut digits = zmij::Buffer::new();
         for &v in values {
             if v == 0.0 {
-                record.push_field(if v.is_sign_negative() {
-                    b"-0.0"
+                line.extend_from_slice(if v.is_sign_negative() {
+                    b"-0.0,"
                 } else {
-                    b"0.0"
+                    b"0.0,"
                 });
             } else {
-                record.push_field(digits.format(v).as_bytes());
+                line.extend_from_slice(digits.format(v).as_bytes());
+                line.push(b',');
             }
         }
-        // The phase with line ends blanked (a recording's lines are its records); a comma
-        // or quote in it is quoted by the writer.
-        let text = &mut self.text;
-        text.clear();
-        text.extend(
+        // The phase, line ends blanked (a recording's lines are its records), and the
+        // events, through the csv writer: a comma or quote in them is quoted.
+        self.phase.clear();
+        self.phase.extend(
             phase
                 .bytes()
                 .map(|c| if matches!(c, b'\n' | b'\r') { b' ' } else { c }),
         );
-        record.push_field(text);
-        text.clear();
-        write!(text, "{events}")?;
-        record.push_field(text);
-        self.csv.write_byte_record(record)?;
+        self.events.clear();
+        write!(self.events, "{events}")?;
+        self.csv.write_record([&self.phase, &self.events])?;
         self.csv.flush()?;
         let cell = &self.csv.get_ref().0;
-        let mut line = cell.take();
+        let mut fields = cell.take();
+        line.extend_from_slice(&fields);
+        // The buffer goes back, emptied, for the next row (no allocation per row).
+        fields.clear();
+        cell.set(fields);
         self.bytes += line.len() as u64;
-        let written = if self.bytes > WRITE_LIMIT {
-            Err(std::io::Error::other(format!(
+        if self.bytes > WRITE_LIMIT {
+            return Err(std::io::Error::other(format!(
                 "the recording reached {} MB, the most rotorsim reads back; the run stops here",
                 WRITE_LIMIT / 1_000_000
-            )))
-        } else {
-            self.out.write_all(&line)
-        };
-        // The buffer goes back, emptied, for the next row (no allocation per row).
-        line.clear();
-        cell.set(line);
-        written?;
+            )));
+        }
+        self.out.write_all(line)?;
         self.rows += 1;
         self.rows_since_flush += 1;
         if self.rows_since_flush >= FLUSH_EVERY {
@@ -546,8 +552,8 @@ impl<W: Write> Recorder<W> {
     }
 }
 
-/// What the csv writer of a recording formats into: one row, taken out by the recorder
-/// (a `Cell`: the writer lends only a shared reference to it).
+/// What the csv writer of a recording formats into: the header or a row's text fields, taken
+/// out by the recorder (a `Cell`: the writer lends only a shared reference to it).
 #[derive(Default)]
 struct RowBuf(std::cell::Cell<Vec<u8>>);
 
