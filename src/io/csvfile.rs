@@ -11,8 +11,10 @@
 //!
 //! Serde rows ([`read_rows`], [`write_rows`]) where the columns are fixed; [`Table`] where
 //! they are not (a study's criteria, a platform's legs). The flight recording
-//! ([`crate::record`]) uses [`reader`] and [`writer`] with its own row code: 97 columns into
-//! the exact simulation state, its `#` metadata, reset and end lines.
+//! ([`crate::record`]) reads through [`untrimmed_reader`] and [`Lines`] with its own row code
+//! (97 columns into the exact simulation state; its `#` metadata, reset and end lines), and
+//! writes its header and text fields through a `csv` writer, its numbers as their digits
+//! (they never need quoting, and the whole row through the csv writer cost twice as much).
 
 use serde::Serialize;
 use serde::de::DeserializeOwned;
