@@ -221,9 +221,11 @@ impl HqReport {
                         dt: req.dt,
                         drift_hold_pct_per_rad: drift_hold_gain(&lin, axis, 0.3),
                     };
-                    run_sweeps(heli, &t, &env, &gains, &test, &mut |f| {
+                    let sweeps = run_sweeps(heli, &t, &env, &gains, &test, &mut |f| {
                         progress("sweeps", f)
-                    })?
+                    })?;
+                    progress("sweeps", 1.0);
+                    sweeps
                 }
             };
             let (w_min, w_max) = (req.sweep.w_min_rad_s, req.sweep.w_max_rad_s);
@@ -306,6 +308,7 @@ impl HqReport {
             let caps = run_quickness(heli, &t, &env, &gains, &qt, &mut |f| {
                 progress("captures", f)
             })?;
+            progress("captures", 1.0);
             let chart = axis.chart_axis().and_then(|c| q_bounds.chart(c, req.mte));
             rep.quickness = Some(
                 caps.iter()

@@ -221,6 +221,11 @@ fn analyze_writes_the_report_plots_records_and_json_keys() {
         out.to_str().expect("utf8"),
     ]);
     assert!(ok, "{err}");
+    // Off a terminal the progress is whole lines (one per 10 % per stage), never a `\r`.
+    assert!(
+        !err.contains('\r') && err.contains("sweeps 100%") && err.contains("captures 100%"),
+        "{err:?}"
+    );
     let v: serde_json::Value = serde_json::from_str(&json).expect("json");
     for key in [
         "w180_rad_s",
