@@ -8,7 +8,7 @@ use glam::DVec3;
 use crate::render::airframe_mesh::{INSTRUMENT_HALF_M, instrument_face_centre};
 use crate::render::mesh::Vertex;
 use crate::render::overlay::{texture_group, texture_layout};
-use crate::render::shaders::full_source;
+use crate::render::shaders;
 use crate::viz::instruments::{CELL, GRID, InstrumentReadings, PanelPainter};
 
 /// The panel pipeline, its atlas texture and the six textured quads.
@@ -69,11 +69,7 @@ impl InstrumentPanel {
         layouts: (&wgpu::BindGroupLayout, &wgpu::BindGroupLayout),
         depth_format: wgpu::TextureFormat,
     ) -> Self {
-        let source = full_source("instruments.wgsl").unwrap_or_default();
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("instruments.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        });
+        let module = shaders::module(device, "instruments.wgsl");
         let tex_layout = texture_layout(device, "instruments");
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("instruments"),

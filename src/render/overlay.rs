@@ -2,7 +2,7 @@
 //! background) uploaded as a texture each frame and alpha-blended over the scene, encoded
 //! after [`Renderer::encode`](crate::render::Renderer::encode) into the same target.
 
-use crate::render::shaders::full_source;
+use crate::render::shaders;
 use crate::viz::plot::Canvas;
 
 /// The bind-group layout of one filterable 2-D texture (binding 0) and its sampler (binding
@@ -67,11 +67,7 @@ pub struct HudOverlay {
 impl HudOverlay {
     /// Pipeline for targets of `color_format` (single-sampled: the resolved target).
     pub fn new(device: &wgpu::Device, color_format: wgpu::TextureFormat) -> Self {
-        let source = full_source("overlay.wgsl").unwrap_or_default();
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("overlay.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        });
+        let module = shaders::module(device, "overlay.wgsl");
         let layout = texture_layout(device, "overlay");
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("overlay"),

@@ -198,13 +198,7 @@ impl Renderer {
             bind_group_layouts: &[Some(&globals_layout), Some(&model_layout)],
             immediate_size: 0,
         });
-        let module = |name: &str| {
-            let source = shaders::full_source(name).unwrap_or_default();
-            device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(name),
-                source: wgpu::ShaderSource::Wgsl(source.into()),
-            })
-        };
+        let module = |name: &str| shaders::module(device, name);
         let (sky_module, ground_module, mesh_module) = (
             module("sky.wgsl"),
             module("ground.wgsl"),

@@ -15,6 +15,16 @@ pub const PASSES: [(&str, &str); 5] = [
     ),
 ];
 
+/// The shader module of a pass file name (its full source, labelled with the name): the one
+/// place the renderer, the HUD overlay and the instrument panel build theirs.
+pub fn module(device: &wgpu::Device, file_name: &str) -> wgpu::ShaderModule {
+    let source = full_source(file_name).unwrap_or_default();
+    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(file_name),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    })
+}
+
 /// The full source the GPU compiles for a pass file name (`sky.wgsl`, `ground.wgsl`, `mesh.wgsl`),
 /// or `None` for an unknown name.
 pub fn full_source(file_name: &str) -> Option<String> {

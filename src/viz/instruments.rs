@@ -201,6 +201,19 @@ fn arc(c: &mut Canvas, centre: (f64, f64), (a0, a1): (f64, f64), (r0, r1): (f64,
     }
 }
 
+/// The moving part of a one-needle gauge: the value in digits `dy` below the centre (never
+/// negative) and the needle at `angle`.
+fn readout(c: &mut Canvas, o: (f64, f64), dy: f64, value: f64, angle: f64) {
+    label(
+        c,
+        (o.0, o.1 + dy),
+        &format!("{:.0}", value.max(0.0)),
+        2,
+        YELLOW,
+    );
+    needle(c, o, angle, R - 14.0, NEEDLE);
+}
+
 /// Airspeed: 0–200 kt clockwise over 320° from 12 o'clock.
 pub fn airspeed_angle(kt: f64) -> f64 {
     (kt.clamp(0.0, 200.0) / 200.0 * 320.0).to_radians()
@@ -208,15 +221,7 @@ pub fn airspeed_angle(kt: f64) -> f64 {
 
 fn airspeed(c: &mut Canvas, o: (f64, f64), kt: f64, part: Part) {
     if part == Part::Moving {
-        label(
-            c,
-            (o.0, o.1 + 58.0),
-            &format!("{:.0}", kt.max(0.0)),
-            2,
-            YELLOW,
-        );
-        needle(c, o, airspeed_angle(kt), R - 14.0, NEEDLE);
-        return;
+        return readout(c, o, 58.0, kt, airspeed_angle(kt));
     }
     face(c, o);
     for k in (0..=200).step_by(10) {
@@ -337,15 +342,7 @@ pub fn radar_altitude_angle(ft: f64) -> f64 {
 
 fn radar_altitude(c: &mut Canvas, o: (f64, f64), ft: f64, part: Part) {
     if part == Part::Moving {
-        label(
-            c,
-            (o.0, o.1 + 40.0),
-            &format!("{:.0}", ft.max(0.0)),
-            2,
-            YELLOW,
-        );
-        needle(c, o, radar_altitude_angle(ft), R - 14.0, NEEDLE);
-        return;
+        return readout(c, o, 40.0, ft, radar_altitude_angle(ft));
     }
     face(c, o);
     for k in (0..=100).step_by(10) {
