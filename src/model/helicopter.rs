@@ -737,7 +737,9 @@ impl Helicopter {
                 if command > p_max || command < 0.0 {
                     limited = true;
                 }
-                command.clamp(0.0, p_max)
+                // Not `clamp`, which panics on a NaN limit: a diverging stage (air of NaN
+                // density) must come out as a non-finite state, which `step` reports.
+                command.max(0.0).min(p_max)
             } else {
                 0.0
             };

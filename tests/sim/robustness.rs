@@ -139,3 +139,66 @@ fn non_finite_and_out_of_range_inputs() {
         Err(StepError::NonFinite { .. })
     ));
 }
+
+/// Every number of the state is checked on the way in (the 34 of the state vector, both
+/// inflow warm starts and the time), and a step that diverges reports it instead of returning
+/// a non-finite state; the last finite state is the one the caller still holds.
+#[test]
+fn a_non_finite_number_anywhere_in_the_state_is_refused() {
+    for h in [heli(), crate::common::thesis_heli()] {
+        non_finite_states_are_refused(&h);
+    }
+}
+
+fn non_finite_states_are_refused(h: &rotorsim::model::Helicopter) {
+    use rotorsim::model::{STATE_LEN, State};
+    let env = Environment::default();
+    let t = crate::common::trim_at(h, 0.0);
+    let refused = |s: &State, what: &str| {
+        assert!(
+            matches!(
+                h.step(s, &t.inputs, &env, DT),
+                Err(StepError::NonFinite { .. })
+            ),
+            "{what}"
+        );
+    };
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for i in 0..STATE_LEN {
+            let mut x = t.state.to_vector();
+            x[i] = bad;
+            refused(&t.state.with_vector(&x), &format!("state[{i}] = {bad}"));
+        }
+        let mut s = t.state;
+        s.lambda0_main = bad;
+        refused(&s, "lambda0_main");
+        let mut s = t.state;
+        s.lambda0_tail = bad;
+        refused(&s, "lambda0_tail");
+        let mut s = t.state;
+        s.time = bad;
+        refused(&s, "time");
+    }
+    // A finite state whose loads overflow (1e200 m/s: the dynamic pressure is infinite)
+    // diverges inside the step.
+    let mut s = t.state;
+    s.velocity_body.x = 1e200;
+    match h.step(&s, &t.inputs, &env, DT) {
+        Err(StepError::NonFinite { time }) => assert_eq!(time, t.state.time),
+        other => panic!("expected a diverged step to be refused, got {other:?}"),
+    }
+    // Absurd but finite numbers anywhere (1e200, −1e200, 0 for the rotor speed too) never
+    // panic: the step either takes them or reports the divergence.
+    for big in [1e200, -1e200, 0.0] {
+        for i in 0..STATE_LEN {
+            let mut x = t.state.to_vector();
+            x[i] = big;
+            match h.step(&t.state.with_vector(&x), &t.inputs, &env, DT) {
+                Ok(_) | Err(StepError::NonFinite { .. }) => {}
+                Err(e) => panic!("state[{i}] = {big}: {e}"),
+            }
+        }
+    }
+    // The check does not refuse finite states: the trim steps.
+    assert!(h.step(&t.state, &t.inputs, &env, DT).is_ok());
+}
