@@ -205,6 +205,8 @@ pub struct Helicopter {
     gear: LandingGear,
     inertia: Matrix3<f64>,
     inertia_inv: Matrix3<f64>,
+    /// Up the main-rotor shaft, tilted forward by i_s: (sin i_s, 0, −cos i_s) in body axes.
+    shaft_axis_body: Vector3<f64>,
     aerodynamics: bool,
 }
 
@@ -241,6 +243,7 @@ impl Helicopter {
             gear: LandingGear::new(params.gear.clone()),
             inertia,
             inertia_inv,
+            shaft_axis_body: Vector3::new(mr.shaft_tilt.sin(), 0.0, -mr.shaft_tilt.cos()),
             aerodynamics: true,
             params,
         }
@@ -346,9 +349,7 @@ impl Helicopter {
     pub fn rotor_disc(&self, state: &State) -> (Vector3<f64>, Vector3<f64>, f64) {
         let mr = &self.params.main_rotor;
         let hub = state.position_ned + state.world_from_body * mr.hub_body;
-        // Shaft tilted forward by i_s: "up the shaft" is (sin i_s, 0, −cos i_s) in body axes.
-        let axis_body = Vector3::new(mr.shaft_tilt.sin(), 0.0, -mr.shaft_tilt.cos());
-        (hub, state.world_from_body * axis_body, mr.radius)
+        (hub, state.world_from_body * self.shaft_axis_body, mr.radius)
     }
 
     /// The aircraft at rest on its wheels on flat ground of `elevation` (m, + up) at
@@ -516,6 +517,21 @@ impl Helicopter {
         env: &Environment<'_>,
         quasi_steady_flap: bool,
     ) -> Evaluation {
+        let air = atmosphere::isa(air_altitude(state, env));
+        self.evaluate_in(state, inputs, env, quasi_steady_flap, air.density)
+    }
+
+    /// [`Helicopter::evaluate_with`] in air of density `rho`, which must be the ISA's at
+    /// [`air_altitude`]: `step` passes it in so that stages at the same altitude (to the
+    /// bit, as in level flight and hover) share one ISA evaluation, a `powf`.
+    fn evaluate_in(
+        &self,
+        state: &State,
+        inputs: &PilotInputs,
+        env: &Environment<'_>,
+        quasi_steady_flap: bool,
+        rho: f64,
+    ) -> Evaluation {
         let p = &self.params;
         let dy = &p.dynamics;
         let governed = dy.rotor_speed == RotorSpeedModel::Governed;
@@ -539,8 +555,6 @@ impl Helicopter {
         let v = state.velocity_body;
         let w = state.angular_velocity_body;
         let v_air = v - body_from_world * env.wind_ned;
-        let air_state = atmosphere::isa(env.field_elevation + state.altitude());
-        let rho = air_state.density;
         let airspeed = v_air.norm();
 
         let pba_cmd = self.controls.pitch_bias_command(pitch, w.y, airspeed);
@@ -785,40 +799,61 @@ impl Helicopter {
             return Err(StepError::BadStep(dt));
         }
         let u = inputs.clamped()?;
-        if !state.is_finite() {
+        let x0 = state.to_vector();
+        if !(all_finite(&x0) && state.extras_finite()) {
             return Err(StepError::NonFinite { time: state.time });
         }
-        let x0 = state.to_vector();
         // The thesis preset integrates no rotor states (their derivatives are zero): skip them.
         let n = if self.params.dynamics.is_thesis() {
             ROTOR_STATE_OFFSET
         } else {
             STATE_LEN
         };
-        let e1 = self.evaluate(state, &u, env);
-        let stage = |k: &StateVector, h: f64| -> State {
+        // The output is built in place and the stages' evaluations are read where they are:
+        // an evaluation is about 1.5 kB, and its copies were 3 % of the step's instructions.
+        let altitude = air_altitude(state, env);
+        let rho = atmosphere::isa(altitude).density;
+        let mut out = StepOutput {
+            state: *state,
+            at_start: self.evaluate_in(state, &u, env, false, rho),
+            events: ContactEvents::default(),
+        };
+        // A stage at the start's altitude (to the bit) reuses its density: the ISA is a pure
+        // function of the altitude, so this is the same number.
+        let eval_stage = |k: &StateVector, h: f64| -> Evaluation {
             let mut x = x0;
             for i in 0..n {
                 x[i] += h * k[i];
             }
             let mut s = state.with_vector(&x);
             s.time = state.time + h;
-            s
+            let a = air_altitude(&s, env);
+            let rho = if a == altitude {
+                rho
+            } else {
+                atmosphere::isa(a).density
+            };
+            self.evaluate_in(&s, &u, env, false, rho)
         };
-        let k1 = e1.derivative;
-        let k2 = self.evaluate(&stage(&k1, 0.5 * dt), &u, env).derivative;
-        let k3 = self.evaluate(&stage(&k2, 0.5 * dt), &u, env).derivative;
-        let e4 = self.evaluate(&stage(&k3, dt), &u, env);
-        let k4 = e4.derivative;
+        let k1 = &out.at_start.derivative;
+        let e2 = eval_stage(k1, 0.5 * dt);
+        let k2 = &e2.derivative;
+        let e3 = eval_stage(k2, 0.5 * dt);
+        let k3 = &e3.derivative;
+        let e4 = eval_stage(k3, dt);
+        let k4 = &e4.derivative;
         let mut x = x0;
         for i in 0..n {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
-        let mut next = state.with_vector(&x); // renormalises the quaternion
+        let next = &mut out.state;
+        *next = state.with_vector(&x); // renormalises the quaternion
         next.time = state.time + dt;
         next.lambda0_main = e4.main_rotor.lambda0;
         next.lambda0_tail = e4.tail_rotor.lambda0;
-        if !next.is_finite() {
+        // `x` differs from the new state's vector only in the renormalised quaternion.
+        let q = next.world_from_body.quaternion();
+        if !(all_finite(&x) && all_finite(&[q.w, q.i, q.j, q.k]) && next.extras_finite()) {
             return Err(StepError::NonFinite { time: state.time });
         }
         let (gear, events) = self.gear.update_memory(
@@ -829,13 +864,20 @@ impl Helicopter {
             &state.gear,
             env.ground,
             env.wheel_brake,
-            self.rotor_disc(&next),
+            self.rotor_disc(next),
         );
         next.gear = gear;
-        Ok(StepOutput {
-            state: next,
-            at_start: e1,
-            events,
-        })
+        out.events = events;
+        Ok(out)
     }
+}
+
+/// The altitude (m, + up) the ISA is evaluated at: the field's elevation plus the state's.
+fn air_altitude(state: &State, env: &Environment<'_>) -> f64 {
+    env.field_elevation + state.altitude()
+}
+
+/// Whether every value is finite, without a branch per value (`State::is_finite` on a vector).
+fn all_finite(x: &[f64]) -> bool {
+    x.iter().fold(true, |ok, v| ok & v.is_finite())
 }

@@ -227,10 +227,13 @@ impl State {
 
     /// Whether every number in the state is finite.
     pub fn is_finite(&self) -> bool {
-        self.to_vector().iter().all(|v| v.is_finite())
-            && self.lambda0_main.is_finite()
-            && self.lambda0_tail.is_finite()
-            && self.time.is_finite()
+        self.to_vector().iter().all(|v| v.is_finite()) && self.extras_finite()
+    }
+
+    /// Whether what [`State::is_finite`] checks beyond the state vector (the inflow warm
+    /// starts and the time) is finite.
+    pub(crate) fn extras_finite(&self) -> bool {
+        self.lambda0_main.is_finite() && self.lambda0_tail.is_finite() && self.time.is_finite()
     }
 }
 
