@@ -131,7 +131,11 @@ impl Empennage {
         };
         // Tailplane (eq. 2-84…2-89, 2-95, 2-97).
         let mut v = inp.velocity_body + inp.angular_velocity_body.cross(&self.tp.ac_body);
-        v.z -= self.tp.downwash_factor * self.wake_weight(inp.wake_skew) * inp.main_rotor_downwash;
+        let k = match &self.tp.downwash_table {
+            Some(table) => table.eval(inp.wake_skew),
+            None => self.tp.downwash_factor * self.wake_weight(inp.wake_skew),
+        };
+        v.z -= k * inp.main_rotor_downwash;
         let v2 = v.x * v.x + v.z * v.z;
         let sin_alpha = sin_of_sum(incidence_sc, v.x, v.z);
         let cn = (self.tp.lift_slope * sin_alpha).clamp(-self.tp.cl_max, self.tp.cl_max);
@@ -152,5 +156,67 @@ impl Empennage {
             tailplane_sin_alpha: sin_alpha,
             fin_sin_beta: sin_beta,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::HelicopterParams;
+    use crate::model::params::Table1;
+
+    fn empennage(table: Option<Table1>, factor: f64) -> Empennage {
+        let p = HelicopterParams::uh60a();
+        let tp = TailplaneParams {
+            downwash_table: table,
+            downwash_factor: factor,
+            schedule: false,
+            ..p.tailplane.clone()
+        };
+        Empennage::new(
+            tp,
+            p.fin.clone(),
+            p.main_rotor.hub_body,
+            p.main_rotor.radius,
+        )
+    }
+
+    fn at(e: &Empennage, chi_deg: f64, downwash: f64) -> f64 {
+        e.evaluate(&EmpennageInputs {
+            velocity_body: Vector3::new(40.0, 0.0, 1.0),
+            angular_velocity_body: Vector3::zeros(),
+            density: 1.1,
+            main_rotor_downwash: downwash,
+            wake_skew: chi_deg.to_radians(),
+            equivalent_airspeed: 40.0,
+            collective_pct: 50.0,
+        })
+        .tailplane
+        .force
+        .z
+    }
+
+    #[test]
+    fn a_wash_table_replaces_the_wake_window() {
+        let table = Table1 {
+            x: vec![0.0, 100f64.to_radians()],
+            y: vec![0.5, 1.5],
+        };
+        let with = empennage(Some(table.clone()), 1.8);
+        let window = empennage(None, 1.0);
+        let (chi1, chi2) = window.wake_window();
+        // Inside the window (factor 1 there), the table's factor times the downwash is the
+        // same wash, to the bit.
+        let mid = 0.5 * (chi1 + chi2).to_degrees();
+        let k = table.eval(mid.to_radians());
+        assert_eq!(at(&with, mid, 3.0), at(&window, mid, k * 3.0));
+        // Beyond the window the thesis's model has no wash; the table still washes the tail
+        // (air from above: less lift, so less upward force, z less negative).
+        let beyond = chi2.to_degrees() + 6.0;
+        assert_eq!(at(&window, beyond, 3.0), at(&window, beyond, 0.0));
+        assert!(at(&with, beyond, 3.0) > at(&with, beyond, 0.0) + 1.0);
+        // Without a table the file's factor and the window act as before.
+        let plain = empennage(None, 1.8);
+        assert_eq!(at(&plain, mid, 3.0), at(&window, mid, 1.8 * 3.0));
     }
 }

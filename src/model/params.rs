@@ -84,6 +84,7 @@ file_section!(
         station_in: f64, waterline_in: f64, area_m2: f64, lift_slope_per_rad: f64, cl_max: f64,
         incidence_deg: f64, schedule: bool, incidence_min_deg: f64, incidence_max_deg: f64,
         downwash_factor: f64, dynamic_pressure_ratio: f64,
+        #[serde(default)] downwash_chi_deg: Vec<f64>, #[serde(default)] downwash_factors: Vec<f64>,
     }
 );
 file_section!(
@@ -518,6 +519,10 @@ pub struct TailplaneParams {
     pub incidence_max: f64,
     /// Main-rotor downwash factor kλtp inside the wake window.
     pub downwash_factor: f64,
+    /// The main-rotor downwash factor against wake skew χ (rad), when the file gives one
+    /// (`downwash_chi_deg`, `downwash_factors`): it replaces `downwash_factor` and the wake
+    /// window.
+    pub downwash_table: Option<Table1>,
     /// Dynamic-pressure ratio ηtp at the tailplane.
     pub dynamic_pressure_ratio: f64,
 }
@@ -898,6 +903,25 @@ impl HelicopterParams {
             incidence_min: deg(tp.incidence_min_deg),
             incidence_max: deg(tp.incidence_max_deg),
             downwash_factor: tp.downwash_factor,
+            downwash_table: if tp.downwash_chi_deg.is_empty() && tp.downwash_factors.is_empty() {
+                None
+            } else {
+                if let Some(k) = tp
+                    .downwash_factors
+                    .iter()
+                    .find(|k| !(0.0..=3.0).contains(*k))
+                {
+                    return Err(v.invalid(
+                        "tailplane.downwash_factors",
+                        &format!("every factor must be within [0, 3], got {k}"),
+                    ));
+                }
+                Some(v.table(
+                    "tailplane.downwash_factors",
+                    &tp.downwash_chi_deg,
+                    &tp.downwash_factors,
+                )?)
+            },
             dynamic_pressure_ratio: tp.dynamic_pressure_ratio,
         };
 

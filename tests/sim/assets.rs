@@ -97,6 +97,26 @@ fn nan_and_out_of_range_values_name_the_key() {
             other => panic!("{bad}: expected Invalid, got {other:?}"),
         }
     }
+    // The optional stabilator wash table (uh60a-ballin.toml): lengths that differ, a factor
+    // outside [0, 3], NaN, breakpoints out of order, or only one of the two keys.
+    for (chi, k) in [
+        ("[0.0, 50.0, 100.0]", "[0.4, 2.0]"),
+        ("[0.0, 100.0]", "[0.4, 3.5]"),
+        ("[0.0, 100.0]", "[nan, 1.0]"),
+        ("[50.0, 0.0]", "[0.4, 1.0]"),
+        ("[]", "[0.4, 1.0]"),
+    ] {
+        let text = UH60A_TOML.replace(
+            "[fin]",
+            &format!("downwash_chi_deg = {chi}\ndownwash_factors = {k}\n\n[fin]"),
+        );
+        match HelicopterParams::from_toml_str(&text, "wash.toml") {
+            Err(ParamsError::Invalid { key, .. }) => {
+                assert_eq!(key, "tailplane.downwash_factors", "{chi} {k}")
+            }
+            other => panic!("{chi} {k}: expected Invalid, got {other:?}"),
+        }
+    }
 }
 
 #[test]
