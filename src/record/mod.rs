@@ -741,13 +741,17 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             ));
         }
         let mut v = [0.0f64; NUMERIC];
+        // Whether this row's last number was cut off. Not `truncated`: pass 1 sets that when
+        // the file ends in a cut `#` line (an end marker cut mid-write), and every complete
+        // row before it must still be read.
+        let mut cut_in_row = false;
         for (j, x) in v.iter_mut().enumerate() {
             let f = field(&record, &index, j);
             // Trimmed only when needed: rotorsim writes no spaces, a hand-edited file may.
             let parsed: f64 = match f.parse().or_else(|_| f.trim().parse()) {
                 Ok(p) => p,
                 Err(_) if cut => {
-                    truncated = true;
+                    cut_in_row = true;
                     break;
                 }
                 Err(_) => {
@@ -768,7 +772,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             }
             *x = parsed;
         }
-        if truncated || cut {
+        if cut_in_row || cut {
             truncated = true;
             break;
         }

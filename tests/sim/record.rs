@@ -67,7 +67,13 @@ fn a_file_cut_anywhere_keeps_every_complete_line() {
     let (text, _) = recording(50);
     let data_start = text.find("\ntime_s").expect("header") + 1;
     let header_end = data_start + text[data_start..].find('\n').expect("nl") + 1;
-    for cut in (header_end + 1..text.len()).step_by(97) {
+    // Every 97th byte, and every byte of the last 600: the last rows and the end marker (a
+    // file cut while its end marker was written kept no rows before this was tested).
+    let tail = text.len().saturating_sub(600).max(header_end + 1);
+    let cuts = (header_end + 1..text.len())
+        .step_by(97)
+        .chain(tail..text.len());
+    for cut in cuts {
         let part = &text[..cut];
         let r = parse(part, "cut.csv");
         let complete = part[header_end..]
