@@ -809,8 +809,9 @@ impl Helicopter {
         } else {
             STATE_LEN
         };
-        // The output is built in place and the stages' evaluations are read where they are:
-        // an evaluation is about 1.5 kB, and its copies were 3 % of the step's instructions.
+        // The start's evaluation goes straight into the output, and the stages' derivatives
+        // are read where they are: an evaluation is about 1.5 kB, and the copies this saves
+        // were 3 % of the step's instructions.
         let altitude = air_altitude(state, env);
         let rho = atmosphere::isa(altitude).density;
         let mut out = StepOutput {
