@@ -906,15 +906,8 @@ impl HelicopterParams {
             downwash_table: if tp.downwash_chi_deg.is_empty() && tp.downwash_factors.is_empty() {
                 None
             } else {
-                if let Some(k) = tp
-                    .downwash_factors
-                    .iter()
-                    .find(|k| !(0.0..=3.0).contains(*k))
-                {
-                    return Err(v.invalid(
-                        "tailplane.downwash_factors",
-                        &format!("every factor must be within [0, 3], got {k}"),
-                    ));
+                for &k in &tp.downwash_factors {
+                    v.range("tailplane.downwash_factors", k, 0.0, 3.0)?;
                 }
                 Some(v.table(
                     "tailplane.downwash_factors",
