@@ -20,6 +20,14 @@ pub struct Air {
     pub pressure: f64,
 }
 
+/// Ratio of specific heats of air γ.
+const GAMMA_AIR: f64 = 1.4;
+
+/// Speed of sound (m/s) in air at `temperature` (K): √(γ R T).
+pub fn speed_of_sound(temperature: f64) -> f64 {
+    (GAMMA_AIR * R_AIR * temperature).sqrt()
+}
+
 /// Earth radius for the geopotential altitude (m), ISO 2533.
 const EARTH_RADIUS: f64 = 6_356_766.0;
 

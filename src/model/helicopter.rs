@@ -518,20 +518,21 @@ impl Helicopter {
         quasi_steady_flap: bool,
     ) -> Evaluation {
         let air = atmosphere::isa(air_altitude(state, env));
-        self.evaluate_in(state, inputs, env, quasi_steady_flap, air.density)
+        self.evaluate_in(state, inputs, env, quasi_steady_flap, air)
     }
 
-    /// [`Helicopter::evaluate_with`] in air of density `rho`, which must be the ISA's at
-    /// [`air_altitude`]: `step` passes it in so that stages at the same altitude (to the
-    /// bit, as in level flight and hover) share one ISA evaluation, a `powf`.
+    /// [`Helicopter::evaluate_with`] in `air`, which must be the ISA's at [`air_altitude`]:
+    /// `step` passes it in so that stages at the same altitude (to the bit, as in level
+    /// flight and hover) share one ISA evaluation, a `powf`.
     fn evaluate_in(
         &self,
         state: &State,
         inputs: &PilotInputs,
         env: &Environment<'_>,
         quasi_steady_flap: bool,
-        rho: f64,
+        air: atmosphere::Air,
     ) -> Evaluation {
+        let rho = air.density;
         let p = &self.params;
         let dy = &p.dynamics;
         let governed = dy.rotor_speed == RotorSpeedModel::Governed;
@@ -574,6 +575,7 @@ impl Helicopter {
             theta1s: bp.theta1s,
             theta1c: bp.theta1c,
             density: rho,
+            temperature: air.temperature,
             hub_height_above_ground: hub_height,
             lambda0_guess: state.lambda0_main,
             omega,
@@ -813,14 +815,14 @@ impl Helicopter {
         // are read where they are: an evaluation is about 1.5 kB, and the copies this saves
         // were 3 % of the step's instructions.
         let altitude = air_altitude(state, env);
-        let rho = atmosphere::isa(altitude).density;
+        let air = atmosphere::isa(altitude);
         let mut out = StepOutput {
             state: *state,
-            at_start: self.evaluate_in(state, &u, env, false, rho),
+            at_start: self.evaluate_in(state, &u, env, false, air),
             events: ContactEvents::default(),
         };
-        // A stage at the start's altitude (to the bit) reuses its density: the ISA is a pure
-        // function of the altitude, so this is the same number.
+        // A stage at the start's altitude (to the bit) reuses its air: the ISA is a pure
+        // function of the altitude, so these are the same numbers.
         let eval_stage = |k: &StateVector, h: f64| -> Evaluation {
             let mut x = x0;
             for i in 0..n {
@@ -829,12 +831,12 @@ impl Helicopter {
             let mut s = state.with_vector(&x);
             s.time = state.time + h;
             let a = air_altitude(&s, env);
-            let rho = if a == altitude {
-                rho
+            let air = if a == altitude {
+                air
             } else {
-                atmosphere::isa(a).density
+                atmosphere::isa(a)
             };
-            self.evaluate_in(&s, &u, env, false, rho)
+            self.evaluate_in(&s, &u, env, false, air)
         };
         let k1 = &out.at_start.derivative;
         let e2 = eval_stage(k1, 0.5 * dt);

@@ -28,6 +28,7 @@
 
 use nalgebra::Vector3;
 
+use super::compressibility::CompressibilityDrag;
 use super::loads::Loads;
 use super::params::MainRotorParams;
 
@@ -57,6 +58,9 @@ pub struct MainRotorInputs {
     pub theta1c: f64,
     /// Air density (kg/m³).
     pub density: f64,
+    /// Air temperature (K): the speed of sound of the compressibility drag (unused without
+    /// it).
+    pub temperature: f64,
     /// Height of the hub above the ground below it (m); `f64::INFINITY` out of ground effect.
     pub hub_height_above_ground: f64,
     /// Starting guess for λ0 (the previous solution; Newton inflow only).
@@ -117,19 +121,50 @@ pub struct MainRotorOutput {
 const THIRD: f64 = 1.0 / 3.0;
 const SIXTH: f64 = 1.0 / 6.0;
 
+/// The advancing side's drag rise (module `compressibility`) as increments of `cq2` and of the
+/// drag in `cx2`: ΔCQ/σ and ΔCH/σ in the normalisation of the closed form's δ terms
+/// (cq2 = 2 CQ/(a0 s), cx2 likewise); zero below the onset. Kept out of line: the step of a
+/// file without the table pays only the `Option` test.
+#[inline(never)]
+fn compressibility_terms(
+    c: &CompressibilityDrag,
+    mu: f64,
+    omega_r: f64,
+    temperature: f64,
+    lift_slope: f64,
+) -> (f64, f64) {
+    let mach_tip = omega_r / super::atmosphere::speed_of_sound(temperature);
+    if mach_tip * (1.0 + mu) > c.onset {
+        let (dq, dh) = c.coefficients(mu, mach_tip);
+        (2.0 * dq / lift_slope, 2.0 * dh / lift_slope)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
 /// Main-rotor model: quasi-steady or with flap and inflow states (supplied by the caller).
 #[derive(Debug, Clone)]
 pub struct MainRotor {
     p: MainRotorParams,
     /// Hub axes from body axes: (cos γs, sin γs); x_h = (c, 0, s), z_h = (−s, 0, c).
     tilt: (f64, f64),
+    /// The compressibility drag's integrals, when the file gives a Δcd(M) table.
+    compressibility: Option<CompressibilityDrag>,
 }
 
 impl MainRotor {
     /// Builds the model from its parameters.
     pub fn new(p: MainRotorParams) -> Self {
         let tilt = (p.shaft_tilt.cos(), p.shaft_tilt.sin());
-        Self { p, tilt }
+        let compressibility = p
+            .compressibility_drag
+            .as_ref()
+            .map(CompressibilityDrag::new);
+        Self {
+            p,
+            tilt,
+            compressibility,
+        }
     }
 
     /// Parameters.
@@ -376,6 +411,11 @@ impl MainRotor {
                         + 0.125 * mu * thtw
                         + 0.125 * th1sw
                         + 0.25 * ws);
+        }
+        if let Some(c) = &self.compressibility {
+            let (dq, dh) = compressibility_terms(c, mu, omega_r, inp.temperature, p.lift_slope);
+            cq2 += dq;
+            cx2 -= dh;
         }
 
         // Pitt–Peters (Peters & HaQuang 1988): M λ' + V L̃⁻¹ (λ0/k_G, λ1s, λ1c) = (CT, Cs, Cc)

@@ -5,6 +5,7 @@
 //! wind). [`trim`] finds steady flight.
 
 mod atmosphere;
+pub mod compressibility;
 mod controls;
 mod empennage;
 mod fuselage;
@@ -19,7 +20,7 @@ mod trim;
 
 use ground::{gear, terrain};
 
-pub use atmosphere::{Air, G0, RHO0, density_altitude, isa};
+pub use atmosphere::{Air, G0, RHO0, density_altitude, isa, speed_of_sound};
 pub use controls::{BladePitch, FlightControls, InputError, PilotInputs, StickInches};
 pub use empennage::{Empennage, EmpennageInputs, EmpennageOutput};
 pub use fuselage::{Fuselage, FuselageOutput};

@@ -58,6 +58,8 @@ file_section!(
         flap_frequency_ratio_sq: f64, flap_inertia_kg_m2: f64, profile_drag_delta0: f64,
         profile_drag_delta2: f64, shaft_tilt_deg: f64, inflow_rate_factor: f64,
         inflow_skew_gradient: bool, inflow_damping: f64, ground_effect: bool,
+        #[serde(default)] compressibility_mach: Vec<f64>,
+        #[serde(default)] compressibility_drag: Vec<f64>,
     }
 );
 file_section!(
@@ -437,6 +439,10 @@ pub struct MainRotorParams {
     pub inflow_damping: f64,
     /// Whether ground effect is modelled.
     pub ground_effect: bool,
+    /// Optional blade-section drag increment Δcd against Mach number (`compressibility_mach`,
+    /// `compressibility_drag`): the drag rise of the advancing side (see
+    /// `model::compressibility`); `None`: no Mach dependence (the thesis's rotor).
+    pub compressibility_drag: Option<Table1>,
 }
 
 /// Tail-rotor parameters (SI).
@@ -794,6 +800,24 @@ impl HelicopterParams {
             inflow_skew_gradient: r.inflow_skew_gradient,
             inflow_damping: r.inflow_damping,
             ground_effect: r.ground_effect,
+            compressibility_drag: if r.compressibility_mach.is_empty()
+                && r.compressibility_drag.is_empty()
+            {
+                None
+            } else {
+                for &m in &r.compressibility_mach {
+                    v.range("main_rotor.compressibility_mach", m, 0.0, 2.0)?;
+                }
+                for &d in &r.compressibility_drag {
+                    v.range("main_rotor.compressibility_drag", d, 0.0, 1.0)?;
+                }
+                Some(v.table_in(
+                    "main_rotor.compressibility_drag",
+                    &r.compressibility_mach,
+                    &r.compressibility_drag,
+                    false,
+                )?)
+            },
         };
 
         let t = &f.tail_rotor;
@@ -1349,24 +1373,36 @@ impl Validator<'_> {
         }
     }
     fn table(&self, key: &str, x_deg: &[f64], y: &[f64]) -> Result<Table1, ParamsError> {
-        if x_deg.len() != y.len() || x_deg.len() < 2 {
+        self.table_in(key, x_deg, y, true)
+    }
+    /// A table; its breakpoints are turned from degrees into radians when `degrees`.
+    fn table_in(
+        &self,
+        key: &str,
+        x: &[f64],
+        y: &[f64],
+        degrees: bool,
+    ) -> Result<Table1, ParamsError> {
+        if x.len() != y.len() || x.len() < 2 {
             return Err(self.invalid(
                 key,
                 &format!(
                     "breakpoints ({}) and values ({}) must have the same length >= 2",
-                    x_deg.len(),
+                    x.len(),
                     y.len()
                 ),
             ));
         }
-        if x_deg.iter().chain(y).any(|v| !v.is_finite()) {
+        if x.iter().chain(y).any(|v| !v.is_finite()) {
             return Err(self.invalid(key, "table holds a non-finite number (nan or inf)"));
         }
-        if x_deg.windows(2).any(|w| w[1] <= w[0]) {
+        if x.windows(2).any(|w| w[1] <= w[0]) {
             return Err(self.invalid(key, "breakpoints must be strictly increasing"));
         }
         Ok(Table1 {
-            x: x_deg.iter().map(|d| d.to_radians()).collect(),
+            x: x.iter()
+                .map(|&d| if degrees { d.to_radians() } else { d })
+                .collect(),
             y: y.to_vec(),
         })
     }

@@ -117,6 +117,49 @@ fn nan_and_out_of_range_values_name_the_key() {
             other => panic!("{chi} {k}: expected Invalid, got {other:?}"),
         }
     }
+    // The optional compressibility drag (uh60a-ballin.toml): the same checks, a Mach number
+    // outside [0, 2], a negative increment; the message names the key that is wrong.
+    for (mach, drag, key) in [
+        (
+            "[0.7, 0.8, 0.9]",
+            "[0.0, 0.01]",
+            "main_rotor.compressibility_drag",
+        ),
+        (
+            "[0.7, 2.5]",
+            "[0.0, 0.01]",
+            "main_rotor.compressibility_mach",
+        ),
+        (
+            "[0.7, 0.8]",
+            "[0.0, -0.01]",
+            "main_rotor.compressibility_drag",
+        ),
+        (
+            "[0.7, nan]",
+            "[0.0, 0.01]",
+            "main_rotor.compressibility_mach",
+        ),
+        (
+            "[0.8, 0.7]",
+            "[0.0, 0.01]",
+            "main_rotor.compressibility_drag",
+        ),
+        ("[0.7, 0.8]", "[]", "main_rotor.compressibility_drag"),
+    ] {
+        let text = UH60A_TOML.replace(
+            "[tail_rotor]",
+            &format!(
+                "compressibility_mach = {mach}\ncompressibility_drag = {drag}\n\n[tail_rotor]"
+            ),
+        );
+        match HelicopterParams::from_toml_str(&text, "mach.toml") {
+            Err(ParamsError::Invalid { key: k, .. }) => assert_eq!(k, key, "{mach} {drag}"),
+            other => panic!("{mach} {drag}: expected Invalid, got {other:?}"),
+        }
+    }
+    let p = HelicopterParams::from_toml_str(UH60A_TOML, "default").expect("default");
+    assert!(p.main_rotor.compressibility_drag.is_none());
 }
 
 #[test]

@@ -77,6 +77,7 @@ fn run(case: Case) {
         theta1s: case.theta1s,
         theta1c: case.theta1c,
         density: 1.225,
+        temperature: 288.15,
         hub_height_above_ground: f64::INFINITY,
         lambda0_guess: 0.05,
         omega,
@@ -219,4 +220,74 @@ fn climbing_descent_and_high_speed_forces_match() {
         p: 0.0,
         q: 0.0,
     });
+}
+
+/// The compressibility drag (`[main_rotor] compressibility_mach` / `compressibility_drag`)
+/// reaches the hub as it should: at the same inflow state it adds σ ΔCQ to the torque
+/// coefficient and σ ΔCH of drag along the flight path (the integrals of
+/// `model::compressibility`, interpolated as the rotor does), moves no thrust, and below its
+/// onset (hover: M_tip 0.65 < 0.7) changes nothing, to the bit. GenHel's SC1095 increments
+/// (uh60a-ballin.toml's).
+#[test]
+fn the_compressibility_drag_adds_its_torque_and_h_force() {
+    use rotorsim::model::Table1;
+    use rotorsim::model::compressibility::CompressibilityDrag;
+    let drag = Table1 {
+        x: vec![0.7, 0.8, 0.9, 1.0],
+        y: vec![0.0, 0.0095, 0.0425, 0.0825],
+    };
+    let mut p = HelicopterParams::uh60a().main_rotor;
+    p.shaft_tilt = 0.0;
+    p.hub_body = Vector3::zeros();
+    let plain = MainRotor::new(p.clone());
+    p.compressibility_drag = Some(drag.clone());
+    let (sigma, radius, omega) = (p.solidity, p.radius, p.omega);
+    let with = MainRotor::new(p);
+    let table = CompressibilityDrag::new(&drag);
+    let omega_r = omega * radius;
+    let temperature = 277.7; // ISA at 5,250 ft: a = 334.1 m/s, M_tip = 0.661
+    let mach_tip = omega_r / rotorsim::model::speed_of_sound(temperature);
+    for (speed_kt, expect_zero) in [(0.0, true), (100.0, false), (140.0, false)] {
+        let v = speed_kt * 0.514_444;
+        let inputs = MainRotorInputs {
+            velocity_body: Vector3::new(v, 0.0, 0.0),
+            angular_velocity_body: Vector3::zeros(),
+            theta0: 0.2,
+            theta1s: -0.1,
+            theta1c: 0.03,
+            density: 1.06,
+            temperature,
+            hub_height_above_ground: f64::INFINITY,
+            lambda0_guess: 0.05,
+            omega,
+            flap: Some(([0.06, -0.01, 0.005], [0.0; 3])),
+            inflow: Some([0.045 * omega_r, 0.0, 0.01 * omega_r]),
+        };
+        let (a, b) = (plain.evaluate(&inputs), with.evaluate(&inputs));
+        let norm = 1.06 * omega_r * omega_r * std::f64::consts::PI * radius * radius;
+        let (dq, dh) = table.coefficients(v / omega_r, mach_tip);
+        if expect_zero {
+            assert_eq!((dq, dh), (0.0, 0.0));
+            assert_eq!(a.torque.to_bits(), b.torque.to_bits());
+            assert_eq!(a.loads.force, b.loads.force);
+            continue;
+        }
+        assert!(dq > 0.0 && dh > 0.0, "{speed_kt} kt: {dq} {dh}");
+        let torque = (b.torque - a.torque) / (norm * radius);
+        assert!(
+            (torque / (sigma * dq) - 1.0).abs() < 1e-9,
+            "{speed_kt} kt: {torque}"
+        );
+        let drag_x = -(b.loads.force.x - a.loads.force.x) / norm;
+        assert!(
+            (drag_x / (sigma * dh) - 1.0).abs() < 1e-9,
+            "{speed_kt} kt: {drag_x}"
+        );
+        assert_eq!(a.thrust.to_bits(), b.thrust.to_bits());
+        eprintln!(
+            "{speed_kt} kt: compressibility power {:+.0} kW, H force {:+.0} N",
+            (b.power - a.power) / 1e3,
+            drag_x * norm
+        );
+    }
 }
