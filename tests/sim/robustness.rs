@@ -6,7 +6,10 @@
 
 use nalgebra::Vector3;
 use rotorsim::io::units::MPS_PER_KT;
-use rotorsim::model::{Environment, PilotInputs, StepError, TrimRequest, trim};
+use rotorsim::model::{
+    Environment, Helicopter, HelicopterParams, PilotInputs, StepError, TrimRequest,
+    UH60A_BALLIN_TOML, trim,
+};
 use rotorsim::world::turbulence::{Dryden, Intensity};
 
 use crate::common::{DT, heli};
@@ -25,8 +28,28 @@ impl Rng {
 
 #[test]
 fn ten_thousand_seconds_of_random_inputs_stay_finite() {
-    let h = heli();
-    // Every option the model has: thin air and severe turbulence.
+    random_flight(&heli());
+}
+
+/// The same with every option of the parameter file on as well: `uh60a-ballin.toml` adds the
+/// hub drag, GenHel's stabilator wash table and the blades' compressibility drag rise to the
+/// default's flap, inflow, servo and rotor-speed dynamics.
+#[test]
+fn ten_thousand_seconds_with_every_option_on_stay_finite() {
+    random_flight(&every_option());
+}
+
+/// `uh60a-ballin.toml`, checked to have its optional tables.
+fn every_option() -> Helicopter {
+    let p = HelicopterParams::from_toml_str(UH60A_BALLIN_TOML, "uh60a-ballin.toml")
+        .expect("bundled file");
+    assert!(p.main_rotor.compressibility_drag.is_some() && p.tailplane.downwash_table.is_some());
+    Helicopter::new(p)
+}
+
+/// 5 × 2,048 s of random inputs from hover, cruise, 140 kt and two vortex-ring descents.
+fn random_flight(h: &Helicopter) {
+    // Every condition the model has: thin air and severe turbulence.
     let env = Environment {
         field_elevation: 5250.0 * 0.3048 - 3000.0,
         ..Environment::default()
@@ -50,7 +73,7 @@ fn ten_thousand_seconds_of_random_inputs_stay_finite() {
         req.climb_rate = climb;
         req.airspeed = req.airspeed.max(climb.abs());
         req.altitude = 3000.0;
-        let t = trim(&h, &req, &env).unwrap_or_else(|e| panic!("{e}"));
+        let t = trim(h, &req, &env).unwrap_or_else(|e| panic!("{e}"));
         let mut s = t.state;
         let mut u = t.inputs;
         let mut hold = 0.0;
@@ -142,10 +165,11 @@ fn non_finite_and_out_of_range_inputs() {
 
 /// Every number of the state is checked on the way in (the 34 of the state vector, both
 /// inflow warm starts and the time), and a step that diverges reports it instead of returning
-/// a non-finite state; the last finite state is the one the caller still holds.
+/// a non-finite state; the last finite state is the one the caller still holds. Both presets,
+/// and the file with every option (its compressibility table sees the absurd states too).
 #[test]
 fn a_non_finite_number_anywhere_in_the_state_is_refused() {
-    for h in [heli(), crate::common::thesis_heli()] {
+    for h in [heli(), crate::common::thesis_heli(), every_option()] {
         non_finite_states_are_refused(&h);
     }
 }
