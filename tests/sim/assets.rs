@@ -190,6 +190,7 @@ fn readme_pictures_are_small_valid_pngs_that_the_readme_shows() {
         "cockpit.png",
         "replay.png",
         "score.png",
+        "trims_ballin.png",
     ];
     assert_eq!(names, want, "the README's picture set");
     for n in want {
