@@ -212,7 +212,8 @@ impl FlightControls {
     }
 
     /// Pitch-bias actuator command (%) for pitch attitude θ, pitch rate q (rad, rad/s) and
-    /// airspeed (m/s): TM-85890 Fig. 11 as transcribed in S1, limited to ±15 %.
+    /// equivalent airspeed (m/s, what the airspeed system reads): TM-85890 Fig. 11 as
+    /// transcribed in S1, limited to ±15 %.
     pub fn pitch_bias_command(&self, pitch: f64, q: f64, airspeed: f64) -> f64 {
         if !self.p.pitch_bias_actuator {
             return 0.0;

@@ -557,8 +557,15 @@ impl Helicopter {
         let w = state.angular_velocity_body;
         let v_air = v - body_from_world * env.wind_ned;
         let airspeed = v_air.norm();
+        // What the airspeed system reads (pitot-static, no position error): the equivalent
+        // airspeed. The stabilator schedule and the PBA both take it (GenHel's VXBIKT,
+        // CR-166309 Figs. 5.1.4 and 5.1.7, is an indicated airspeed); at sea-level density it
+        // is the true airspeed.
+        let equivalent_airspeed = airspeed * (rho / RHO0).sqrt();
 
-        let pba_cmd = self.controls.pitch_bias_command(pitch, w.y, airspeed);
+        let pba_cmd = self
+            .controls
+            .pitch_bias_command(pitch, w.y, equivalent_airspeed);
         let pba_rate = self.controls.pitch_bias_rate(state.pitch_bias_pct, pba_cmd);
         let commanded_pitch =
             self.controls
@@ -602,7 +609,7 @@ impl Helicopter {
             density: rho,
             main_rotor_downwash: downwash,
             wake_skew: mr.wake_skew,
-            equivalent_airspeed: airspeed * (rho / RHO0).sqrt(),
+            equivalent_airspeed,
             collective_pct: inputs.collective_pct,
         });
         let gear = self.gear.evaluate(

@@ -131,9 +131,12 @@ fn state_for(
         gear: Default::default(),
         rotor: crate::model::RotorStates::at_speed(heli.params().main_rotor.omega),
     };
+    // The PBA's steady command, from the equivalent airspeed it reads (as in the dynamics).
+    let rho = super::atmosphere::isa(env.field_elevation + req.altitude).density;
+    let equivalent_airspeed = req.airspeed * (rho / super::RHO0).sqrt();
     s.pitch_bias_pct = heli
         .controls()
-        .pitch_bias_command(pitch, w_body.y, req.airspeed);
+        .pitch_bias_command(pitch, w_body.y, equivalent_airspeed);
     s.blade_pitch = heli.controls().command(
         &inputs,
         (roll, pitch),

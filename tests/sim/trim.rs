@@ -185,6 +185,34 @@ fn trim_converges_in_climb_descent_sideslip_and_turn() {
     }
 }
 
+/// The PBA and the stabilator schedule read the equivalent airspeed (GenHel's VXBIKT), and a
+/// trim sets the PBA at what the dynamics command: at Ballin's 5,250 ft density altitude, where
+/// the equivalent airspeed is 7 % below the true one, a 120 kt trim leaves the PBA at rest (its
+/// rate was 3 %/s, the rate limit, when the trim took the true airspeed).
+#[test]
+fn a_trim_at_altitude_leaves_the_pitch_bias_actuator_at_rest() {
+    use rotorsim::model::ROTOR_STATE_OFFSET;
+    let h = heli();
+    let req = TrimRequest::level(120.0 * MPS_PER_KT);
+    let env = Environment {
+        field_elevation: 5_250.0 * 0.3048 - req.altitude,
+        ..Environment::default()
+    };
+    let t = trim(&h, &req, &env).unwrap_or_else(|e| panic!("{e}"));
+    // The PBA (%) is the last of the body states (`State::to_vector`).
+    let pba_rate = t.evaluation.derivative[ROTOR_STATE_OFFSET - 1];
+    assert_eq!(
+        t.state.pitch_bias_pct,
+        t.state.to_vector()[ROTOR_STATE_OFFSET - 1]
+    );
+    assert!(
+        t.state.pitch_bias_pct.abs() > 0.1,
+        "{}",
+        t.state.pitch_bias_pct
+    );
+    assert!(pba_rate.abs() < 1e-9, "PBA rate {pba_rate} %/s");
+}
+
 #[test]
 fn unreachable_trim_is_an_error_with_a_report() {
     // 20 t is far beyond the power/collective available: the collective would leave its travel.

@@ -12,7 +12,7 @@
 //!   against `aefa_test` from 50 kt: lateral within 12 %, pedal within 5.5 % of travel (the
 //!   JSBSim bands the TM-85890 test uses).
 //! - `uh60a-ballin.toml` (Ballin's flight-test configuration) meets the same hover, lateral
-//!   and climb criteria (not the pedal band: 6.8 %, nor the longitudinal one at 140 kt: 9.2 %)
+//!   and climb criteria (not the pedal band: 6.8 %, nor the longitudinal one at 140 kt: 8.6 %)
 //!   and also the pitch band (within 1.5°) and the main-rotor power band (within 8 % of
 //!   `aefa_test` from 50 kt), the issue's bands; its collective and longitudinal errors are
 //!   below uh60a.toml's.
@@ -139,7 +139,7 @@ fn the_model_meets_the_flight_test_criteria_it_is_held_to() {
 /// and, unlike uh60a.toml, two more bands of issue 10: the main-rotor power within 8 % of the
 /// flight test at every speed from 50 kt (7.5 % worst; uh60a.toml: 30 % low at 140 kt) and the
 /// pitch attitude within 1.5° (1.44° worst; uh60a.toml: 1.88°). Its pedal (6.8 % at 72 kt)
-/// and its longitudinal stick at 140 kt (9.2 % forward of the flight test) are outside their
+/// and its longitudinal stick at 140 kt (8.6 % forward of the flight test) are outside their
 /// bands, so those are not asserted for it.
 #[test]
 fn the_ballin_configuration_meets_the_power_and_pitch_bands() {
