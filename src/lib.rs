@@ -3,8 +3,9 @@
 //! Architecture, by layer (everything but `render` and `pilot::joystick` builds with
 //! `--no-default-features`):
 //! - [`model`]: the thesis's 6-DoF model — main rotor (with the optional compressibility drag
-//!   of [`model::compressibility`]), tail rotor, fuselage, empennage, controls — with RK4 stepping ([`model::Helicopter::step`]), trim ([`model::trim`]) and,
-//!   in [`model::ground`], terrain, obstacles and landing gear through parry3d queries.
+//!   of [`model::compressibility`]), tail rotor, fuselage, empennage, controls — with RK4
+//!   stepping ([`model::Helicopter::step`]), trim ([`model::trim`]) and, in [`model::ground`],
+//!   terrain, obstacles and landing gear through parry3d queries.
 //!   Pure and deterministic: no files, clocks, GPU or window.
 //! - [`world`]: the solid airfield ([`world::airfield`]) and the ADS-33 courses
 //!   ([`world::course`], data from `assets/courses`).

@@ -1,7 +1,8 @@
 //! Compressibility drag of the main-rotor blades: the drag rise of the advancing side.
 //!
 //! The thesis's rotor (after Padfield) has a profile drag δ0 + δ2 CT² that does not depend on
-//! Mach number. The UH-60A's advancing tip passes M 0.8 from about 110 kt up, and there the
+//! Mach number. The UH-60A's advancing tip passes M 0.8 from about 100 kt up at sea level (90 kt
+//! at 5,250 ft), and there the
 //! SC1095 section's drag rises steeply (GenHel's C81 map, NASA CR-166309 Table 1.5.3). A file
 //! may give the section's drag increment Δcd against Mach number (`[main_rotor]
 //! compressibility_mach`, `compressibility_drag`); the rotor then adds, in the same strip
@@ -11,11 +12,12 @@
 //! * ΔCH/σ = ½ ⟨∫₀¹ ū_T² sin ψ Δcd(M_tip ū_T) dr̄⟩_ψ (the drag resolved aft: the H force),
 //!
 //! where ⟨·⟩_ψ is the average over azimuth. With a constant Δcd = c they are c(1 + µ²)/8 and
-//! cµ/4, the closed form's δ terms (the tests check it). The cos ψ part of the drag averages
+//! cµ/4, the closed form's δ terms, less the reverse-flow region's share (the tests check both). The cos ψ part of the drag averages
 //! to zero (ū_T is symmetric about ψ = 90°), so there is no side force.
 //!
 //! The integrals depend on µ and M_tip only, so they are tabulated once, when the rotor is
-//! built, on a grid in (µ, M_tip) and interpolated bilinearly in the step. Along the radius
+//! built, on a grid in (µ, M_tip) and interpolated bilinearly in the step; a cell whose four
+//! nodes are below the onset is zero without the lookup (the same number). Along the radius
 //! the integral is exact (Δcd is piecewise linear in Mach, so in ū_T); the azimuth takes
 //! [`N_PSI`] midpoints. Left out: the reverse-flow region (its blades are below M_tip µ, far
 //! below drag divergence), the section's dependence on angle of attack (a file gives one Δcd
@@ -28,8 +30,8 @@ use super::params::Table1;
 const MU_MAX: f64 = 0.6;
 const N_MU: usize = 48;
 const MT_MIN: f64 = 0.5;
-const MT_MAX: f64 = 0.8;
-const N_MT: usize = 60;
+const MT_MAX: f64 = 0.85;
+const N_MT: usize = 70;
 /// Azimuth midpoints of the tabulated average.
 pub const N_PSI: usize = 72;
 
@@ -68,6 +70,21 @@ impl CompressibilityDrag {
     pub fn coefficients(&self, mu: f64, mach_tip: f64) -> (f64, f64) {
         let (i, ti) = cell(mu, 0.0, MU_MAX, N_MU);
         let (j, tj) = cell(mach_tip, MT_MIN, MT_MAX, N_MT);
+        // The cell's fastest node, M_tip (1 + µ) at its upper corner, at or below the onset:
+        // all four nodes are zero, and so is the interpolation (the skip saves the lookup in
+        // hover and slow flight, and makes no step in the result).
+        let (mu_hi, mt_hi) = (
+            MU_MAX * (i + 1) as f64 / N_MU as f64,
+            MT_MIN + (MT_MAX - MT_MIN) * (j + 1) as f64 / N_MT as f64,
+        );
+        if mt_hi * (1.0 + mu_hi) <= self.onset && !(ti + tj).is_nan() {
+            return (0.0, 0.0);
+        }
+        self.interpolate(i, ti, j, tj)
+    }
+
+    /// Bilinear interpolation in cell (`i`, `j`) at fractions (`ti`, `tj`).
+    fn interpolate(&self, i: usize, ti: f64, j: usize, tj: f64) -> (f64, f64) {
         let at = |i: usize, j: usize| self.nodes[i * (N_MT + 1) + j];
         let (q00, h00) = at(i, j);
         let (q01, h01) = at(i, j + 1);
@@ -169,29 +186,31 @@ mod tests {
     }
 
     /// A constant increment c is the closed form's constant profile drag: ΔCQ/σ = c(1 + µ²)/8
-    /// and ΔCH/σ = cµ/4 (Padfield's δ terms), to rounding at µ ≤ 1 (no reverse flow reaches
-    /// the root there, and the midpoint rule integrates sin ψ and sin² ψ exactly).
+    /// and ΔCH/σ = cµ/4 (Padfield's δ terms) with the reverse-flow region included (a brute
+    /// force below), and without it exactly those less the region's share: ½⟨a⁴/12⟩ = cµ⁴/128
+    /// of ΔCQ/σ and ½⟨−s a³/3⟩ = −cµ³/32 of ΔCH/σ (a = µ sin ψ < 0; ⟨sin⁴ ψ⟩ over the retreating
+    /// half is 3/16), to rounding.
     #[test]
     fn a_constant_increment_is_the_closed_form_profile_drag() {
         let c = 0.01;
         let t = table(&[0.5, 0.9], &[c, c]);
         for mu in [0.0, 0.1, 0.33, 0.6] {
             for mt in [0.5, 0.66, 0.8] {
-                // The reverse-flow region (ū < 0, within r̄ < µ on the retreating side) is left
-                // out; its share of the constant-drag integrals is O(µ⁴), so compare at µ = 0.1
-                // tightly and elsewhere against the closed form with that share removed.
                 let (q, h) = integrals(&t, mu, mt, 720);
                 let (qf, hf) = integrals_with_reverse(&t, mu, mt, 720);
                 assert!(
-                    (qf - c * (1.0 + mu * mu) / 8.0).abs() < 1e-12,
+                    (qf - c * (1.0 + mu * mu) / 8.0).abs() < 1e-13,
                     "{mu} {mt} {qf}"
                 );
-                assert!((hf - c * mu / 4.0).abs() < 1e-12, "{mu} {mt} {hf}");
+                assert!((hf - c * mu / 4.0).abs() < 1e-13, "{mu} {mt} {hf}");
                 assert!(
-                    q <= qf + 1e-15 && (qf - q) <= c * mu.powi(4),
+                    (qf - q - c * mu.powi(4) / 128.0).abs() < 1e-13,
                     "{mu} {q} {qf}"
                 );
-                assert!((h - hf).abs() <= c * mu.powi(3) + 1e-15, "{mu} {h} {hf}");
+                assert!(
+                    (h - hf - c * mu.powi(3) / 32.0).abs() < 1e-13,
+                    "{mu} {h} {hf}"
+                );
             }
         }
     }
@@ -257,5 +276,19 @@ mod tests {
         assert!(worst < 0.01, "worst relative error {worst}");
         let (q, h) = c.coefficients(f64::NAN, 0.66);
         assert!(q.is_nan() && h.is_nan());
+        // The skip returns what the interpolation would (no step at the onset): a sweep across
+        // it in µ and M_tip, and the held edges.
+        for k in 0..=400 {
+            for mt in [0.45, 0.6, 0.64, 0.661, 0.7, 0.84, 0.9] {
+                let mu = 0.2 * k as f64 / 400.0;
+                let (i, ti) = cell(mu, 0.0, MU_MAX, N_MU);
+                let (j, tj) = cell(mt, MT_MIN, MT_MAX, N_MT);
+                assert_eq!(
+                    c.coefficients(mu, mt),
+                    c.interpolate(i, ti, j, tj),
+                    "{mu} {mt}"
+                );
+            }
+        }
     }
 }

@@ -134,12 +134,8 @@ fn compressibility_terms(
     lift_slope: f64,
 ) -> (f64, f64) {
     let mach_tip = omega_r / super::atmosphere::speed_of_sound(temperature);
-    if mach_tip * (1.0 + mu) > c.onset {
-        let (dq, dh) = c.coefficients(mu, mach_tip);
-        (2.0 * dq / lift_slope, 2.0 * dh / lift_slope)
-    } else {
-        (0.0, 0.0)
-    }
+    let (dq, dh) = c.coefficients(mu, mach_tip);
+    (2.0 * dq / lift_slope, 2.0 * dh / lift_slope)
 }
 
 /// Main-rotor model: quasi-steady or with flap and inflow states (supplied by the caller).

@@ -359,7 +359,8 @@ pub struct ParamsFile {
 /// A 1-D table for linear interpolation, breakpoints in radians.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table1 {
-    /// Strictly increasing breakpoints (rad).
+    /// Strictly increasing breakpoints (rad, or the unit its keys name: Mach number for the
+    /// compressibility drag).
     pub x: Vec<f64>,
     /// Values at the breakpoints.
     pub y: Vec<f64>,

@@ -226,7 +226,7 @@ fn climbing_descent_and_high_speed_forces_match() {
 /// reaches the hub as it should: at the same inflow state it adds σ ΔCQ to the torque
 /// coefficient and σ ΔCH of drag along the flight path (the integrals of
 /// `model::compressibility`, interpolated as the rotor does), moves no thrust, and below its
-/// onset (hover: M_tip 0.65 < 0.7) changes nothing, to the bit. GenHel's SC1095 increments
+/// onset (hover: M_tip 0.661 < 0.7) changes nothing, to the bit. GenHel's SC1095 increments
 /// (uh60a-ballin.toml's).
 #[test]
 fn the_compressibility_drag_adds_its_torque_and_h_force() {
