@@ -28,6 +28,12 @@ pub fn speed_of_sound(temperature: f64) -> f64 {
     (GAMMA_AIR * R_AIR * temperature).sqrt()
 }
 
+/// Equivalent airspeed (m/s) of `true_airspeed` (m/s) in air of `density` (kg/m³): what a
+/// pitot-static system without position error reads, √(ρ/ρ0) V.
+pub fn equivalent_airspeed(true_airspeed: f64, density: f64) -> f64 {
+    true_airspeed * (density / RHO0).sqrt()
+}
+
 /// Earth radius for the geopotential altitude (m), ISO 2533.
 const EARTH_RADIUS: f64 = 6_356_766.0;
 

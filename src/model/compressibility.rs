@@ -2,8 +2,8 @@
 //!
 //! The thesis's rotor (after Padfield) has a profile drag δ0 + δ2 CT² that does not depend on
 //! Mach number. The UH-60A's advancing tip passes M 0.8 from about 100 kt up at sea level (90 kt
-//! at 5,250 ft), and there the
-//! SC1095 section's drag rises steeply (GenHel's C81 map, NASA CR-166309 Table 1.5.3). A file
+//! at 5,250 ft), and there the SC1095 section's drag rises steeply (GenHel's C81 map, NASA
+//! CR-166309 Table 1.5.3). A file
 //! may give the section's drag increment Δcd against Mach number (`[main_rotor]
 //! compressibility_mach`, `compressibility_drag`); the rotor then adds, in the same strip
 //! theory as its closed forms (ū_T = r̄ + µ sin ψ, no radial flow, no sweep),
@@ -12,8 +12,9 @@
 //! * ΔCH/σ = ½ ⟨∫₀¹ ū_T² sin ψ Δcd(M_tip ū_T) dr̄⟩_ψ (the drag resolved aft: the H force),
 //!
 //! where ⟨·⟩_ψ is the average over azimuth. With a constant Δcd = c they are c(1 + µ²)/8 and
-//! cµ/4, the closed form's δ terms, less the reverse-flow region's share (the tests check both). The cos ψ part of the drag averages
-//! to zero (ū_T is symmetric about ψ = 90°), so there is no side force.
+//! cµ/4, the closed form's δ terms, less the reverse-flow region's share (the tests check
+//! both). The cos ψ part of the drag averages to zero (ū_T is symmetric about ψ = 90°), so
+//! there is no side force.
 //!
 //! The integrals depend on µ and M_tip only, so they are tabulated once, when the rotor is
 //! built, on a grid in (µ, M_tip) and interpolated bilinearly in the step; a cell whose four
@@ -38,8 +39,9 @@ pub const N_PSI: usize = 72;
 /// ΔCQ/σ and ΔCH/σ of the compressibility drag, tabulated against µ and M_tip.
 #[derive(Debug, Clone)]
 pub struct CompressibilityDrag {
-    /// The highest Mach number up to which Δcd is zero: with M_tip (1 + µ) at or below it
-    /// no blade element is above it, and the rotor skips the lookup.
+    /// The highest Mach number up to which Δcd is zero: with M_tip (1 + µ) at or below it no
+    /// blade element is above it, so a grid cell whose four nodes are all at or below it is
+    /// zero without a lookup.
     pub onset: f64,
     /// Node values, index `i_mu * (N_MT + 1) + i_mt`: (ΔCQ/σ, ΔCH/σ).
     nodes: Vec<(f64, f64)>,

@@ -214,11 +214,11 @@ impl FlightControls {
     /// Pitch-bias actuator command (%) for pitch attitude θ, pitch rate q (rad, rad/s) and
     /// equivalent airspeed (m/s, what the airspeed system reads): TM-85890 Fig. 11 as
     /// transcribed in S1, limited to ±15 %.
-    pub fn pitch_bias_command(&self, pitch: f64, q: f64, airspeed: f64) -> f64 {
+    pub fn pitch_bias_command(&self, pitch: f64, q: f64, equivalent_airspeed: f64) -> f64 {
         if !self.p.pitch_bias_actuator {
             return 0.0;
         }
-        let v_kt = airspeed / crate::io::units::MPS_PER_KT;
+        let v_kt = equivalent_airspeed / crate::io::units::MPS_PER_KT;
         let pct = -0.375 * pitch.to_degrees().clamp(-20.0, 20.0)
             - 0.13125 * q.to_degrees().clamp(-34.5, 34.5)
             + 0.0525 * (v_kt - 80.0).clamp(0.0, 100.0)

@@ -561,7 +561,7 @@ impl Helicopter {
         // airspeed. The stabilator schedule and the PBA both take it (GenHel's VXBIKT,
         // CR-166309 Figs. 5.1.4 and 5.1.7, is an indicated airspeed); at sea-level density it
         // is the true airspeed.
-        let equivalent_airspeed = airspeed * (rho / RHO0).sqrt();
+        let equivalent_airspeed = atmosphere::equivalent_airspeed(airspeed, rho);
 
         let pba_cmd = self
             .controls

@@ -356,7 +356,7 @@ pub struct ParamsFile {
     pub pilot_station: PilotStationFile,
 }
 
-/// A 1-D table for linear interpolation, breakpoints in radians.
+/// A 1-D table for linear interpolation, breakpoints in radians (or the unit its keys name).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table1 {
     /// Strictly increasing breakpoints (rad, or the unit its keys name: Mach number for the
@@ -801,24 +801,19 @@ impl HelicopterParams {
             inflow_skew_gradient: r.inflow_skew_gradient,
             inflow_damping: r.inflow_damping,
             ground_effect: r.ground_effect,
-            compressibility_drag: if r.compressibility_mach.is_empty()
-                && r.compressibility_drag.is_empty()
-            {
-                None
-            } else {
-                for &m in &r.compressibility_mach {
-                    v.range("main_rotor.compressibility_mach", m, 0.0, 2.0)?;
-                }
-                for &d in &r.compressibility_drag {
-                    v.range("main_rotor.compressibility_drag", d, 0.0, 1.0)?;
-                }
-                Some(v.table_in(
-                    "main_rotor.compressibility_drag",
+            compressibility_drag: v.optional_table(
+                (
+                    "main_rotor.compressibility_mach",
                     &r.compressibility_mach,
+                    Some((0.0, 2.0)),
+                ),
+                (
+                    "main_rotor.compressibility_drag",
                     &r.compressibility_drag,
-                    false,
-                )?)
-            },
+                    (0.0, 1.0),
+                ),
+                false,
+            )?,
         };
 
         let t = &f.tail_rotor;
@@ -928,18 +923,15 @@ impl HelicopterParams {
             incidence_min: deg(tp.incidence_min_deg),
             incidence_max: deg(tp.incidence_max_deg),
             downwash_factor: tp.downwash_factor,
-            downwash_table: if tp.downwash_chi_deg.is_empty() && tp.downwash_factors.is_empty() {
-                None
-            } else {
-                for &k in &tp.downwash_factors {
-                    v.range("tailplane.downwash_factors", k, 0.0, 3.0)?;
-                }
-                Some(v.table(
+            downwash_table: v.optional_table(
+                ("tailplane.downwash_chi_deg", &tp.downwash_chi_deg, None),
+                (
                     "tailplane.downwash_factors",
-                    &tp.downwash_chi_deg,
                     &tp.downwash_factors,
-                )?)
-            },
+                    (0.0, 3.0),
+                ),
+                true,
+            )?,
             dynamic_pressure_ratio: tp.dynamic_pressure_ratio,
         };
 
@@ -1375,6 +1367,28 @@ impl Validator<'_> {
     }
     fn table(&self, key: &str, x_deg: &[f64], y: &[f64]) -> Result<Table1, ParamsError> {
         self.table_in(key, x_deg, y, true)
+    }
+    /// An optional table given as two keys, `None` when both are empty: each breakpoint
+    /// within its range (when one is given; errors name the breakpoints' key), each value
+    /// within its range, then [`Self::table_in`]'s checks (errors name the values' key).
+    fn optional_table(
+        &self,
+        (x_key, x, x_range): (&str, &[f64], Option<(f64, f64)>),
+        (y_key, y, (y_lo, y_hi)): (&str, &[f64], (f64, f64)),
+        degrees: bool,
+    ) -> Result<Option<Table1>, ParamsError> {
+        if x.is_empty() && y.is_empty() {
+            return Ok(None);
+        }
+        if let Some((lo, hi)) = x_range {
+            for &b in x {
+                self.range(x_key, b, lo, hi)?;
+            }
+        }
+        for &value in y {
+            self.range(y_key, value, y_lo, y_hi)?;
+        }
+        self.table_in(y_key, x, y, degrees).map(Some)
     }
     /// A table; its breakpoints are turned from degrees into radians when `degrees`.
     fn table_in(

@@ -133,7 +133,7 @@ fn state_for(
     };
     // The PBA's steady command, from the equivalent airspeed it reads (as in the dynamics).
     let rho = super::atmosphere::isa(env.field_elevation + req.altitude).density;
-    let equivalent_airspeed = req.airspeed * (rho / super::RHO0).sqrt();
+    let equivalent_airspeed = super::atmosphere::equivalent_airspeed(req.airspeed, rho);
     s.pitch_bias_pct = heli
         .controls()
         .pitch_bias_command(pitch, w_body.y, equivalent_airspeed);
