@@ -879,10 +879,22 @@ impl HelicopterParams {
             side_area: fu.side_area_m2,
             length: fu.length_m,
             downwash_factor: fu.downwash_factor,
-            cx: v.table("fuselage.cx", &fu.cx_alpha_deg, &fu.cx)?,
-            cz: v.table("fuselage.cz", &fu.cz_alpha_deg, &fu.cz)?,
-            cm: v.table("fuselage.cm", &fu.cm_alpha_deg, &fu.cm)?,
-            cn: v.table("fuselage.cn", &fu.cn_beta_deg, &fu.cn)?,
+            cx: v.table(
+                ("fuselage.cx_alpha_deg", &fu.cx_alpha_deg),
+                ("fuselage.cx", &fu.cx),
+            )?,
+            cz: v.table(
+                ("fuselage.cz_alpha_deg", &fu.cz_alpha_deg),
+                ("fuselage.cz", &fu.cz),
+            )?,
+            cm: v.table(
+                ("fuselage.cm_alpha_deg", &fu.cm_alpha_deg),
+                ("fuselage.cm", &fu.cm),
+            )?,
+            cn: v.table(
+                ("fuselage.cn_beta_deg", &fu.cn_beta_deg),
+                ("fuselage.cn", &fu.cn),
+            )?,
             hub_drag_area: fu.hub_drag_area_m2,
             hub_body: body(f.main_rotor.station_in, 0.0, f.main_rotor.waterline_in),
         };
@@ -1365,12 +1377,16 @@ impl Validator<'_> {
             Err(self.invalid(key, &format!("must be within [{lo}, {hi}], got {x}")))
         }
     }
-    fn table(&self, key: &str, x_deg: &[f64], y: &[f64]) -> Result<Table1, ParamsError> {
-        self.table_in(key, x_deg, y, true)
+    fn table(
+        &self,
+        (x_key, x_deg): (&str, &[f64]),
+        (y_key, y): (&str, &[f64]),
+    ) -> Result<Table1, ParamsError> {
+        self.table_in(x_key, x_deg, y_key, y, true)
     }
     /// An optional table given as two keys, `None` when both are empty: each breakpoint
-    /// within its range (when one is given; errors name the breakpoints' key), each value
-    /// within its range, then [`Self::table_in`]'s checks (errors name the values' key).
+    /// within its range (when one is given), each value within its range, then
+    /// [`Self::table_in`]'s checks. Errors name the key that is wrong.
     fn optional_table(
         &self,
         (x_key, x, x_range): (&str, &[f64], Option<(f64, f64)>),
@@ -1388,31 +1404,37 @@ impl Validator<'_> {
         for &value in y {
             self.range(y_key, value, y_lo, y_hi)?;
         }
-        self.table_in(y_key, x, y, degrees).map(Some)
+        self.table_in(x_key, x, y_key, y, degrees).map(Some)
     }
-    /// A table; its breakpoints are turned from degrees into radians when `degrees`.
+    /// A table from breakpoints `x` (key `x_key`) and values `y` (key `y_key`); the
+    /// breakpoints are turned from degrees into radians when `degrees`. A length mismatch
+    /// names the values' key, a bad breakpoint the breakpoints' key, a bad value the values'.
     fn table_in(
         &self,
-        key: &str,
+        x_key: &str,
         x: &[f64],
+        y_key: &str,
         y: &[f64],
         degrees: bool,
     ) -> Result<Table1, ParamsError> {
         if x.len() != y.len() || x.len() < 2 {
             return Err(self.invalid(
-                key,
+                y_key,
                 &format!(
-                    "breakpoints ({}) and values ({}) must have the same length >= 2",
-                    x.len(),
-                    y.len()
+                    "its {} values and the {} breakpoints of {x_key} must have the same length >= 2",
+                    y.len(),
+                    x.len()
                 ),
             ));
         }
-        if x.iter().chain(y).any(|v| !v.is_finite()) {
-            return Err(self.invalid(key, "table holds a non-finite number (nan or inf)"));
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(self.invalid(x_key, "table holds a non-finite number (nan or inf)"));
+        }
+        if y.iter().any(|v| !v.is_finite()) {
+            return Err(self.invalid(y_key, "table holds a non-finite number (nan or inf)"));
         }
         if x.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(self.invalid(key, "breakpoints must be strictly increasing"));
+            return Err(self.invalid(x_key, "breakpoints must be strictly increasing"));
         }
         Ok(Table1 {
             x: x.iter()

@@ -98,22 +98,26 @@ fn nan_and_out_of_range_values_name_the_key() {
         }
     }
     // The optional stabilator wash table (uh60a-ballin.toml): lengths that differ, a factor
-    // outside [0, 3], NaN, breakpoints out of order, or only one of the two keys.
-    for (chi, k) in [
-        ("[0.0, 50.0, 100.0]", "[0.4, 2.0]"),
-        ("[0.0, 100.0]", "[0.4, 3.5]"),
-        ("[0.0, 100.0]", "[nan, 1.0]"),
-        ("[50.0, 0.0]", "[0.4, 1.0]"),
-        ("[]", "[0.4, 1.0]"),
+    // outside [0, 3], NaN, breakpoints out of order, or only one of the two keys. A bad
+    // breakpoint names the breakpoints' key; the rest name the values'.
+    for (chi, k, key) in [
+        (
+            "[0.0, 50.0, 100.0]",
+            "[0.4, 2.0]",
+            "tailplane.downwash_factors",
+        ),
+        ("[0.0, 100.0]", "[0.4, 3.5]", "tailplane.downwash_factors"),
+        ("[0.0, 100.0]", "[nan, 1.0]", "tailplane.downwash_factors"),
+        ("[0.0, nan]", "[0.4, 1.0]", "tailplane.downwash_chi_deg"),
+        ("[50.0, 0.0]", "[0.4, 1.0]", "tailplane.downwash_chi_deg"),
+        ("[]", "[0.4, 1.0]", "tailplane.downwash_factors"),
     ] {
         let text = UH60A_TOML.replace(
             "[fin]",
             &format!("downwash_chi_deg = {chi}\ndownwash_factors = {k}\n\n[fin]"),
         );
         match HelicopterParams::from_toml_str(&text, "wash.toml") {
-            Err(ParamsError::Invalid { key, .. }) => {
-                assert_eq!(key, "tailplane.downwash_factors", "{chi} {k}")
-            }
+            Err(ParamsError::Invalid { key: got, .. }) => assert_eq!(got, key, "{chi} {k}"),
             other => panic!("{chi} {k}: expected Invalid, got {other:?}"),
         }
     }
@@ -143,7 +147,7 @@ fn nan_and_out_of_range_values_name_the_key() {
         (
             "[0.8, 0.7]",
             "[0.0, 0.01]",
-            "main_rotor.compressibility_drag",
+            "main_rotor.compressibility_mach",
         ),
         ("[0.7, 0.8]", "[]", "main_rotor.compressibility_drag"),
     ] {
@@ -160,6 +164,34 @@ fn nan_and_out_of_range_values_name_the_key() {
     }
     let p = HelicopterParams::from_toml_str(UH60A_TOML, "default").expect("default");
     assert!(p.main_rotor.compressibility_drag.is_none());
+    // The fuselage tables: breakpoints out of order or NaN name the breakpoints' key, a NaN
+    // value or a length mismatch the values' key.
+    let cx_alpha = "cx_alpha_deg = [-180.0, -160.0, -90.0, -30.0, 0.0, 20.0, 90.0, 160.0, 180.0]";
+    let cx = "cx = [0.1, 0.08, 0.0, -0.07, -0.08, -0.07, 0.0, 0.08, 0.1]";
+    for (from, to, key) in [
+        (
+            cx_alpha,
+            cx_alpha.replace("-90.0", "-170.0"),
+            "fuselage.cx_alpha_deg",
+        ),
+        (
+            cx_alpha,
+            cx_alpha.replace("20.0", "nan"),
+            "fuselage.cx_alpha_deg",
+        ),
+        (cx, cx.replace("0.08, 0.1]", "0.08, inf]"), "fuselage.cx"),
+        (cx, cx.replace(", 0.1]", "]"), "fuselage.cx"),
+    ] {
+        let text = with_line_replaced(from, &to);
+        match HelicopterParams::from_toml_str(&text, "fus.toml") {
+            Err(ParamsError::Invalid {
+                key: got, reason, ..
+            }) => {
+                assert_eq!(got, key, "{to}: {reason}")
+            }
+            other => panic!("{to}: expected Invalid, got {other:?}"),
+        }
+    }
 }
 
 #[test]
