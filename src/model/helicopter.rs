@@ -532,6 +532,34 @@ impl Helicopter {
         quasi_steady_flap: bool,
         air: atmosphere::Air,
     ) -> Evaluation {
+        self.evaluate_body(state, inputs, env, quasi_steady_flap, air, Full)
+    }
+
+    /// An RK4 stage: [`Helicopter::evaluate_in`]'s derivative and inflow, the same numbers,
+    /// without building the rest of the [`Evaluation`] (about 1.5 kB that the stages throw
+    /// away).
+    fn stage_in(
+        &self,
+        state: &State,
+        inputs: &PilotInputs,
+        env: &Environment<'_>,
+        air: atmosphere::Air,
+    ) -> Stage {
+        self.evaluate_body(state, inputs, env, false, air, StageOnly)
+    }
+
+    /// The evaluation, finished by `out`: one body for [`Helicopter::evaluate_in`] and
+    /// [`Helicopter::stage_in`], inlined into each so that a stage skips what it does not use.
+    #[inline(always)]
+    fn evaluate_body<O: Finish>(
+        &self,
+        state: &State,
+        inputs: &PilotInputs,
+        env: &Environment<'_>,
+        quasi_steady_flap: bool,
+        air: atmosphere::Air,
+        out: O,
+    ) -> O::Output {
         let rho = air.density;
         let p = &self.params;
         let dy = &p.dynamics;
@@ -671,7 +699,7 @@ impl Helicopter {
             pba_rate,
         ]);
         derivative[ROTOR_STATE_OFFSET..].copy_from_slice(&rotor_dot);
-        Evaluation {
+        out.finish(derivative, (mr.lambda0, tr.lambda0), || Evaluation {
             derivative,
             loads: ComponentLoads {
                 main_rotor: mr.loads,
@@ -696,7 +724,7 @@ impl Helicopter {
             },
             specific_force_body: total.force / m,
             drive,
-        }
+        })
     }
 
     /// Rotor speed, engines and governor at rotor speed `omega` (the state's, or the reference
@@ -830,7 +858,7 @@ impl Helicopter {
         };
         // A stage at the start's altitude (to the bit) reuses its air: the ISA is a pure
         // function of the altitude, so these are the same numbers.
-        let eval_stage = |k: &StateVector, h: f64| -> Evaluation {
+        let eval_stage = |k: &StateVector, h: f64| -> Stage {
             let mut x = x0;
             for i in 0..n {
                 x[i] += h * k[i];
@@ -843,7 +871,7 @@ impl Helicopter {
             } else {
                 atmosphere::isa(a)
             };
-            self.evaluate_in(&s, &u, env, false, air)
+            self.stage_in(&s, &u, env, air)
         };
         let k1 = &out.at_start.derivative;
         let e2 = eval_stage(k1, 0.5 * dt);
@@ -859,8 +887,8 @@ impl Helicopter {
         let next = &mut out.state;
         *next = state.with_vector(&x); // renormalises the quaternion
         next.time = state.time + dt;
-        next.lambda0_main = e4.main_rotor.lambda0;
-        next.lambda0_tail = e4.tail_rotor.lambda0;
+        next.lambda0_main = e4.lambda0_main;
+        next.lambda0_tail = e4.lambda0_tail;
         // `x` differs from the new state's vector only in the renormalised quaternion.
         let q = next.world_from_body.quaternion();
         if !(all_finite(&x) && all_finite(&[q.w, q.i, q.j, q.k]) && next.extras_finite()) {
@@ -879,6 +907,63 @@ impl Helicopter {
         next.gear = gear;
         out.events = events;
         Ok(out)
+    }
+}
+
+/// What an RK4 stage keeps of an evaluation: the derivative, and the inflows that seed the
+/// next step's iterations.
+struct Stage {
+    derivative: StateVector,
+    lambda0_main: f64,
+    lambda0_tail: f64,
+}
+
+/// How [`Helicopter::evaluate_body`] finishes: the whole [`Evaluation`], or a [`Stage`].
+trait Finish {
+    type Output;
+    /// The output from the derivative, the main and tail rotors' λ0 and, built only if
+    /// needed, the whole evaluation.
+    fn finish(
+        self,
+        derivative: StateVector,
+        lambda0: (f64, f64),
+        whole: impl FnOnce() -> Evaluation,
+    ) -> Self::Output;
+}
+
+/// Finish with the whole [`Evaluation`].
+struct Full;
+
+impl Finish for Full {
+    type Output = Evaluation;
+    #[inline(always)]
+    fn finish(
+        self,
+        _: StateVector,
+        _: (f64, f64),
+        whole: impl FnOnce() -> Evaluation,
+    ) -> Evaluation {
+        whole()
+    }
+}
+
+/// Finish with a [`Stage`].
+struct StageOnly;
+
+impl Finish for StageOnly {
+    type Output = Stage;
+    #[inline(always)]
+    fn finish(
+        self,
+        derivative: StateVector,
+        lambda0: (f64, f64),
+        _: impl FnOnce() -> Evaluation,
+    ) -> Stage {
+        Stage {
+            derivative,
+            lambda0_main: lambda0.0,
+            lambda0_tail: lambda0.1,
+        }
     }
 }
 
