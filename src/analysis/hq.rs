@@ -230,7 +230,52 @@ fn fly_record(
     Ok(rec)
 }
 
+/// The largest excursion of a roll or pitch sweep's own attitude from trim (deg) for its
+/// records to count as a small-perturbation test. A response identified from records that
+/// wander further belongs to other flight conditions (the attitude changes the trim's
+/// speeds and forces). Every bundled case stays within 11° (hover roll 5°, pitch 3°; the
+/// Fletcher hover case, stabilator held and no PBA, pitch 11°; 60–120 kt within 10°).
+pub const SWEEP_ATTITUDE_LIMIT_DEG: f64 = 15.0;
+
+/// How often [`run_sweeps`] doubles the drift hold's gain, at most, when a roll or pitch
+/// sweep's attitude wanders past [`SWEEP_ATTITUDE_LIMIT_DEG`]: as a test pilot holds tighter.
+pub const DRIFT_HOLD_DOUBLINGS: u32 = 3;
+
+/// A sweep test that could not be flown.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SweepError {
+    /// The model diverged.
+    #[error(transparent)]
+    Step(#[from] StepError),
+    /// The swept attitude wandered past the limit even with the strongest drift hold.
+    #[error(
+        "the {axis:?} sweep's attitude wandered {excursion_deg:.1}° from trim (limit \
+         {limit_deg}°), also with the drift hold's gain doubled {doublings} times to \
+         {gain_pct_per_rad:.2} %/rad: the aircraft's slow instability outruns the hold, and a \
+         response identified from such records would belong to other flight conditions; use \
+         a smaller sweep amplitude or a stronger hold"
+    )]
+    Wandered {
+        /// The swept axis.
+        axis: HqAxis,
+        /// The largest excursion of its attitude from trim (deg).
+        excursion_deg: f64,
+        /// [`SWEEP_ATTITUDE_LIMIT_DEG`].
+        limit_deg: f64,
+        /// The last drift-hold gain tried (% per rad).
+        gain_pct_per_rad: f64,
+        /// [`DRIFT_HOLD_DOUBLINGS`].
+        doublings: u32,
+    },
+}
+
 /// Runs the sweep records from trim. `progress` receives the fraction done (0..1).
+///
+/// A roll or pitch sweep whose attitude wanders more than [`SWEEP_ATTITUDE_LIMIT_DEG`] from
+/// trim is flown again with the drift hold's gain doubled, up to [`DRIFT_HOLD_DOUBLINGS`]
+/// times; then it is [`SweepError::Wandered`]. (The frequency response is taken from the total
+/// stick, hold included, so a stronger hold does not bias it.) Records within the limit the
+/// first time are the only ones flown, unchanged.
 pub fn run_sweeps(
     heli: &Helicopter,
     trim: &TrimPoint,
@@ -238,10 +283,57 @@ pub fn run_sweeps(
     gains: &AutopilotGains,
     test: &SweepTest,
     progress: &mut dyn FnMut(f64),
+) -> Result<Vec<TimeHistory>, SweepError> {
+    let mut k = test.drift_hold_pct_per_rad;
+    let checked = matches!(test.axis, HqAxis::Roll | HqAxis::Pitch) && k > 0.0;
+    let mut doublings = 0;
+    loop {
+        let recs = fly_sweeps(heli, trim, env, gains, test, k, progress)?;
+        if !checked {
+            return Ok(recs);
+        }
+        let a0 = attitude_of(&trim.state, test.axis);
+        let excursion_deg = recs
+            .iter()
+            .flat_map(|r| &r.euler)
+            .map(|e| {
+                let a = if test.axis == HqAxis::Roll {
+                    e[0]
+                } else {
+                    e[1]
+                };
+                (a - a0).abs().to_degrees()
+            })
+            .fold(0.0, f64::max);
+        if excursion_deg <= SWEEP_ATTITUDE_LIMIT_DEG {
+            return Ok(recs);
+        }
+        if doublings == DRIFT_HOLD_DOUBLINGS {
+            return Err(SweepError::Wandered {
+                axis: test.axis,
+                excursion_deg,
+                limit_deg: SWEEP_ATTITUDE_LIMIT_DEG,
+                gain_pct_per_rad: k,
+                doublings,
+            });
+        }
+        k *= 2.0;
+        doublings += 1;
+    }
+}
+
+/// The records of `test` with drift-hold gain `k` (% per rad).
+fn fly_sweeps(
+    heli: &Helicopter,
+    trim: &TrimPoint,
+    env: &Environment<'_>,
+    gains: &AutopilotGains,
+    test: &SweepTest,
+    k: f64,
+    progress: &mut dyn FnMut(f64),
 ) -> Result<Vec<TimeHistory>, StepError> {
     let axis = test.axis;
     let duration = test.sweep.record_s();
-    let k = test.drift_hold_pct_per_rad;
     let total = duration * test.records as f64;
     let (a0, i0) = (
         attitude_of(&trim.state, axis),

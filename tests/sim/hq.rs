@@ -354,4 +354,75 @@ mod nonlinear {
         eprintln!("{table}max {db} dB {deg} deg");
         assert!(db < 1.0 && deg < 5.0, "{table}");
     }
+
+    /// The thesis preset in Fletcher's hover condition (stabilator held at 40°, no PBA), swept
+    /// in pitch as `validate` sweeps it (0.3–24 rad/s): with the first drift-hold gain its
+    /// pitch wanders 95° from trim (measured 2026-12-17), so `run_sweeps` flies it again with
+    /// the gain doubled until the attitude stays within the limit (×4: 12.8°). With a hold
+    /// too weak to be saved by three doublings, the sweep is refused with the excursion.
+    #[test]
+    fn a_sweep_that_wanders_is_flown_again_with_a_stronger_hold_or_refused() {
+        use rotorsim::analysis::hq::{SWEEP_ATTITUDE_LIMIT_DEG, SweepError};
+        use rotorsim::analysis::validation::Condition;
+        use rotorsim::model::{ModelPreset, TrimRequest, trim};
+        let c = Condition::FLETCHER_HOVER;
+        let h = c
+            .helicopter(
+                rotorsim::model::UH60A_TOML,
+                "uh60a.toml",
+                Some(ModelPreset::Thesis),
+            )
+            .expect("helicopter");
+        let env = Environment {
+            field_elevation: c.field_elevation_m(TrimRequest::level(0.0).altitude),
+            ..Environment::default()
+        };
+        let t = trim(&h, &TrimRequest::level(0.0), &env).expect("trim");
+        let lin = linearize(&h, &t, &env);
+        let test = |gain: f64| SweepTest {
+            axis: HqAxis::Pitch,
+            sweep: SweepConfig {
+                w_min_rad_s: 0.3,
+                w_max_rad_s: 24.0,
+                ..SweepConfig::default()
+            },
+            records: 1,
+            dt: DT,
+            drift_hold_pct_per_rad: gain,
+        };
+        let k = drift_hold_gain(&lin, HqAxis::Pitch, 0.3);
+        let recs = run_sweeps(
+            &h,
+            &t,
+            &env,
+            &AutopilotGains::uh60a(),
+            &test(k),
+            &mut |_| {},
+        )
+        .expect("held after doubling");
+        let theta0 = t.state.euler().1;
+        let worst = recs[0]
+            .euler
+            .iter()
+            .map(|e| (e[1] - theta0).abs().to_degrees())
+            .fold(0.0, f64::max);
+        assert!(worst <= SWEEP_ATTITUDE_LIMIT_DEG, "{worst}");
+        match run_sweeps(
+            &h,
+            &t,
+            &env,
+            &AutopilotGains::uh60a(),
+            &test(0.01 * k),
+            &mut |_| {},
+        ) {
+            Err(SweepError::Wandered {
+                excursion_deg,
+                doublings,
+                ..
+            }) => {
+                assert!(excursion_deg > SWEEP_ATTITUDE_LIMIT_DEG && doublings == 3);
+            }
+            other => panic!("expected Wandered, got {:?}", other.map(|r| r.len())),
+        }
+    }
 }
