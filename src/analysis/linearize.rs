@@ -102,7 +102,9 @@ pub struct LinearModel {
     pub a: DMatrix<f64>,
     /// Input matrix (n × 4).
     pub b: DMatrix<f64>,
-    /// Eigenvalues with their mode names, sorted by real part (most unstable last).
+    /// Eigenvalues with their mode names, sorted by real part (most unstable last); empty
+    /// when A holds a non-finite number or its eigenvalues do not converge (see
+    /// [`LinearModel::check`]).
     pub modes: Vec<Mode>,
     /// The rotor states included (indices into [`RotorStates::to_array`]).
     rotor: Vec<usize>,
@@ -254,10 +256,23 @@ pub fn linearize(heli: &Helicopter, trim: &TrimPoint, env: &Environment<'_>) -> 
     }
 }
 
-/// Eigenvalues of A, each named from its eigenvector's dominant states.
+/// The most QR iterations the eigenvalues may take (the 30-state model takes well under a
+/// hundred); beyond it the modes are left out instead of iterating for ever.
+const MAX_SCHUR_ITERATIONS: usize = 10_000;
+
+/// Eigenvalues of A, each named from its eigenvector's dominant states; none if A holds a
+/// non-finite number or the eigenvalues do not converge.
 fn name_modes(a: &DMatrix<f64>, rotor: &[usize], omega: f64) -> Vec<Mode> {
     let n = a.nrows();
-    let eig = a.complex_eigenvalues();
+    if !a.iter().all(|v| v.is_finite()) {
+        return Vec::new();
+    }
+    let Some(schur) =
+        nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, MAX_SCHUR_ITERATIONS)
+    else {
+        return Vec::new();
+    };
+    let eig = schur.complex_eigenvalues();
     let ac = DMatrix::<Complex<f64>>::from_fn(n, n, |i, j| Complex::new(a[(i, j)], 0.0));
     let act = ac.transpose();
     let mut modes: Vec<Mode> = eig
@@ -400,6 +415,31 @@ fn classify(
 }
 
 impl LinearModel {
+    /// Whether the model can be used: every entry of A and B finite and the modes found.
+    /// The error names the first non-finite entry (state and what it is taken with respect
+    /// to), as absurd parameter values produce them.
+    pub fn check(&self) -> Result<(), String> {
+        let n = self.names.len();
+        for (what, m, cols) in [("A", &self.a, None), ("B", &self.b, Some(INPUT_NAMES))] {
+            if let Some(k) = m.iter().position(|v| !v.is_finite()) {
+                let (i, j) = (k % m.nrows(), k / m.nrows());
+                let wrt = cols.map_or(self.names[j.min(n - 1)], |c| c[j]);
+                return Err(format!(
+                    "{what}[{i}][{j}] = {} (d {}/d {wrt}): the parameter file's values make the \
+                     model diverge at this trim",
+                    m[(i, j)],
+                    self.names[i]
+                ));
+            }
+        }
+        if self.modes.is_empty() {
+            return Err(format!(
+                "the eigenvalues of A did not converge in {MAX_SCHUR_ITERATIONS} iterations"
+            ));
+        }
+        Ok(())
+    }
+
     fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
         (0..m.nrows())
             .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
@@ -470,7 +510,8 @@ impl LinearModel {
         );
         let _ = writeln!(t, "\nA =");
         for (name, r) in self.names.iter().zip(Self::rows(&self.a)) {
-            let cells: String = r.iter().map(|v| format!("{v:>10.4}")).collect();
+            // A space before each cell: the drive train's watts overflow the width.
+            let cells: String = r.iter().map(|v| format!(" {v:>10.4}")).collect();
             let _ = writeln!(t, "{name:>24} {cells}");
         }
         let _ = writeln!(
@@ -479,7 +520,7 @@ impl LinearModel {
             INPUT_NAMES.join(", ")
         );
         for (name, r) in self.names.iter().zip(Self::rows(&self.b)) {
-            let cells: String = r.iter().map(|v| format!("{v:>12.5}")).collect();
+            let cells: String = r.iter().map(|v| format!(" {v:>12.5}")).collect();
             let _ = writeln!(t, "{name:>24} {cells}");
         }
         let _ = writeln!(

@@ -191,6 +191,8 @@ impl HqReport {
         let mps = req.airspeed_kt * crate::io::units::MPS_PER_KT;
         let t = trim(heli, &TrimRequest::level(mps), &env)?;
         let lin = linearize(heli, &t, &env);
+        lin.check()
+            .map_err(|e| anyhow::anyhow!("linear model: {e}"))?;
         let gains = AutopilotGains::uh60a();
         let mut rep = HqReport {
             axis,

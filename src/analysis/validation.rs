@@ -264,6 +264,7 @@ pub fn model_rate_response(
 ) -> Result<ModelFrf, String> {
     let t = trim(heli, &TrimRequest::level(0.0), env).map_err(|e| e.to_string())?;
     let lin = linearize(heli, &t, env);
+    lin.check()?;
     let sweep = SweepConfig {
         w_min_rad_s: 0.3,
         w_max_rad_s: 24.0,

@@ -32,6 +32,8 @@ pub fn run(a: &LinearizeArgs) -> anyhow::Result<()> {
     };
     let t = trim(&heli, &TrimRequest::level(a.speed * MPS_PER_KT), &env)?;
     let lin = linearize(&heli, &t, &env);
+    lin.check()
+        .map_err(|e| anyhow::anyhow!("linear model at {} kt: {e}", a.speed))?;
     match a.format {
         Format::Json => {
             rotorsim::outln!("{}", serde_json::to_string_pretty(&lin.to_json(a.speed))?)?

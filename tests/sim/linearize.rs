@@ -6,7 +6,7 @@
 
 use nalgebra::DVector;
 use rotorsim::analysis::{N_INPUTS, linearize};
-use rotorsim::model::Environment;
+use rotorsim::model::{Environment, Helicopter, TrimRequest, trim};
 
 use crate::common::{DT, fly, heli, thesis_heli, trim_at};
 
@@ -154,4 +154,38 @@ fn hover_modes_of_the_flight_model_include_the_rotor() {
         "three servos at 29.6 rad/s, ζ 0.70: {:#?}",
         lin.modes
     );
+}
+
+/// An absurd parameter (a primary servo of 1e-300 s², which passes the file's "> 0" check)
+/// made the eigenvalue iteration run for ever: `linearize` and `validate` hung. The modes are
+/// now left out after a bounded number of iterations and `check` says why; the bundled
+/// models pass it.
+#[test]
+fn a_linear_model_that_cannot_be_decomposed_is_refused_not_hung() {
+    use rotorsim::model::{HelicopterParams, UH60A_TOML};
+    let text = UH60A_TOML
+        .lines()
+        .map(|l| {
+            if l.starts_with("primary_servo_s2 =") {
+                "primary_servo_s2 = 1e-300".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let h = Helicopter::new(HelicopterParams::from_toml_str(&text, "servo.toml").expect("parses"));
+    let env = Environment::default();
+    let t = trim(&h, &TrimRequest::level(0.0), &env).expect("trim");
+    let lin = linearize(&h, &t, &env);
+    let e = lin.check().expect_err("refused");
+    assert!(
+        e.contains("did not converge") || e.contains("diverge"),
+        "{e}"
+    );
+    let good = Helicopter::uh60a();
+    let t = trim(&good, &TrimRequest::level(0.0), &env).expect("trim");
+    linearize(&good, &t, &env)
+        .check()
+        .expect("the bundled model linearizes");
 }
