@@ -590,6 +590,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
     let ends_with_newline = text.ends_with('\n');
     // Pass 1: the `#` lines, and where the column header and the last line are.
     let mut header_line: Option<u64> = None;
+    let mut end_unterminated = false;
     let mut reset_lines: Vec<u64> = Vec::new();
     let mut last_line = 0;
     let mut version_seen = false;
@@ -608,15 +609,31 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             header_line.get_or_insert(line_no);
             continue;
         };
-        if lines.peek().is_none() && !ends_with_newline {
-            // A header, reset or end line cut off mid-write.
-            truncated = true;
-            break;
-        }
+        let unterminated = lines.peek().is_none() && !ends_with_newline;
         let Some((k, v)) = rest.split_once('=') else {
+            if unterminated {
+                truncated = true;
+                break;
+            }
             continue;
         };
         let (k, v) = (k.trim(), v.trim());
+        if unterminated {
+            // The writer ends every line, so this one was cut mid-write or edited by hand.
+            // An end marker is whole if its row count is the file's (checked after the rows);
+            // a rating whose comment has begun has its value whole (a cut comment is kept).
+            // Anything else is a header or reset line cut off.
+            match k {
+                "end" if v.starts_with("complete") || v.starts_with("stopped") => {
+                    end_unterminated = true
+                }
+                "rating" if v.contains(" comment=") => {}
+                _ => {
+                    truncated = true;
+                    break;
+                }
+            }
+        }
         match k {
             "format_version" => {
                 let n: u32 = v
@@ -706,6 +723,8 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
         })?;
     }
     let mut rows: Vec<Row> = Vec::new();
+    // Every row read, before and after resets: what the end marker counts.
+    let mut rows_in_file = 0usize;
     let mut resets = 0;
     // Bytes, not strings: the text is UTF-8 already; a field is checked where it is used.
     let mut record = csv::ByteRecord::new();
@@ -814,6 +833,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                 ),
             ));
         }
+        rows_in_file += 1;
         rows.push(Row {
             state,
             inputs: PilotInputs::from_array([v[1], v[2], v[3], v[4]]),
@@ -828,6 +848,27 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                 |e: crate::session::EventParseError| err(line_no, format!("column 'event': {e}")),
             )?,
         });
+    }
+    // The end marker counts the rows written: a different count means rows were lost or
+    // added after it was written (or, on an unterminated last line, that the marker was cut).
+    if let Some(marker) = &end {
+        let count = marker
+            .split_once("rows=")
+            .and_then(|(_, r)| r.split(':').next())
+            .and_then(|n| n.trim().parse::<usize>().ok());
+        if count != Some(rows_in_file) {
+            if end_unterminated {
+                end = None;
+                truncated = true;
+            } else if !truncated {
+                return Err(RecordError::File {
+                    file: file.into(),
+                    reason: format!(
+                        "the end marker '# end = {marker}' does not match the {rows_in_file} data rows in the file: rows were removed, added or damaged after it was written; delete the end marker line to read the file as an incomplete recording"
+                    ),
+                });
+            }
+        }
     }
     // Resets after the last row read.
     if reset_lines.len() > resets {

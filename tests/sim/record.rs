@@ -83,9 +83,11 @@ fn a_file_cut_anywhere_keeps_every_complete_line() {
         match r {
             Ok(r) => {
                 assert_eq!(r.rows.len(), complete, "cut at {cut}");
-                assert_eq!(r.truncated, !part.ends_with('\n'));
-                // Whole only with the whole end marker.
-                assert_eq!(r.incomplete().is_none(), cut == text.len(), "cut at {cut}");
+                // Whole only with the whole end marker; the marker without its newline is
+                // whole (its row count is the file's), a marker cut shorter is not.
+                let whole = cut >= text.len() - 1;
+                assert_eq!(r.truncated, !part.ends_with('\n') && !whole, "cut at {cut}");
+                assert_eq!(r.incomplete().is_none(), whole, "cut at {cut}");
             }
             Err(e) => assert!(complete == 0, "cut at {cut}: {e}"),
         }
@@ -393,4 +395,50 @@ fn crlf_line_ends_and_blank_lines_read_the_same_rows_resets_and_cuts() {
         let e = parse(&lines.join(eol), "bad.csv").unwrap_err().to_string();
         assert!(e.contains(&format!("bad.csv:{bad_line}:")), "{e}");
     }
+}
+
+/// A last line without its newline that is whole (an end marker whose row count is the
+/// file's, a rating whose comment has begun) is kept; `rate` used to cut such a line off. An
+/// end marker that counts other rows than the file holds (rows removed by hand) is an error
+/// that says what to do.
+#[test]
+fn a_whole_last_line_without_its_newline_is_kept_and_a_wrong_row_count_is_named() {
+    let (text, _) = recording(20);
+    let bare = text.trim_end_matches('\n');
+    let r = parse(bare, "bare.csv").expect("reads");
+    assert!(!r.truncated && r.incomplete().is_none() && r.rows.len() == 20);
+    let rated = format!("{text}# rating = scale=iai value=5 comment=first pilot");
+    let r = parse(&rated, "rated.csv").expect("reads");
+    assert!(!r.truncated);
+    assert_eq!(r.ratings(), vec!["scale=iai value=5 comment=first pilot"]);
+    // `rate` appends after it and keeps it.
+    let dir = crate::common::Scratch::new("rate-newline");
+    let path = dir.join("run.csv");
+    std::fs::write(&path, &rated).expect("write");
+    rotorsim::record::append_rating(&path, rotorsim::record::RatingScale::Iai, 3, "second")
+        .expect("rated");
+    let r = rotorsim::record::Recording::read(&path).expect("reads");
+    assert_eq!(
+        r.ratings(),
+        vec![
+            "scale=iai value=5 comment=first pilot",
+            "scale=iai value=3 comment=second"
+        ]
+    );
+    // A data row removed from the middle: the marker's count names the damage.
+    let lines: Vec<&str> = text.lines().collect();
+    let first_row = lines
+        .iter()
+        .position(|l| l.starts_with("time_s"))
+        .expect("header")
+        + 1;
+    let mut cut: Vec<&str> = lines.clone();
+    cut.remove(first_row + 5);
+    let e = parse(&(cut.join("\n") + "\n"), "gap.csv")
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("rows=20") && e.contains("19 data rows") && e.contains("delete the end marker"),
+        "{e}"
+    );
 }
