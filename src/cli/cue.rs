@@ -30,10 +30,29 @@ pub struct CueArgs {
 
 /// Runs `cue`.
 pub fn run(a: &CueArgs) -> anyhow::Result<()> {
+    // The recording must not be one of the files written into --out.
+    if let Ok(input) = a.run.canonicalize() {
+        for name in ["cues.csv", "summary.json"] {
+            let o = a.out.join(name);
+            anyhow::ensure!(
+                o.canonicalize().ok().as_ref() != Some(&input),
+                "{} is the recording and cue's output {name}: choose another --out",
+                a.run.display()
+            );
+        }
+    }
     let rec = read_recording(&a.run)?;
     let heli = a.model.or_recorded(&rec.meta).helicopter()?;
     let platform = Platform::by_name_or_file(&a.platform)?;
     let (rows, report) = wash_recording(&rec, &heli, &platform)?;
+    if let Some(k) = rows.iter().position(|r| !r.is_finite()) {
+        anyhow::bail!(
+            "the washout of {} became non-finite at row {} (t = {} s): a value of the recording or of the platform file is out of any physical range; nothing was written",
+            a.run.display(),
+            k + 1,
+            rec.rows.get(k).map_or(f64::NAN, |r| r.state.time)
+        );
+    }
     write_outputs(&a.out, &rows, &report, a.figures.figure_format)?;
     Ok(rotorsim::out!("{}", report.render(a.format)?)?)
 }

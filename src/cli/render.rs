@@ -38,6 +38,9 @@ pub struct RenderArgs {
     /// Output PNG.
     #[arg(long)]
     pub out: PathBuf,
+    /// Replace an existing output file.
+    #[arg(long)]
+    pub force: bool,
     #[command(flatten)]
     pub model: ModelArgs,
 }
@@ -48,6 +51,8 @@ pub fn run(a: &RenderArgs) -> anyhow::Result<()> {
         "none" => None,
         name => Some(Course::builtin(name)?),
     };
+    // Before any work: an existing file (a recording given by mistake) is kept unless forced.
+    rotorsim::io::files::Output::check(&a.out, a.force)?;
     let camera = a.camera;
     anyhow::ensure!(
         a.speed.is_finite() && (0.0..=150.0).contains(&a.speed),

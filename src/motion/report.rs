@@ -22,6 +22,30 @@ pub struct CueRow {
     pub legs: Vec<f64>,
 }
 
+impl CueRow {
+    /// Whether every number of the row is finite (an absurd recording or platform makes the
+    /// filters diverge; such a row must not reach a report).
+    pub fn is_finite(&self) -> bool {
+        let (a, c) = (&self.aircraft, &self.command);
+        let vectors = [
+            a.specific_force,
+            a.angular_rate,
+            a.angular_acceleration,
+            c.delivered_specific_force,
+            c.delivered_angular_rate,
+        ];
+        vectors.iter().flat_map(|v| v.iter()).all(|x| x.is_finite())
+            && a.euler
+                .iter()
+                .chain(&c.pose)
+                .chain(&c.velocity)
+                .chain(&c.acceleration)
+                .chain(&c.tilt)
+                .chain(&self.legs)
+                .all(|x| x.is_finite())
+    }
+}
+
 /// Cue error on one axis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AxisError {

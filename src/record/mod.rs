@@ -706,6 +706,13 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
     if header_line == last_line && !ends_with_newline {
         return Err(no_rows());
     }
+    // Every reader needs the step (a replay re-simulates with it, the cue filters run at it).
+    if meta.dt_s == 0.0 {
+        return Err(RecordError::File {
+            file: file.into(),
+            reason: "no '# dt_s = ...' line before the column header: the recording's time step is unknown (restore the line from the run that wrote it)".into(),
+        });
+    }
     // Pass 2: the rows.
     let lines = csvfile::Lines::new(text);
     let mut rd = csvfile::untrimmed_reader(lines.table(text));

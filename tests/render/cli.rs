@@ -23,9 +23,21 @@ fn render_writes_a_png_of_the_requested_size() {
     let dir = crate::common::Scratch::new("render-cli");
     let path = dir.join("render.png");
     let p = path.to_str().expect("utf8");
-    let (ok, out) = rotorsim(&[
+    let args = [
         "render", "--width", "320", "--height", "200", "--camera", "ground", "--forces", "--out", p,
-    ]);
+    ];
+    // An existing file (a recording given as --out by mistake) is kept unless --force.
+    std::fs::write(&path, "a recording\n").expect("write");
+    let (ok, out) = rotorsim(&args);
+    assert!(
+        !ok && out.contains("exists") && out.contains("--force"),
+        "{out}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&path).expect("kept"),
+        "a recording\n"
+    );
+    let (ok, out) = rotorsim(&[&args[..], &["--force"]].concat());
     assert!(ok, "{out}");
     let img = image::open(&path).expect("png").to_rgba8();
     assert_eq!(img.dimensions(), (320, 200));

@@ -470,3 +470,60 @@ fn a_device_or_pipe_output_is_written_in_place_never_replaced() {
     assert!(kind.is_fifo(), "the pipe was replaced: {kind:?}");
     assert!(!d.join("out.fifo.partial").exists());
 }
+
+/// `cue` wrote NaN cues and reported `within_limits: true` for a recording with an absurd
+/// value or without its `dt_s` line, and replaced its own input when the recording was a file
+/// it writes into `--out` (found by a hostile-input pass, 2026-12-17).
+#[test]
+fn cue_refuses_non_finite_washouts_a_missing_step_and_its_own_input() {
+    let d = Scratch::new("cue-hostile");
+    let run = d.join("run.csv");
+    assert!(simulate(&run, &[]).0);
+    let text = std::fs::read_to_string(&run).expect("read");
+    // No dt_s line: every reader refuses it, naming the line.
+    let nodt = d.join("nodt.csv");
+    let without: String = text
+        .split_inclusive('\n')
+        .filter(|l| !l.starts_with("# dt_s"))
+        .collect();
+    std::fs::write(&nodt, without).expect("write");
+    let (ok, _, err) = rotorsim(&["cue", s(&nodt), "--out", s(&d.join("c1"))]);
+    assert!(!ok && err.contains("dt_s"), "{err}");
+    // 1e300 m/s in one row: the washout diverges; nothing is written.
+    let header = text
+        .lines()
+        .find(|l| l.starts_with("time_s"))
+        .expect("header");
+    let col = header.split(',').position(|c| c == "u_m_s").expect("u");
+    let mut seen = 0;
+    let big: String = text
+        .split_inclusive('\n')
+        .map(|l| {
+            if !l.starts_with('#') && !l.starts_with("time_s") {
+                seen += 1;
+                if seen == 5 {
+                    let mut cells: Vec<String> =
+                        l.trim_end().split(',').map(String::from).collect();
+                    cells[col] = "1e300".into();
+                    return cells.join(",") + "\n";
+                }
+            }
+            l.to_string()
+        })
+        .collect();
+    let bigf = d.join("big.csv");
+    std::fs::write(&bigf, big).expect("write");
+    let (ok, _, err) = rotorsim(&["cue", s(&bigf), "--out", s(&d.join("c2"))]);
+    assert!(!ok && err.contains("non-finite"), "{err}");
+    assert!(!d.join("c2").join("cues.csv").exists());
+    // The recording is the cues.csv of --out: refused, the recording kept.
+    let own = d.join("c3");
+    std::fs::create_dir_all(&own).expect("dir");
+    std::fs::write(own.join("cues.csv"), &text).expect("write");
+    let (ok, _, err) = rotorsim(&["cue", s(&own.join("cues.csv")), "--out", s(&own)]);
+    assert!(!ok && err.contains("choose another --out"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(own.join("cues.csv")).expect("kept"),
+        text
+    );
+}
