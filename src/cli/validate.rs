@@ -25,7 +25,28 @@ pub struct ValidateArgs {
 
 /// Runs the subcommand.
 pub fn run(a: &ValidateArgs) -> anyhow::Result<()> {
+    let c = &a.model.conditions;
+    let given: Vec<&str> = [
+        ("--weight-kg", c.weight_kg.is_some()),
+        ("--density-altitude-ft", c.density_altitude_ft.is_some()),
+        ("--altitude-ft", c.altitude_ft.is_some()),
+        ("--temperature-c", c.temperature_c.is_some()),
+        ("--cg-fs-in", c.cg_fs_in.is_some()),
+        ("--cg-wl-in", c.cg_wl_in.is_some()),
+    ]
+    .into_iter()
+    .filter_map(|(name, set)| set.then_some(name))
+    .collect();
+    anyhow::ensure!(
+        given.is_empty(),
+        "{} do not apply to validate: each flight-test case is flown at its own condition \
+         (Fletcher's hover: 14,350 lb, FS 360 in, sea level; Ballin's trims: 16,000 lb, FS 351.0 / \
+         WL 231.5 in, 5,250 ft density altitude); --config and --model do",
+        given.join(", ")
+    );
     let src = a.model.config_source()?;
+    // A bad file is bad input, not a case that misses: refuse it before any case is flown.
+    rotorsim::model::HelicopterParams::from_toml_str(&src.text, &src.name)?;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
     // One step per stage: a bar, or a line per stage off a terminal.

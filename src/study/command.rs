@@ -58,6 +58,8 @@ impl BatchArgs {
             "[study] max_duration_s",
         )?;
         let config = ConfigSource::load(self.config.as_deref())?;
+        // A bad file is bad input, not a failure of every run: refuse it before any run.
+        crate::model::HelicopterParams::from_toml_str(&config.text, &config.name)?;
         std::fs::create_dir_all(&self.out)
             .with_context(|| format!("cannot create the output folder {}", self.out.display()))?;
         let summary = self.out.join("summary.csv");
@@ -66,6 +68,15 @@ impl BatchArgs {
             "{} holds an earlier study: pass --force to replace it, or choose another --out",
             self.out.display()
         );
+        if self.force {
+            // Replacing a study replaces all of it: no run of the earlier one may be left
+            // beside the new summary (a smaller --runs left them).
+            for old in earlier_runs(&self.out)? {
+                std::fs::remove_file(&old).with_context(|| {
+                    format!("cannot remove the earlier study's {}", old.display())
+                })?;
+            }
+        }
         let progress = std::sync::Mutex::new(crate::io::table::Progress::new("batch"));
         let tell = |done: usize, total: usize| {
             if let Ok(mut p) = progress.lock() {
@@ -90,4 +101,23 @@ impl BatchArgs {
         )?;
         Ok(())
     }
+}
+
+/// The `run-NNN.csv` recordings of an earlier study in `dir` (only names of that exact form).
+fn earlier_runs(dir: &std::path::Path) -> anyhow::Result<Vec<std::path::PathBuf>> {
+    let mut old = Vec::new();
+    for e in std::fs::read_dir(dir).with_context(|| format!("cannot list {}", dir.display()))? {
+        let p = e
+            .with_context(|| format!("cannot list {}", dir.display()))?
+            .path();
+        let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        let digits = name
+            .strip_prefix("run-")
+            .and_then(|n| n.strip_suffix(".csv"))
+            .unwrap_or("");
+        if digits.len() >= 3 && digits.bytes().all(|b| b.is_ascii_digit()) && p.is_file() {
+            old.push(p);
+        }
+    }
+    Ok(old)
 }

@@ -527,3 +527,42 @@ fn cue_refuses_non_finite_washouts_a_missing_step_and_its_own_input() {
         text
     );
 }
+
+/// `validate` took a malformed parameter file and the condition options and exited 0 (the
+/// file's error was a failed case in the report; the options were ignored); `batch` exited 0
+/// with every run failing on a bad file, and `batch --force` with fewer runs left the earlier
+/// study's recordings beside the new summary (hostile-input pass, 2026-12-17).
+#[test]
+fn validate_and_batch_refuse_bad_input_up_front_and_force_replaces_a_whole_study() {
+    let d = Scratch::new("validate-batch-hostile");
+    let bad = d.join("bad.toml");
+    std::fs::write(&bad, "x = [").expect("write");
+    let (ok, _, err) = rotorsim(&["validate", "--out", s(&d.join("v")), "--config", s(&bad)]);
+    assert!(
+        !ok && err.contains("bad.toml") && err.contains("line 1"),
+        "{err}"
+    );
+    let (ok, _, err) = rotorsim(&["validate", "--out", s(&d.join("v")), "--weight-kg", "5000"]);
+    assert!(
+        !ok && err.contains("--weight-kg") && err.contains("own condition"),
+        "{err}"
+    );
+    let (ok, _, err) = rotorsim(&[
+        "batch",
+        "--out",
+        s(&d.join("b0")),
+        "--runs",
+        "2",
+        "--config",
+        s(&bad),
+    ]);
+    assert!(!ok && err.contains("bad.toml"), "{err}");
+    assert!(!d.join("b0").join("summary.csv").exists());
+    let study = d.join("b");
+    let (ok, _, err) = rotorsim(&["batch", "--out", s(&study), "--runs", "3"]);
+    assert!(ok, "{err}");
+    assert!(study.join("run-002.csv").exists());
+    let (ok, _, err) = rotorsim(&["batch", "--out", s(&study), "--runs", "2", "--force"]);
+    assert!(ok, "{err}");
+    assert!(study.join("run-001.csv").exists() && !study.join("run-002.csv").exists());
+}
