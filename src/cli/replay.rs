@@ -114,7 +114,9 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         t1 > t0,
         "nothing to render: --start {t0} s is not before --end {t1} s (the run spans {first}..{last} s)"
     );
-    let n = ((t1 - t0) * a.fps + 1e-9).floor() as usize;
+    // The frames at t0 + k/fps before t1 (a span of a whole number of frames keeps its
+    // count; a partial last interval keeps its frame, which floor() dropped).
+    let n = ((t1 - t0) * a.fps - 1e-9).ceil().max(0.0) as usize;
     anyhow::ensure!(
         n > 0,
         "the span {t0}..{t1} s holds no frame at {} fps",

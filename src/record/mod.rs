@@ -729,6 +729,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             )
         })?;
     }
+    let row_dt = meta.row_dt_s();
     let mut rows: Vec<Row> = Vec::new();
     // Every row read, before and after resets: what the end marker counts.
     let mut rows_in_file = 0usize;
@@ -829,16 +830,27 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             ));
         }
         let engines_failed = [mask == 1.0 || mask == 3.0, mask >= 2.0];
-        if let Some(prev) = rows.last()
-            && state.time <= prev.state.time
-        {
-            return Err(err(
-                line_no,
-                format!(
-                    "time {} s does not increase (previous row {} s)",
-                    state.time, prev.state.time
-                ),
-            ));
+        if let Some(prev) = rows.last() {
+            if state.time <= prev.state.time {
+                return Err(err(
+                    line_no,
+                    format!(
+                        "time {} s does not increase (previous row {} s)",
+                        state.time, prev.state.time
+                    ),
+                ));
+            }
+            // Rows are one row interval apart (dt_s × output_every); a jump means rows were
+            // lost or a time was damaged, and a replay would render the gap frame by frame.
+            if state.time - prev.state.time > 1.5 * row_dt {
+                return Err(err(
+                    line_no,
+                    format!(
+                        "time jumps from {} to {} s: the rows are {row_dt} s apart (rows lost or a time damaged)",
+                        prev.state.time, state.time
+                    ),
+                ));
+            }
         }
         rows_in_file += 1;
         rows.push(Row {

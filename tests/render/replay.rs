@@ -190,6 +190,13 @@ fn replay_never_leaves_stale_frames() {
     let (ok, _, err) = rotorsim(&forced);
     assert!(ok && err.contains("deleted 5 frames"), "{err}");
     assert_eq!(frames(&dir).len(), 2);
+    // A span that is not a whole number of frames keeps its last frame: 0.25 s at 10 fps is
+    // t = 0, 0.1 and 0.2 s, the frames before --end (the count was floored to 2).
+    let mut part = args("0.25").to_vec();
+    part.push("--force");
+    let (ok, _, err) = rotorsim(&part);
+    assert!(ok, "{err}");
+    assert_eq!(frames(&dir).len(), 3);
 }
 
 #[test]

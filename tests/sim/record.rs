@@ -425,20 +425,43 @@ fn a_whole_last_line_without_its_newline_is_kept_and_a_wrong_row_count_is_named(
             "scale=iai value=3 comment=second"
         ]
     );
-    // A data row removed from the middle: the marker's count names the damage.
+    // The last data row removed (no time gap is left): the marker's count names the damage.
     let lines: Vec<&str> = text.lines().collect();
-    let first_row = lines
+    let end = lines
         .iter()
-        .position(|l| l.starts_with("time_s"))
-        .expect("header")
-        + 1;
+        .position(|l| l.starts_with("# end"))
+        .expect("end marker");
     let mut cut: Vec<&str> = lines.clone();
-    cut.remove(first_row + 5);
+    cut.remove(end - 1);
     let e = parse(&(cut.join("\n") + "\n"), "gap.csv")
         .expect_err("refused")
         .to_string();
     assert!(
         e.contains("rows=20") && e.contains("19 data rows") && e.contains("delete the end marker"),
+        "{e}"
+    );
+}
+
+/// A row whose time jumps (here to 1e12 s) made `replay` render the gap frame by frame, for
+/// ever; the reader names the jump.
+#[test]
+fn a_time_jump_between_rows_is_named() {
+    let (text, _) = recording(20);
+    let lines: Vec<&str> = text.lines().collect();
+    let row = lines
+        .iter()
+        .position(|l| l.starts_with("time_s"))
+        .expect("header")
+        + 10;
+    let mut cells: Vec<String> = lines[row].split(',').map(String::from).collect();
+    cells[0] = "1e12".into();
+    let mut bad: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+    bad[row] = cells.join(",");
+    let e = parse(&(bad.join("\n") + "\n"), "jump.csv")
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("time jumps") && e.contains("1000000000000"),
         "{e}"
     );
 }
