@@ -11,7 +11,6 @@ use rotorsim::analysis::history::TimeHistory;
 use rotorsim::analysis::hq::HqAxis;
 use rotorsim::analysis::report::{HqReport, HqRequest, HqTests};
 use rotorsim::analysis::sweep::SweepConfig;
-use rotorsim::record::Recording;
 use rotorsim::session::DEFAULT_DT;
 
 use super::{ModelArgs, Progress};
@@ -85,7 +84,7 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
     );
     anyhow::ensure!(a.records >= 1 && a.records <= 10, "--records must be 1..10");
     let input = match &a.input {
-        Some(p) => Some(TimeHistory::from_flight(&Recording::read(p)?)),
+        Some(p) => Some(TimeHistory::from_flight(&super::mte::read_recording(p)?)),
         None => None,
     };
     let req = HqRequest {

@@ -566,3 +566,26 @@ fn validate_and_batch_refuse_bad_input_up_front_and_force_replaces_a_whole_study
     assert!(ok, "{err}");
     assert!(study.join("run-001.csv").exists() && !study.join("run-002.csv").exists());
 }
+
+/// `analyze --input` read a recording cut short without saying so (every other reader warns).
+#[test]
+fn analyze_warns_of_an_incomplete_input_recording() {
+    let d = Scratch::new("analyze-cut");
+    let run = d.join("run.csv");
+    assert!(simulate(&run, &[]).0);
+    let text = std::fs::read_to_string(&run).expect("read");
+    std::fs::write(&run, &text[..text.len() - 200]).expect("cut");
+    let (_, _, err) = rotorsim(&[
+        "analyze",
+        "--axis",
+        "roll",
+        "--input",
+        s(&run),
+        "--out",
+        s(&d.join("a")),
+    ]);
+    assert!(
+        err.contains("warning") && err.contains("incomplete"),
+        "{err}"
+    );
+}
