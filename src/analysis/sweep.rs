@@ -77,6 +77,18 @@ impl SweepConfig {
                 self.record_s()
             )));
         }
+        if !(self.amplitude_pct > 0.0 && self.amplitude_pct <= 50.0) {
+            return Err(SweepError(format!(
+                "the amplitude must be within (0, 50] % of travel (a sweep swings the stick by it either side of trim), got {}",
+                crate::io::units::readable(self.amplitude_pct)
+            )));
+        }
+        if self.w_max_rad_s > 200.0 {
+            return Err(SweepError(format!(
+                "w_max {} rad/s is beyond 200 rad/s: the model's step resolves no such frequency (ADS-33 sweeps reach 2 w180, about 10-25 rad/s)",
+                crate::io::units::readable(self.w_max_rad_s)
+            )));
+        }
         if self.long_periods < 0.0 || self.trim_s < 0.0 || self.fade_s < 0.0 {
             return Err(SweepError(
                 "long periods, trim and fade must be >= 0".into(),

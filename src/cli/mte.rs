@@ -162,7 +162,7 @@ pub struct RateArgs {
     #[arg(long, value_enum)]
     pub scale: RatingScale,
     /// Rating value (integer 1..=10).
-    #[arg(long)]
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=10))]
     pub value: u8,
     /// Free-text pilot comment.
     #[arg(long, default_value = "")]

@@ -126,7 +126,7 @@ pub struct Conditions {
 
 /// A condition outside the range the model is meant for.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{option} must be within {lo}..{hi} {unit}, got {value}")]
+#[error("{option} must be within {lo}..{hi} {unit}, got {}", crate::io::units::readable(*value))]
 pub struct ConditionError {
     /// The option (`--cg-fs-in`).
     pub option: &'static str,

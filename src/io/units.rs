@@ -51,6 +51,16 @@ pub fn check_range(
     }
     let open = if lo_open { "(" } else { "[" };
     Err(format!(
-        "{option} must be within {open}{lo}, {hi}] {unit}, got {value}"
+        "{option} must be within {open}{lo}, {hi}] {unit}, got {}",
+        readable(value)
     ))
+}
+
+/// `x` for a message: plain, or in exponent form when plain would be a wall of digits.
+pub fn readable(x: f64) -> String {
+    if x.is_finite() && x != 0.0 && !(1e-4..1e9).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }

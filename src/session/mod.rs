@@ -159,19 +159,26 @@ impl ScriptedPilot {
 #[derive(Debug, thiserror::Error)]
 pub enum SessionError {
     /// The start condition could not be trimmed.
+    /// (Its message includes the trim's; not a `source`, or `{:#}` would print it twice.)
     #[error("the start condition cannot be trimmed: {0}")]
-    Start(#[from] TrimError),
+    Start(TrimError),
     /// The model refused or could not take the step (non-finite input or state).
     #[error(transparent)]
     Model(#[from] StepError),
     /// A sink failed (e.g. the recording could not be written).
-    #[error("{name}: {source}")]
+    #[error("{name}: {error}")]
     Sink {
         /// The sink's name.
         name: String,
-        /// What went wrong.
-        source: SinkError,
+        /// What went wrong (in the message; not a `source`, which `{:#}` would print again).
+        error: SinkError,
     },
+}
+
+impl From<TrimError> for SessionError {
+    fn from(e: TrimError) -> Self {
+        SessionError::Start(e)
+    }
 }
 
 /// What one [`Session::advance`] did.
@@ -565,7 +572,7 @@ impl Session {
             if let Err(source) = s.on_step(&data) {
                 failed = Some(SessionError::Sink {
                     name: s.name().to_string(),
-                    source,
+                    error: source,
                 });
                 break;
             }
@@ -677,7 +684,7 @@ impl Session {
             {
                 first = Some(SessionError::Sink {
                     name: s.name().to_string(),
-                    source,
+                    error: source,
                 });
             }
         }

@@ -137,9 +137,14 @@ impl Study {
     pub fn load(path: &Path) -> Result<Self, StudyError> {
         let name = path.display().to_string();
         let text = read_text_limited(path, "a study file", crate::io::files::TEXT_FILE_LIMIT)
-            .map_err(|e| StudyError {
-                file: name.clone(),
-                reason: e.to_string(),
+            .map_err(|e| {
+                // The file error names the path already: once is enough.
+                let reason = e.to_string();
+                let prefix = format!("{name}: ");
+                StudyError {
+                    reason: reason.strip_prefix(&prefix).unwrap_or(&reason).to_string(),
+                    file: name.clone(),
+                }
             })?;
         Self::parse(&text, &name, path.parent())
     }

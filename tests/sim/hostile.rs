@@ -183,8 +183,9 @@ fn inputs_beyond_travel_are_recorded_as_applied() {
             "step",
             "--axis",
             "collective",
+            // The largest amplitude accepted: trim + 100 % is beyond the travel.
             "--amplitude-pct",
-            "1000",
+            "100",
             "--input-start-s",
             "0.1",
         ],
@@ -588,4 +589,61 @@ fn analyze_warns_of_an_incomplete_input_recording() {
         err.contains("warning") && err.contains("incomplete"),
         "{err}"
     );
+}
+
+/// Out-of-range test inputs were clamped or gave no input, silently; messages printed their
+/// cause twice, a wall of digits for 1e308, or a range that is not the option's
+/// (hostile-input pass, 2026-12-17).
+#[test]
+fn test_input_ranges_are_checked_and_messages_say_things_once() {
+    let d = Scratch::new("messages");
+    let out = d.join("x.csv");
+    for (opt, v) in [
+        ("--amplitude-pct", "1e9"),
+        ("--input-width-s", "0"),
+        ("--input-width-s", "-1"),
+        ("--input-start-s", "1e308"),
+    ] {
+        let (ok, _, err) = simulate(&out, &["--input", "doublet", opt, v]);
+        assert!(!ok && err.contains(opt), "{opt} {v}: {err}");
+        assert!(err.len() < 300, "{err}");
+    }
+    for (opt, v) in [("--amplitude-pct", "0"), ("--w-max", "1e308")] {
+        let (ok, _, err) = rotorsim(&[
+            "analyze",
+            "--axis",
+            "roll",
+            opt,
+            v,
+            "--out",
+            s(&d.join("a")),
+        ]);
+        assert!(
+            !ok && err.contains("invalid sweep") && err.len() < 300,
+            "{opt} {v}: {err}"
+        );
+    }
+    let (ok, _, err) = rotorsim(&[
+        "simulate",
+        "--speed",
+        "150",
+        "--weight-kg",
+        "12000",
+        "--density-altitude-ft",
+        "20000",
+        "--duration",
+        "1",
+        "--out",
+        s(&out),
+    ]);
+    assert!(
+        !ok && err.matches("trim did not converge").count() == 1,
+        "{err}"
+    );
+    let missing = d.join("missing.toml");
+    let (ok, _, err) = rotorsim(&["batch", s(&missing), "--out", s(&d.join("b"))]);
+    assert!(!ok && err.matches("missing.toml").count() == 1, "{err}");
+    assert!(simulate(&out, &["--force"]).0);
+    let (ok, _, err) = rotorsim(&["rate", s(&out), "--scale", "iai", "--value", "300"]);
+    assert!(!ok && err.contains("1..=10"), "{err}");
 }
