@@ -690,6 +690,25 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                     format!("output_every '{v}' is not a whole number of steps >= 1"),
                 ));
             }
+            // The flight condition and the field: a replay rebuilds the run from them, so a
+            // value that is not a number must not fall back to the file's silently.
+            "weight_kg"
+            | "density_altitude_ft"
+            | "cg_fs_in"
+            | "cg_wl_in"
+            | "altitude_ft"
+            | "temperature_c"
+            | "field_elevation_m"
+                if !v.parse::<f64>().is_ok_and(f64::is_finite) =>
+            {
+                return Err(err(line_no, format!("{k} '{v}' is not a finite number")));
+            }
+            "model" if v.parse::<crate::model::ModelPreset>().is_err() => {
+                return Err(err(
+                    line_no,
+                    format!("model '{v}' is not a rotor model preset (flight or thesis)"),
+                ));
+            }
             _ => meta.extra.push((k.to_string(), v.to_string())),
         }
     }
@@ -802,6 +821,17 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
         if cut_in_row || cut {
             truncated = true;
             break;
+        }
+        // The orientation: the writer's quaternions are unit to rounding (1e-16); anything
+        // else is damage, and an unchecked one would draw and fly a wrong attitude.
+        let norm = (v[16] * v[16] + v[17] * v[17] + v[18] * v[18] + v[19] * v[19]).sqrt();
+        if (norm - 1.0).abs() > 1e-6 {
+            return Err(err(
+                line_no,
+                format!(
+                    "the orientation quaternion (qw, qx, qy, qz) has norm {norm}, not 1: the row is damaged"
+                ),
+            ));
         }
         let state = State {
             time: v[0],

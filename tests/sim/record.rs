@@ -465,3 +465,39 @@ fn a_time_jump_between_rows_is_named() {
         "{e}"
     );
 }
+
+/// A damaged orientation (all four quaternion components 0) was read and replayed as level
+/// flight, and a condition value that is not a number (`# weight_kg = heavy`, `nan`) fell back
+/// to the file's silently.
+#[test]
+fn a_damaged_quaternion_or_condition_value_is_named() {
+    let (text, _) = recording(10);
+    let lines: Vec<&str> = text.lines().collect();
+    let header = lines
+        .iter()
+        .position(|l| l.starts_with("time_s"))
+        .expect("header");
+    let cols: Vec<&str> = lines[header].split(',').collect();
+    let mut bad: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+    let mut cells: Vec<String> = bad[header + 3].split(',').map(String::from).collect();
+    for q in ["qw", "qx", "qy", "qz"] {
+        cells[cols.iter().position(|c| *c == q).expect(q)] = "0.0".into();
+    }
+    bad[header + 3] = cells.join(",");
+    let e = parse(&(bad.join("\n") + "\n"), "q.csv")
+        .expect_err("refused")
+        .to_string();
+    assert!(e.contains("quaternion") && e.contains("norm 0"), "{e}");
+    for (key, value) in [
+        ("weight_kg", "heavy"),
+        ("field_elevation_m", "nan"),
+        ("model", "bogus"),
+    ] {
+        let mut with: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+        with.insert(header, format!("# {key} = {value}"));
+        let e = parse(&(with.join("\n") + "\n"), "c.csv")
+            .expect_err("refused")
+            .to_string();
+        assert!(e.contains(key) && e.contains(value), "{e}");
+    }
+}
