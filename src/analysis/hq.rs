@@ -233,8 +233,10 @@ fn fly_record(
 /// The largest excursion of a roll or pitch sweep's own attitude from trim (deg) for its
 /// records to count as a small-perturbation test. A response identified from records that
 /// wander further belongs to other flight conditions (the attitude changes the trim's
-/// speeds and forces). Every bundled case stays within 11° (hover roll 5°, pitch 3°; the
-/// Fletcher hover case, stabilator held and no PBA, pitch 11°; 60–120 kt within 10°).
+/// speeds and forces). Measured: `analyze`'s default sweeps stay within 11° (hover roll 5°,
+/// pitch 3°; 60–120 kt within 10°); `validate`'s hover pitch sweep (Fletcher's condition:
+/// stabilator held, no PBA, 0.3–24 rad/s) wanders 37° with the first gain and 8° with four
+/// times it (thesis rotor: 95° and 13°); its roll sweep stays within 10.4° (thesis 15.0°).
 pub const SWEEP_ATTITUDE_LIMIT_DEG: f64 = 15.0;
 
 /// How often [`run_sweeps`] doubles the drift hold's gain, at most, when a roll or pitch

@@ -512,7 +512,7 @@ impl LinearModel {
         for (name, r) in self.names.iter().zip(Self::rows(&self.a)) {
             // A space before each cell: the drive train's watts overflow the width.
             let cells: String = r.iter().map(|v| format!(" {v:>10.4}")).collect();
-            let _ = writeln!(t, "{name:>24} {cells}");
+            let _ = writeln!(t, "{name:>24}{cells}");
         }
         let _ = writeln!(
             t,
@@ -521,7 +521,7 @@ impl LinearModel {
         );
         for (name, r) in self.names.iter().zip(Self::rows(&self.b)) {
             let cells: String = r.iter().map(|v| format!(" {v:>12.5}")).collect();
-            let _ = writeln!(t, "{name:>24} {cells}");
+            let _ = writeln!(t, "{name:>24}{cells}");
         }
         let _ = writeln!(
             t,

@@ -50,8 +50,9 @@ pub struct SweepError(pub String);
 pub const MAX_RECORD_S: f64 = 1200.0;
 
 impl SweepConfig {
-    /// Checks the numbers: frequencies ordered and positive, the long periods shorter than the
-    /// record, finite amplitude.
+    /// Checks the numbers: every value finite, frequencies ordered and positive with w_max at
+    /// most 200 rad/s, the amplitude within (0, 50] % of travel, the long periods shorter than
+    /// the record.
     pub fn validate(&self) -> Result<(), SweepError> {
         let all = [
             self.w_min_rad_s,

@@ -32,8 +32,14 @@ pub struct CueArgs {
 pub fn run(a: &CueArgs) -> anyhow::Result<()> {
     // The recording must not be one of the files written into --out.
     if let Ok(input) = a.run.canonicalize() {
-        for name in ["cues.csv", "summary.json"] {
-            let o = a.out.join(name);
+        let figures = ["cue_force", "cue_rate", "workspace"]
+            .into_iter()
+            .flat_map(|f| [format!("{f}.png"), format!("{f}.svg")]);
+        for name in ["cues.csv".to_string(), "summary.json".to_string()]
+            .into_iter()
+            .chain(figures)
+        {
+            let o = a.out.join(&name);
             anyhow::ensure!(
                 o.canonicalize().ok().as_ref() != Some(&input),
                 "{} is the recording and cue's output {name}: choose another --out",

@@ -77,14 +77,14 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     check_range("--speed", a.speed, (0.0, 150.0), false, "kt").map_err(anyhow::Error::msg)?;
     check_range("--duration", a.duration, (0.0, 1e5), true, "s").map_err(anyhow::Error::msg)?;
     check_range("--dt", a.dt, (0.0, 0.05), true, "s").map_err(anyhow::Error::msg)?;
-    // The test input: within the control travel, a positive width, a start inside the run
-    // (out of range they were clamped or gave no input at all, silently).
+    // The test input: within the control travel, a positive width, a start within 1e5 s (out
+    // of range they were clamped or gave no input at all, silently).
     check_range(
         "--amplitude-pct",
-        a.amplitude_pct.abs(),
-        (0.0, 100.0),
+        a.amplitude_pct,
+        (-100.0, 100.0),
         false,
-        "% of travel (either sign)",
+        "% of travel",
     )
     .map_err(anyhow::Error::msg)?;
     check_range("--input-width-s", a.input_width_s, (0.0, 1e5), true, "s")

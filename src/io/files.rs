@@ -195,6 +195,14 @@ impl Output {
     /// What [`Output::create`] would refuse, checked now without keeping a file: the target
     /// exists (without `force`), is a directory, or cannot be written beside.
     pub fn check(target: &Path, force: bool) -> Result<(), FileError> {
+        // A device or a pipe is written in place and holds nothing to protect; opening a
+        // pipe to check it would block, or hand its reader an empty stream.
+        if let Ok(meta) = std::fs::metadata(target)
+            && !meta.is_file()
+            && !meta.is_dir()
+        {
+            return Ok(());
+        }
         Self::create(target, force).map(|(out, _)| out.discard())
     }
 

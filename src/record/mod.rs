@@ -572,9 +572,14 @@ impl Write for RowBuf {
 ///
 /// Two passes over the text: the `#` lines (not CSV: metadata before the column header,
 /// `# reset` and `# end` lines among the rows, ratings after them), then the rows through the
-/// `csv` reader ([`crate::io::csvfile`]), columns found by name in the header line. The last
-/// line of a file that does not end in a newline was cut off mid-write: it is dropped and the
-/// recording marked `truncated`.
+/// `csv` reader ([`crate::io::csvfile`]), columns found by name in the header line. The writer
+/// ends every line, so a last line without its newline was cut off mid-write (or edited): it
+/// is dropped and the recording marked `truncated`, unless it is whole — an end marker whose
+/// row count is the file's, or a rating whose comment has begun (its value is whole).
+///
+/// Checked besides: the `dt_s` line, times one row interval apart (`dt_s` × `output_every`),
+/// unit orientation quaternions, finite condition values (`weight_kg`, …, `field_elevation_m`)
+/// and a rotor preset for `model`, and the end marker's row count against the rows read.
 pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
     use crate::io::csvfile;
     // Reasons quote file content: keep them short, whatever the file holds.
@@ -729,7 +734,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
     if meta.dt_s == 0.0 {
         return Err(RecordError::File {
             file: file.into(),
-            reason: "no '# dt_s = ...' line before the column header: the recording's time step is unknown (restore the line from the run that wrote it)".into(),
+            reason: "no '# dt_s = ...' line in the header: the recording's time step is unknown (restore the line from the run that wrote it)".into(),
         });
     }
     // Pass 2: the rows.

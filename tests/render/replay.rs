@@ -95,7 +95,7 @@ fn autopilot_score_replay_end_to_end() {
     let (_, table, _) = rotorsim(&["score", run_s]);
     assert!(table.contains("scale=iai value=3"), "{table}");
     let (ok, _, err) = rotorsim(&["rate", run_s, "--scale", "iai", "--value", "11"]);
-    assert!(!ok && err.contains("1 to 10"), "{err}");
+    assert!(!ok && err.contains("1..=10"), "{err}");
 
     // Tamper with one recorded state value: replay reports where it diverges.
     let text = std::fs::read_to_string(&run).expect("read");
