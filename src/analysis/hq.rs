@@ -236,7 +236,7 @@ fn fly_record(
 /// speeds and forces). Measured: `analyze`'s default sweeps stay within 11° (hover roll 5°,
 /// pitch 3°; 60–120 kt within 10°); `validate`'s hover pitch sweep (Fletcher's condition:
 /// stabilator held, no PBA, 0.3–24 rad/s) wanders 37° with the first gain and 8° with four
-/// times it (thesis rotor: 95° and 13°); its roll sweep stays within 10.4° (thesis 15.0°).
+/// times it (thesis rotor: 95° and 13°); its roll sweep stays within 10.4° (thesis 14.95°).
 pub const SWEEP_ATTITUDE_LIMIT_DEG: f64 = 15.0;
 
 /// How often [`run_sweeps`] doubles the drift hold's gain, at most, when a roll or pitch
