@@ -430,6 +430,11 @@ impl HqReport {
         if let Some(l) = self.level {
             let _ = writeln!(t, "{:>24}  {l}", "level");
         }
+        // Why there are no metrics (a recording without an input on the axis, say): it was
+        // only in results.json.
+        if let Some(e) = &self.error {
+            let _ = writeln!(t, "no bandwidth metrics: {e}");
+        }
         for r in self.quickness.iter().flatten() {
             let _ = writeln!(
                 t,

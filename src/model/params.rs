@@ -1354,11 +1354,20 @@ impl Validator<'_> {
             reason: reason.to_string(),
         }
     }
+    /// Finite and at most 1e12 in size: no quantity of the model comes near it in SI units
+    /// (the bundled files' largest is below 1e8), and a value like 1e308 passed every check and
+    /// surfaced only as a trim that "did not converge".
     fn finite(&self, key: &str, x: f64) -> Result<(), ParamsError> {
-        if x.is_finite() {
+        if x.is_finite() && x.abs() <= 1e12 {
             Ok(())
         } else {
-            Err(self.invalid(key, &format!("must be a finite number, got {x}")))
+            Err(self.invalid(
+                key,
+                &format!(
+                    "must be a finite number of at most 1e12 in size (SI units), got {}",
+                    crate::io::units::readable(x)
+                ),
+            ))
         }
     }
     fn positive(&self, key: &str, x: f64) -> Result<(), ParamsError> {

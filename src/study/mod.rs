@@ -166,7 +166,10 @@ impl Study {
         }
         for (key, v, lo, hi) in [
             ("start_hover_s", s.start_hover_s, 0.0, 600.0),
-            ("max_duration_s", s.max_duration_s, 1.0, 3600.0),
+            // 3000 s: a run's recording at the default step (with its 30 s of margin) stays
+            // within the size rotorsim reads back (`record::check_size`: 3402 s would be the
+            // edge); 3600 s passed here and was refused by that check.
+            ("max_duration_s", s.max_duration_s, 1.0, 3000.0),
         ] {
             if !(v.is_finite() && (lo..=hi).contains(&v)) {
                 return Err(err(format!(

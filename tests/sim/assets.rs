@@ -81,6 +81,18 @@ fn nan_and_out_of_range_values_name_the_key() {
         }
         other => panic!("expected Invalid, got {other:?}"),
     }
+    // 1e308 passed every check and surfaced as a trim that did not converge.
+    for (line, key) in [
+        ("mass_kg = 7438.9", "mass.mass_kg"),
+        ("radius_m = 8.178", "main_rotor.radius_m"),
+    ] {
+        let name = line.split(" =").next().expect("key");
+        let text = with_line_replaced(line, &format!("{name} = 1e308"));
+        let msg = HelicopterParams::from_toml_str(&text, "huge.toml")
+            .expect_err("huge")
+            .to_string();
+        assert!(msg.contains(key) && msg.contains("1e308"), "{msg}");
+    }
     let text = with_line_replaced("mass_kg = 7438.9", "mass_kg = -5.0");
     let msg = HelicopterParams::from_toml_str(&text, "neg.toml")
         .expect_err("negative")

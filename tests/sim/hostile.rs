@@ -647,3 +647,37 @@ fn test_input_ranges_are_checked_and_messages_say_things_once() {
     let (ok, _, err) = rotorsim(&["rate", s(&out), "--scale", "iai", "--value", "300"]);
     assert!(!ok && err.contains("1..=10"), "{err}");
 }
+
+/// A study's `max_duration_s = 3600` passed the study's own check and was then refused by the
+/// recording-size check; `analyze --input` of a recording without an input on the axis exited
+/// 0 with no metrics and said why only in results.json.
+#[test]
+fn a_study_too_long_to_record_and_an_unanalysable_input_say_why() {
+    let d = Scratch::new("study-analyze-why");
+    let study = d.join("long.toml");
+    std::fs::write(
+        &study,
+        "[study]\nname = \"x\"\ncourse = \"vertical-remask\"\nruns = 2\nseed = 1\nmax_duration_s = 3600\n",
+    )
+    .expect("write");
+    let (ok, _, err) = rotorsim(&["batch", s(&study), "--out", s(&d.join("b"))]);
+    assert!(
+        !ok && err.contains("max_duration_s") && err.contains("3000"),
+        "{err}"
+    );
+    let run = d.join("run.csv");
+    assert!(simulate(&run, &["--duration", "20"]).0);
+    let (_, out, err) = rotorsim(&[
+        "analyze",
+        "--axis",
+        "roll",
+        "--input",
+        s(&run),
+        "--out",
+        s(&d.join("a")),
+    ]);
+    assert!(
+        out.contains("no bandwidth metrics") && out.contains("coherence"),
+        "{out}{err}"
+    );
+}
