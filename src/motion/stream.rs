@@ -265,6 +265,14 @@ impl UdpStream {
     /// An FGNetFDM v24 stream to `url` (60 packets per second unless `?hz=`), positions
     /// from `origin`.
     pub fn flightgear(url: &str, origin: GeodeticOrigin) -> Result<Self, StreamError> {
+        // FlightGear gets the aircraft's own motion: a platform (a washout) would be ignored.
+        if StreamUrl::parse("--fgfs-out", url)?.platform.is_some() {
+            return Err(StreamError::Url {
+                option: "--fgfs-out".into(),
+                url: crate::io::files::excerpt(url, 120),
+                reason: "platform= applies to --motion-out only (FlightGear is sent the aircraft's own motion)".into(),
+            });
+        }
         Self::open("--fgfs-out", url, Format::Fgfs { origin }, Some(60.0))
     }
 

@@ -681,3 +681,15 @@ fn a_study_too_long_to_record_and_an_unanalysable_input_say_why() {
         "{out}{err}"
     );
 }
+
+/// `--fgfs-out …?platform=…` was accepted and the platform ignored (FlightGear gets the
+/// aircraft's own motion; only `--motion-out` washes out onto a platform).
+#[test]
+fn a_platform_on_the_flightgear_stream_is_refused() {
+    let d = Scratch::new("fgfs-platform");
+    let (ok, _, err) = simulate(
+        &d.join("run.csv"),
+        &["--fgfs-out", "udp://127.0.0.1:5500?platform=/nonexistent"],
+    );
+    assert!(!ok && err.contains("--motion-out only"), "{err}");
+}
