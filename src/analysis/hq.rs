@@ -233,8 +233,8 @@ fn fly_record(
 /// The largest excursion of a roll or pitch sweep's own attitude from trim (deg) for its
 /// records to count as a small-perturbation test. A response identified from records that
 /// wander further belongs to other flight conditions (the attitude changes the trim's
-/// speeds and forces). Measured: `analyze`'s default sweeps stay within 11° (hover roll 5°,
-/// pitch 3°; 60–120 kt within 10°); `validate`'s hover pitch sweep (Fletcher's condition:
+/// speeds and forces). Measured: `analyze`'s default sweeps stay within 11° (hover roll 5.1°,
+/// pitch 3.1°; 60–120 kt within 10.1°); `validate`'s hover pitch sweep (Fletcher's condition:
 /// stabilator held, no PBA, 0.3–24 rad/s) wanders 37° with the first gain and 8° with four
 /// times it (thesis rotor: 95° and 13°); its roll sweep stays within 10.4° (thesis 14.95°).
 pub const SWEEP_ATTITUDE_LIMIT_DEG: f64 = 15.0;
@@ -273,8 +273,8 @@ pub enum SweepError {
 
 /// Runs the sweep records from trim. `progress` receives the fraction done (0..1).
 ///
-/// A roll or pitch sweep whose attitude wanders more than [`SWEEP_ATTITUDE_LIMIT_DEG`] from
-/// trim is flown again with the drift hold's gain doubled, up to [`DRIFT_HOLD_DOUBLINGS`]
+/// A roll or pitch sweep with a drift hold (gain > 0) whose attitude wanders more than
+/// [`SWEEP_ATTITUDE_LIMIT_DEG`] from trim is flown again with the drift hold's gain doubled, up to [`DRIFT_HOLD_DOUBLINGS`]
 /// times; then it is [`SweepError::Wandered`]. (The frequency response is taken from the total
 /// stick, hold included, so a stronger hold does not bias it.) Records within the limit the
 /// first time are the only ones flown, unchanged.

@@ -256,8 +256,8 @@ pub fn linearize(heli: &Helicopter, trim: &TrimPoint, env: &Environment<'_>) -> 
     }
 }
 
-/// The most QR iterations the eigenvalues may take (the 30-state model takes well under a
-/// hundred); beyond it the modes are left out instead of iterating for ever.
+/// The most QR iterations the eigenvalues may take; beyond it the modes are left out instead
+/// of iterating for ever (a 1e-300 s² servo never converged: `linearize` hung).
 const MAX_SCHUR_ITERATIONS: usize = 10_000;
 
 /// Eigenvalues of A, each named from its eigenvector's dominant states; none if A holds a

@@ -14,6 +14,19 @@ fn s(p: &Path) -> &str {
     p.to_str().expect("utf-8 path")
 }
 
+/// `rotorsim analyze --axis roll --input RUN --out OUT`.
+fn analyze_input(run: &Path, out: &Path) -> (bool, String, String) {
+    rotorsim(&[
+        "analyze",
+        "--axis",
+        "roll",
+        "--input",
+        s(run),
+        "--out",
+        s(out),
+    ])
+}
+
 fn simulate(out: &Path, extra: &[&str]) -> (bool, String, String) {
     let mut args = vec!["simulate", "--out", s(out)];
     if !extra.contains(&"--duration") {
@@ -576,15 +589,7 @@ fn analyze_warns_of_an_incomplete_input_recording() {
     assert!(simulate(&run, &[]).0);
     let text = std::fs::read_to_string(&run).expect("read");
     std::fs::write(&run, &text[..text.len() - 200]).expect("cut");
-    let (_, _, err) = rotorsim(&[
-        "analyze",
-        "--axis",
-        "roll",
-        "--input",
-        s(&run),
-        "--out",
-        s(&d.join("a")),
-    ]);
+    let (_, _, err) = analyze_input(&run, &d.join("a"));
     assert!(
         err.contains("warning") && err.contains("incomplete"),
         "{err}"
@@ -667,15 +672,7 @@ fn a_study_too_long_to_record_and_an_unanalysable_input_say_why() {
     );
     let run = d.join("run.csv");
     assert!(simulate(&run, &["--duration", "20"]).0);
-    let (_, out, err) = rotorsim(&[
-        "analyze",
-        "--axis",
-        "roll",
-        "--input",
-        s(&run),
-        "--out",
-        s(&d.join("a")),
-    ]);
+    let (_, out, err) = analyze_input(&run, &d.join("a"));
     assert!(
         out.contains("no bandwidth metrics") && out.contains("coherence"),
         "{out}{err}"
