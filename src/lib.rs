@@ -3,7 +3,8 @@
 //! Architecture, by layer (everything but `render` and `pilot::joystick` builds with
 //! `--no-default-features`):
 //! - [`model`]: the thesis's 6-DoF model — main rotor (with the optional compressibility drag
-//!   of [`model::compressibility`]), tail rotor, fuselage, empennage, controls — with RK4
+//!   of [`model::compressibility`] and dynamic twist, [`model::DynamicTwist`]), tail rotor,
+//!   fuselage, empennage, controls — with RK4
 //!   stepping ([`model::Helicopter::step`]), trim ([`model::trim`]) and, in [`model::ground`],
 //!   terrain, obstacles and landing gear through parry3d queries.
 //!   Pure and deterministic: no files, clocks, GPU or window.

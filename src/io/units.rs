@@ -6,6 +6,8 @@ pub const MPS_PER_KT: f64 = 1852.0 / 3600.0;
 pub const M_PER_FT: f64 = 0.3048;
 /// Watts per kilowatt.
 pub const W_PER_KW: f64 = 1000.0;
+/// Newtons per pound-force (0.453 592 37 kg × 9.806 65 m/s²).
+pub const N_PER_LBF: f64 = 4.448_221_615_260_5;
 /// Metres per second per (foot per minute).
 pub const MPS_PER_FPM: f64 = M_PER_FT / 60.0;
 

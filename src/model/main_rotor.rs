@@ -30,7 +30,7 @@ use nalgebra::Vector3;
 
 use super::compressibility::CompressibilityDrag;
 use super::loads::Loads;
-use super::params::MainRotorParams;
+use super::params::{MainRotorParams, Table1};
 
 /// Lowest hub height ratio z/R the ground-effect formula is evaluated at (it is singular at 1/4).
 const MIN_GROUND_HEIGHT_RATIO: f64 = 0.35;
@@ -113,6 +113,8 @@ pub struct MainRotorOutput {
     pub flap_acceleration: [f64; 3],
     /// Pitt–Peters inflow rates (m/s², hub axes; zero for the Newton inflow).
     pub inflow_rate: [f64; 3],
+    /// Elastic tip twist θ_tip (rad, + nose up; zero without dynamic twist).
+    pub tip_twist: f64,
 }
 
 /// 1/3 and 1/6 as factors: the harmonic averages below divide by 3 and 6 about forty times
@@ -146,6 +148,18 @@ pub struct MainRotor {
     tilt: (f64, f64),
     /// The compressibility drag's integrals, when the file gives a Δcd(M) table.
     compressibility: Option<CompressibilityDrag>,
+    /// The dynamic twist's gain table and linear equivalent, when the file gives one.
+    dynamic_twist: Option<TwistLaw>,
+}
+
+/// The dynamic twist as the rotor evaluates it.
+#[derive(Debug, Clone)]
+struct TwistLaw {
+    /// K (rad/N) against airspeed (m/s).
+    gain: Table1,
+    /// Root offset and linear twist per unit of tip twist.
+    alpha: f64,
+    beta: f64,
 }
 
 impl MainRotor {
@@ -156,10 +170,19 @@ impl MainRotor {
             .compressibility_drag
             .as_ref()
             .map(CompressibilityDrag::new);
+        let dynamic_twist = p.dynamic_twist.as_ref().map(|d| {
+            let (alpha, beta) = d.linear_equivalent();
+            TwistLaw {
+                gain: d.gain.clone(),
+                alpha,
+                beta,
+            }
+        });
         Self {
             p,
             tilt,
             compressibility,
+            dynamic_twist,
         }
     }
 
@@ -233,8 +256,30 @@ impl MainRotor {
         if flap_w.is_some() {
             f0_no_lambda -= d0 * THIRD + 0.25 * mu * d1s;
         }
-        let ct_at_zero = 0.5 * a0s * f0_no_lambda;
-        let ct_slope = 0.25 * a0s;
+        let mut ct_at_zero = 0.5 * a0s * f0_no_lambda;
+        let mut ct_slope = 0.25 * a0s;
+        // Dynamic twist: θ_tip = κ CT, as the linear distribution (α, β) θ_tip that has the
+        // mode shape's r² and r³ moments. CT is linear in θ0 and θtw, so CT = CT_rigid +
+        // ½ a0 s w κ CT with w its (α, β)-weight in f0: the exact solution divides CT_rigid's
+        // two coefficients by 1 − ½ a0 s w κ (≥ 1: κ ≤ 0, the file's gains are ≤ 0).
+        let twist = self.dynamic_twist.as_ref().map(|d| {
+            // K is scheduled on the equivalent airspeed (J-GenHel's `Veq`).
+            let v_eq = inp.velocity_body.norm() * (inp.density / super::RHO0).sqrt();
+            let kappa = d.gain.eval(v_eq)
+                * inp.density
+                * omega_r
+                * omega_r
+                * std::f64::consts::PI
+                * p.radius
+                * p.radius
+                / p.blades;
+            let w = d.alpha * (THIRD + 0.5 * mu2) + d.beta * 0.25 * (1.0 + mu2);
+            (kappa, 1.0 / (1.0 - 0.5 * a0s * w * kappa), d.alpha, d.beta)
+        });
+        if let Some((_, scale, _, _)) = twist {
+            ct_at_zero *= scale;
+            ct_slope *= scale;
+        }
         let (lambda0, iters, l1cw) = match inp.inflow {
             Some(v) => (v[0] / omega_r, 0, l1cw),
             None => {
@@ -271,6 +316,12 @@ impl MainRotor {
         let wc = qw - l1cw;
         let ct = ct_at_zero - ct_slope * lambda0;
         let ground_effect_factor = ge.factor(lambda0);
+        // From here on the blade pitch includes the elastic twist at this thrust.
+        let tip_twist = twist.map_or(0.0, |(kappa, _, _, _)| kappa * ct);
+        let (th0, thtw) = match twist {
+            Some((_, _, alpha, beta)) => (th0 + alpha * tip_twist, thtw + beta * tip_twist),
+            None => (th0, thtw),
+        };
 
         // Flapping in wind axes (harmonic balance of the centre-spring flap equation
         // β'' + λβ² β = γ/2 ∫ r̄ (ū_T² θ + ū_T ū_P) dr̄ + 2(p̄ cos ψ − q̄ sin ψ)).
@@ -501,6 +552,7 @@ impl MainRotor {
             flap_quasi_steady,
             flap_acceleration,
             inflow_rate,
+            tip_twist,
         }
     }
 }

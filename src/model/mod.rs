@@ -32,9 +32,9 @@ pub use helicopter::{
 pub use loads::Loads;
 pub use main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 pub use params::{
-    DriveTrainParams, DynamicsParams, EnvelopeParams, FlapModel, GearParams, HelicopterParams,
-    InflowModel, ModelPreset, ParamsError, ParamsFile, RotorSpeedModel, ServoModel, Table1,
-    UH60A_BALLIN_TOML, UH60A_TOML, WheelParams,
+    DriveTrainParams, DynamicTwist, DynamicsParams, EnvelopeParams, FlapModel, GearParams,
+    HelicopterParams, InflowModel, ModelPreset, ParamsError, ParamsFile, RotorSpeedModel,
+    ServoModel, Table1, UH60A_BALLIN_TOML, UH60A_TOML, WheelParams,
 };
 pub use state::{
     ROTOR_STATE_LEN, ROTOR_STATE_NAMES, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, State,

@@ -60,6 +60,9 @@ file_section!(
         inflow_skew_gradient: bool, inflow_damping: f64, ground_effect: bool,
         #[serde(default)] compressibility_mach: Vec<f64>,
         #[serde(default)] compressibility_drag: Vec<f64>,
+        #[serde(default)] dynamic_twist_speed_kt: Vec<f64>,
+        #[serde(default)] dynamic_twist_gain_deg_per_lbf: Vec<f64>,
+        #[serde(default)] dynamic_twist_root_fraction: Option<f64>,
     }
 );
 file_section!(
@@ -444,6 +447,53 @@ pub struct MainRotorParams {
     /// `compressibility_drag`): the drag rise of the advancing side (see
     /// `model::compressibility`); `None`: no Mach dependence (the thesis's rotor).
     pub compressibility_drag: Option<Table1>,
+    /// Optional elastic ("dynamic") blade twist driven by the blade's lift (`dynamic_twist_*`;
+    /// see [`DynamicTwist`]); `None`: rigid blades (the thesis's rotor).
+    pub dynamic_twist: Option<DynamicTwist>,
+}
+
+/// GenHel's dynamic twist (CR-166309 pp. 5.1-24, 5.1-49, as transcribed by jgaston93/eyas
+/// `data/uh60a/genhel/dynamic_twist_5_1.txt` and implemented in terragord7/J-GenHel): the
+/// blades twist elastically under their load, θ_e(r) = θ_tip (f + (1 − f) sin(π r / 2R)),
+/// θ_tip = K(V) F_P0, added to every blade's pitch.
+/// - F_P0 is the blade's mean aerodynamic force, |(F_P, F_T)| per blade. Here it is the thrust
+///   over the blade count: the in-plane force adds about 0.5 % to the magnitude in hover
+///   (torque over 0.7 R per blade is a tenth of the lift).
+/// - K(V) is scheduled on the equivalent airspeed (J-GenHel's `Veq`; eyas uses the true
+///   airspeed).
+/// - GenHel lags the force (J-GenHel: 0.05 s, eyas: 0.01 s, "a numerical choice"); here the
+///   twist is in equilibrium with the thrust it produces, solved exactly (the main rotor's
+///   evaluation).
+/// - The cyclic twist terms (K_FPC, K_FPS) are zero in CR-166309 and not modelled.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynamicTwist {
+    /// K (rad of tip twist per newton of blade lift) against airspeed (m/s).
+    pub gain: Table1,
+    /// The mode shape's value at the root, f (its tip value is 1).
+    pub root_fraction: f64,
+}
+
+impl DynamicTwist {
+    /// The linear twist distribution (root offset, twist) per unit of tip twist that has the
+    /// same thrust and flap moments as the mode shape, ∫ r² θ dr and ∫ r³ θ dr: the closed
+    /// form integrates θ0 + r θtw against exactly these two weights in its thrust and coning
+    /// terms. The forces and the µ-terms weight r and r⁰ too, so there the fit is an
+    /// approximation: for GenHel's f = 0.28 it is 0.510 + 0.542 r/R, off the mode shape by
+    /// 0.23 θ_tip at the root, 0.12 at 0.2 R, 0.03 at 0.75 R and 0.05 at the tip.
+    pub fn linear_equivalent(&self) -> (f64, f64) {
+        let f = self.root_fraction;
+        let a = std::f64::consts::FRAC_PI_2;
+        // ∫₀¹ r² sin(a r) dr and ∫₀¹ r³ sin(a r) dr with cos a = 0, sin a = 1.
+        let s2 = 2.0 / (a * a) - 2.0 / (a * a * a);
+        let s3 = 3.0 / (a * a) - 6.0 / (a * a * a * a);
+        let i2 = f / 3.0 + (1.0 - f) * s2;
+        let i3 = f / 4.0 + (1.0 - f) * s3;
+        // α/3 + β/4 = i2, α/4 + β/5 = i3.
+        let det = 1.0 / 15.0 - 1.0 / 16.0;
+        let alpha = (i2 / 5.0 - i3 / 4.0) / det;
+        let beta = (i3 / 3.0 - i2 / 4.0) / det;
+        (alpha, beta)
+    }
 }
 
 /// Tail-rotor parameters (SI).
@@ -814,6 +864,7 @@ impl HelicopterParams {
                 ),
                 false,
             )?,
+            dynamic_twist: v.dynamic_twist(r)?,
         };
 
         let t = &f.tail_rotor;
@@ -1396,6 +1447,50 @@ impl Validator<'_> {
     /// An optional table given as two keys, `None` when both are empty: each breakpoint
     /// within its range (when one is given), each value within its range, then
     /// [`Self::table_in`]'s checks. Errors name the key that is wrong.
+    /// `[main_rotor] dynamic_twist_*`: all three keys or none.
+    fn dynamic_twist(&self, r: &MainRotorFile) -> Result<Option<DynamicTwist>, ParamsError> {
+        let gain = self.optional_table(
+            (
+                "main_rotor.dynamic_twist_speed_kt",
+                &r.dynamic_twist_speed_kt,
+                Some((0.0, 400.0)),
+            ),
+            (
+                "main_rotor.dynamic_twist_gain_deg_per_lbf",
+                &r.dynamic_twist_gain_deg_per_lbf,
+                (-0.01, 0.0),
+            ),
+            false,
+        )?;
+        let key = "main_rotor.dynamic_twist_root_fraction";
+        match (gain, r.dynamic_twist_root_fraction) {
+            (None, None) => Ok(None),
+            (Some(mut gain), Some(f)) => {
+                self.range(key, f, 0.0, 1.0)?;
+                let mps_per_kt = crate::io::units::MPS_PER_KT;
+                let n_per_lbf = crate::io::units::N_PER_LBF;
+                gain.x.iter_mut().for_each(|x| *x *= mps_per_kt);
+                gain.y
+                    .iter_mut()
+                    .for_each(|y| *y = y.to_radians() / n_per_lbf);
+                Ok(Some(DynamicTwist {
+                    gain,
+                    root_fraction: f,
+                }))
+            }
+            (Some(_), None) => Err(self.invalid(
+                key,
+                "the dynamic twist's mode shape at the root is missing: give it with the \
+                 dynamic_twist_speed_kt / dynamic_twist_gain_deg_per_lbf table (GenHel: 0.28)",
+            )),
+            (None, Some(_)) => Err(self.invalid(
+                "main_rotor.dynamic_twist_gain_deg_per_lbf",
+                "dynamic_twist_root_fraction needs the gain table: give \
+                 dynamic_twist_speed_kt and dynamic_twist_gain_deg_per_lbf too, or remove it",
+            )),
+        }
+    }
+
     fn optional_table(
         &self,
         (x_key, x, x_range): (&str, &[f64], Option<(f64, f64)>),

@@ -81,3 +81,14 @@ pub fn rotorsim(args: &[&str]) -> (bool, String, String) {
         String::from_utf8_lossy(&out.stderr).into(),
     )
 }
+
+/// GenHel's dynamic-twist keys (CR-166309 p. 5.1-49 as transcribed by jgaston93/eyas:
+/// K_FP0 = −0.0003 deg/lbf to 100 kt, −0.00052 from 150 kt; mode 0.28 + 0.72 sin(90° r/R)),
+/// spliced into a bundled file's `[main_rotor]`.
+pub fn with_dynamic_twist(toml: &str) -> String {
+    let keys = "dynamic_twist_speed_kt = [100.0, 150.0]\n\
+                dynamic_twist_gain_deg_per_lbf = [-0.0003, -0.00052]\n\
+                dynamic_twist_root_fraction = 0.28\n\n";
+    let at = toml.find("[tail_rotor]").expect("a [tail_rotor] section");
+    format!("{}{keys}{}", &toml[..at], &toml[at..])
+}

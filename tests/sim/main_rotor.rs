@@ -291,3 +291,136 @@ fn the_compressibility_drag_adds_its_torque_and_h_force() {
         );
     }
 }
+
+/// The dynamic twist against a quadrature of its own mode shape, in hover where the closed
+/// form's thrust and coning integrals weight the pitch by r² and r³ only: the thrust and the
+/// coning acceleration of θ0 + r θtw + θ_tip (0.28 + 0.72 sin(π r/2)) integrated over the blade
+/// (20 × 5 Gauss points: exact to round-off for this smooth integrand) must equal the rotor's
+/// to 1e-9, with θ_tip = K F, F the thrust per blade, also to 1e-9: the twist is in
+/// equilibrium with the load it changes. In forward flight K follows the equivalent airspeed.
+/// Without the keys the rotor is unchanged to the bit.
+#[test]
+fn the_dynamic_twist_is_its_mode_shape_in_equilibrium_with_the_blade_load() {
+    let plain = HelicopterParams::from_toml_str(rotorsim::model::UH60A_TOML, "default")
+        .expect("params")
+        .main_rotor;
+    let p = HelicopterParams::from_toml_str(
+        &crate::common::with_dynamic_twist(rotorsim::model::UH60A_TOML),
+        "twisted",
+    )
+    .expect("params")
+    .main_rotor;
+    let n_per_lbf = 0.453_592_37 * 9.806_65;
+    let d = p.dynamic_twist.as_ref().expect("dynamic twist");
+    assert!((d.gain.x[1] - 150.0 * 1852.0 / 3600.0).abs() < 1e-12);
+    let k_hover = -0.0003f64.to_radians() / n_per_lbf;
+    assert!((d.gain.y[0] / k_hover - 1.0).abs() < 1e-12);
+    assert_eq!(d.root_fraction, 0.28);
+    let (a0, sol, gamma, lb2, radius, omega) = (
+        p.lift_slope,
+        p.solidity,
+        p.lock_number,
+        p.flap_frequency_ratio_sq,
+        p.radius,
+        p.omega,
+    );
+    let (theta0, twist) = (0.40, p.twist);
+    let (rigid, twisted) = (MainRotor::new(plain), MainRotor::new(p));
+    let omega_r = omega * radius;
+    let density = 1.06;
+    let beta0 = 0.07;
+    let inputs = |speed_mps: f64| MainRotorInputs {
+        velocity_body: Vector3::new(speed_mps, 0.0, 0.0),
+        angular_velocity_body: Vector3::zeros(),
+        theta0,
+        theta1s: 0.0,
+        theta1c: 0.0,
+        density,
+        temperature: 277.7,
+        hub_height_above_ground: f64::INFINITY,
+        lambda0_guess: 0.05,
+        omega,
+        flap: Some(([beta0, 0.0, 0.0], [0.0; 3])),
+        inflow: Some([0.06 * omega_r, 0.0, 0.0]),
+    };
+    let hover = inputs(0.0);
+    let (a, b) = (rigid.evaluate(&hover), twisted.evaluate(&hover));
+    assert_eq!(a.tip_twist, 0.0);
+    // Hover, 16,000 lb: about 4,000 lbf a blade, −1.2° at the tip (eyas: −1.28° at 100 kt).
+    let tip = b.tip_twist.to_degrees();
+    assert!((-1.6..-0.8).contains(&tip), "tip twist {tip} deg");
+    assert!((b.tip_twist / (k_hover * b.thrust / 4.0) - 1.0).abs() < 1e-9);
+    // Less pitch, less thrust than the rigid blade at the same root collective.
+    assert!(b.thrust < a.thrust);
+    let mode = |r: f64| 0.28 + 0.72 * (std::f64::consts::FRAC_PI_2 * r).sin();
+    let theta = |r: f64| theta0 + r * twist + b.tip_twist * mode(r);
+    let lz = -0.06; // µz − λ0 in hover, no climb
+    let (mut ct, mut m0) = (0.0, 0.0);
+    for k in 0..20 {
+        for (x, w) in GL {
+            let r = (k as f64 + x) / 20.0;
+            ct += w / 20.0 * (r * r * theta(r) + r * lz);
+            m0 += w / 20.0 * (r * r * r * theta(r) + r * r * lz);
+        }
+    }
+    let thrust =
+        0.5 * a0 * sol * ct * density * omega_r * omega_r * std::f64::consts::PI * radius * radius;
+    assert!(
+        (b.thrust / thrust - 1.0).abs() < 1e-9,
+        "{} vs {thrust}",
+        b.thrust
+    );
+    let g2 = 0.5 * gamma * density / rotorsim::model::RHO0;
+    let acc0 = omega * omega * (g2 * m0 - lb2 * beta0);
+    assert!(
+        (b.flap_acceleration[0] / acc0 - 1.0).abs() < 1e-9,
+        "{:?} vs {acc0}",
+        b.flap_acceleration
+    );
+    // 140 kt true at 1.06 kg/m³ is 130 kt equivalent: K = −0.0003 − 4.4e-6 × 30 deg/lbf.
+    let v = 140.0 * 1852.0 / 3600.0;
+    let v_eq_kt = 140.0 * (density / rotorsim::model::RHO0).sqrt();
+    let k = (-0.0003 - 4.4e-6 * (v_eq_kt - 100.0)).to_radians() / n_per_lbf;
+    let fast = twisted.evaluate(&inputs(v));
+    assert!((fast.tip_twist / (k * fast.thrust / 4.0) - 1.0).abs() < 1e-9);
+    // The same rotor without the keys is the rigid one, to the bit.
+    let again = MainRotor::new(
+        HelicopterParams::from_toml_str(rotorsim::model::UH60A_TOML, "default")
+            .expect("params")
+            .main_rotor,
+    );
+    assert_eq!(again.evaluate(&hover).thrust.to_bits(), a.thrust.to_bits());
+}
+
+/// The dynamic-twist keys come together, and a gain that would twist the blade nose-up under
+/// load (which could make the twist run away) is refused naming its key.
+#[test]
+fn dynamic_twist_keys_are_checked() {
+    let base = crate::common::with_dynamic_twist(rotorsim::model::UH60A_TOML);
+    for (from, to, key) in [
+        (
+            "dynamic_twist_root_fraction = 0.28\n",
+            "",
+            "dynamic_twist_root_fraction",
+        ),
+        (
+            "dynamic_twist_speed_kt = [100.0, 150.0]\ndynamic_twist_gain_deg_per_lbf = [-0.0003, -0.00052]\n",
+            "",
+            "dynamic_twist_gain_deg_per_lbf",
+        ),
+        (
+            "[-0.0003, -0.00052]",
+            "[0.0003, -0.00052]",
+            "dynamic_twist_gain_deg_per_lbf",
+        ),
+        ("= 0.28", "= 1.5", "dynamic_twist_root_fraction"),
+        ("[100.0, 150.0]", "[150.0, 100.0]", "dynamic_twist_speed_kt"),
+    ] {
+        assert!(base.contains(from), "{from}");
+        let text = base.replace(from, to);
+        let e = HelicopterParams::from_toml_str(&text, "bad.toml")
+            .expect_err(&format!("{from} -> {to}"))
+            .to_string();
+        assert!(e.contains(key) && e.contains("bad.toml"), "{e}");
+    }
+}

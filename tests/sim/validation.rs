@@ -2,9 +2,10 @@
 //! reference data with their citation lines).
 //!
 //! What is asserted is the issue's own criteria that the model meets today; the ones it does
-//! not yet meet (hover phase ≤ 20°, collective / longitudinal / pitch / power trim bands) are
-//! reported by `rotorsim validate` and in the README, not asserted here (asserting them would
-//! fail; loosening them would hide the gap).
+//! not yet meet (the collective, longitudinal, pitch and power trim bands for the default
+//! file; the collective, longitudinal and pedal ones for the Ballin file) are reported by
+//! `rotorsim validate` and in the README, not asserted here (asserting them would fail;
+//! loosening them would hide the gap).
 //! - Hover p/δlat and q/δlon (Fletcher 1995 Fig. 3), 1.5–10 rad/s where flight γ² ≥ 0.6:
 //!   mean |gain error| ≤ 3 dB (the bound: the digitized curves and the 14,350 lb /
 //!   sea-level assumption are each worth about 1 dB).
