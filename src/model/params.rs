@@ -1393,6 +1393,9 @@ impl HelicopterParams {
     }
 }
 
+/// The least value a positive-only parameter may take.
+const POSITIVE_FLOOR: f64 = 1e-6;
+
 struct Validator<'a> {
     source_name: &'a str,
 }
@@ -1421,10 +1424,22 @@ impl Validator<'_> {
             ))
         }
     }
+    /// A positive value of at least 1e-6 in the key's unit: the smallest positive value in
+    /// the bundled files is 0.00114 (`drive_train.primary_servo_s2`), and a value like 1e-300
+    /// (a typo for 1e3, or a unit error) would surface only as a trim that did not converge.
     fn positive(&self, key: &str, x: f64) -> Result<(), ParamsError> {
         self.finite(key, x)?;
-        if x > 0.0 {
+        if x >= POSITIVE_FLOOR {
             Ok(())
+        } else if x > 0.0 {
+            Err(self.invalid(
+                key,
+                &format!(
+                    "must be at least {POSITIVE_FLOOR:e} in the unit its name gives, got {}: \
+                     check the exponent and the unit",
+                    crate::io::units::readable(x)
+                ),
+            ))
         } else {
             Err(self.invalid(key, &format!("must be > 0, got {x}")))
         }
@@ -1444,9 +1459,6 @@ impl Validator<'_> {
     ) -> Result<Table1, ParamsError> {
         self.table_in(x_key, x_deg, y_key, y, true)
     }
-    /// An optional table given as two keys, `None` when both are empty: each breakpoint
-    /// within its range (when one is given), each value within its range, then
-    /// [`Self::table_in`]'s checks. Errors name the key that is wrong.
     /// `[main_rotor] dynamic_twist_*`: all three keys or none.
     fn dynamic_twist(&self, r: &MainRotorFile) -> Result<Option<DynamicTwist>, ParamsError> {
         let gain = self.optional_table(
@@ -1491,6 +1503,9 @@ impl Validator<'_> {
         }
     }
 
+    /// An optional table given as two keys, `None` when both are empty: each breakpoint
+    /// within its range (when one is given), each value within its range, then
+    /// [`Self::table_in`]'s checks. Errors name the key that is wrong.
     fn optional_table(
         &self,
         (x_key, x, x_range): (&str, &[f64], Option<(f64, f64)>),

@@ -227,7 +227,19 @@ pub fn trim_from(
             });
         }
         if it == MAX_ITER {
-            return Err(fail(&x, it, norm, "iteration limit"));
+            // A wheel on the ground makes the residual non-smooth (tyre contact and
+            // friction), and a hover trim close to the ground stalls there: say which.
+            const NAMES: [&str; 3] = ["left main", "right main", "tail"];
+            let touching = e.gear.wheels.iter().position(|w| w.normal_force > 0.0);
+            let reason = match touching {
+                Some(i) => format!(
+                    "iteration limit (the {} wheel touches the ground in this attitude: trim \
+                     higher above it)",
+                    NAMES[i]
+                ),
+                None => "iteration limit".to_string(),
+            };
+            return Err(fail(&x, it, norm, &reason));
         }
         let mut jac = SMatrix::<f64, 6, 6>::zeros();
         for j in 0..6 {

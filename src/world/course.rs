@@ -497,6 +497,15 @@ impl Course {
                 ));
             }
         }
+        // The start is a trimmed hover: with the wheels on or in the ground the trim has no
+        // solution, and that error would not say which number to change.
+        if self.start.wheel_height_m <= 0.0 {
+            return Err(format!(
+                "start.wheel_height_m = {}: the run starts in a hover, so give a wheel height \
+                 above the ground (> 0 m)",
+                self.start.wheel_height_m
+            ));
+        }
         for (i, m) in self.markers.iter().enumerate() {
             if let Some(bad) = m.first_non_positive_size() {
                 return Err(format!("markers[{i}]: {bad} must be > 0"));

@@ -98,6 +98,22 @@ fn nan_and_out_of_range_values_name_the_key() {
         .expect_err("negative")
         .to_string();
     assert!(msg.contains("mass.mass_kg") && msg.contains("> 0"), "{msg}");
+    // 1e-300 passed "> 0" and surfaced as a trim with an infinite residual (the mass) or an
+    // iteration limit (the chord).
+    for (line, key) in [
+        ("mass_kg = 7438.9", "mass.mass_kg"),
+        ("chord_m = 0.527", "main_rotor.chord_m"),
+    ] {
+        let name = line.split(" =").next().expect("key");
+        let text = with_line_replaced(line, &format!("{name} = 1e-300"));
+        let msg = HelicopterParams::from_toml_str(&text, "tiny.toml")
+            .expect_err("tiny")
+            .to_string();
+        assert!(
+            msg.contains(key) && msg.contains("1e-300") && msg.contains("at least 1e-6"),
+            "{msg}"
+        );
+    }
     // The optional hub drag (uh60a-ballin.toml): NaN and a negative area name the key.
     for bad in ["nan", "-1.0"] {
         let text = UH60A_TOML.replace(

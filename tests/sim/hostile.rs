@@ -333,6 +333,40 @@ fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
     );
 }
 
+/// A course whose start hover has its wheels on or in the ground was a trim failure that did
+/// not say which number to change.
+#[test]
+fn a_course_start_on_the_ground_is_an_error_naming_the_key() {
+    let d = Scratch::new("ground-start");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/courses/vertical_remask.toml"
+    ))
+    .expect("course");
+    let i = text.find("[start]").expect("a start");
+    let j = i + text[i..].find("wheel_height_m = ").expect("start height") + 17;
+    let k = j + text[j..]
+        .find(|c: char| c.is_whitespace())
+        .expect("end of value");
+    for bad in ["0.0", "-3.0"] {
+        let course = d.join("start.toml");
+        std::fs::write(&course, format!("{}{bad}{}", &text[..j], &text[k..])).expect("write");
+        let (ok, _, err) = rotorsim(&[
+            "autopilot",
+            "--course",
+            s(&course),
+            "--out",
+            s(&d.join("r.csv")),
+        ]);
+        assert!(!ok, "{bad}");
+        assert!(!err.contains("panicked"), "{err}");
+        assert!(
+            err.contains("start.wheel_height_m") && err.contains("above the ground"),
+            "{bad}: {err}"
+        );
+    }
+}
+
 // --- 5. Unbounded resources ---------------------------------------------------------------
 
 #[test]

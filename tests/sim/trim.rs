@@ -227,3 +227,31 @@ fn unreachable_trim_is_an_error_with_a_report() {
         "{msg}"
     );
 }
+
+/// A hover so low that the tail wheel touches the ground at the hover's nose-up attitude (CG
+/// 2.2 m over flat ground: the main wheels 0.6 m up, pitch 4°) has no smooth trim; the error
+/// says which wheel is down, where it said only "iteration limit". 2.6 m trims.
+#[test]
+fn a_hover_trim_with_a_wheel_on_the_ground_says_so() {
+    let h = heli();
+    let ground = rotorsim::model::FlatGround;
+    let env = Environment {
+        ground: &ground,
+        ..Environment::default()
+    };
+    let at = |cg_height_m: f64| {
+        let mut req = TrimRequest::level(0.0);
+        req.altitude = cg_height_m;
+        trim(&h, &req, &env)
+    };
+    let ok = at(2.6).expect("2.6 m trims");
+    assert!(
+        ok.evaluation
+            .gear
+            .wheels
+            .iter()
+            .all(|w| w.normal_force == 0.0)
+    );
+    let e = at(2.2).expect_err("tail wheel down").to_string();
+    assert!(e.contains("tail wheel touches the ground"), "{e}");
+}
