@@ -140,6 +140,23 @@ fn compressibility_terms(
     (2.0 * dq / lift_slope, 2.0 * dh / lift_slope)
 }
 
+/// The dynamic twist's κ = θ_tip / CT (rad): K(V_eq) times the blade's share of the thrust
+/// per unit CT, ρ π R² (ΩR)² / Nb. K is scheduled on the equivalent airspeed (J-GenHel's
+/// `Veq`). Kept out of line: the step of a file without the option pays only the `Option`
+/// test.
+#[inline(never)]
+fn twist_per_ct(
+    d: &TwistLaw,
+    inp: &MainRotorInputs,
+    omega_r: f64,
+    radius: f64,
+    blades: f64,
+) -> f64 {
+    let v_eq = inp.velocity_body.norm() * (inp.density / super::RHO0).sqrt();
+    d.gain.eval(v_eq) * inp.density * omega_r * omega_r * std::f64::consts::PI * radius * radius
+        / blades
+}
+
 /// Main-rotor model: quasi-steady or with flap and inflow states (supplied by the caller).
 #[derive(Debug, Clone)]
 pub struct MainRotor {
@@ -246,7 +263,8 @@ impl MainRotor {
             None => (p.inflow_rate_factor * pw, p.inflow_rate_factor * qw),
         };
         let ws = pw - l1sw;
-        // CT(λ0) is linear in λ0 (eq. 2-54): CT = ct_at_zero − (a0 s / 4) λ0; λ1c does not
+        // CT(λ0) is linear in λ0 (eq. 2-54): CT = ct_at_zero − (a0 s / 4) λ0 (both divided by
+        // the dynamic twist's factor below, when the file has it); λ1c does not
         // enter CT. With flap states, the flap-rate terms −d0/3 − µ d1s/4 join Padfield's t0
         // (regenerated symbolically from the same blade-element integrals as the forces below).
         let mut f0_no_lambda = th0 * (1.0 * THIRD + 0.5 * mu2)
@@ -261,22 +279,15 @@ impl MainRotor {
         // Dynamic twist: θ_tip = κ CT, as the linear distribution (α, β) θ_tip that has the
         // mode shape's r² and r³ moments. CT is linear in θ0 and θtw, so CT = CT_rigid +
         // ½ a0 s w κ CT with w its (α, β)-weight in f0: the exact solution divides CT_rigid's
-        // two coefficients by 1 − ½ a0 s w κ (≥ 1: κ ≤ 0, the file's gains are ≤ 0).
-        let twist = self.dynamic_twist.as_ref().map(|d| {
-            // K is scheduled on the equivalent airspeed (J-GenHel's `Veq`).
-            let v_eq = inp.velocity_body.norm() * (inp.density / super::RHO0).sqrt();
-            let kappa = d.gain.eval(v_eq)
-                * inp.density
-                * omega_r
-                * omega_r
-                * std::f64::consts::PI
-                * p.radius
-                * p.radius
-                / p.blades;
+        // two coefficients by 1 − ½ a0 s w κ (≥ 1: κ ≤ 0, the file's gains are ≤ 0; a positive
+        // gain set in code can make it 0, and the step then refuses the non-finite state).
+        // κ (rad of tip twist per unit CT) is 0 without the option: one number stays live
+        // across the inflow solution.
+        let mut kappa = 0.0;
+        if let Some(d) = &self.dynamic_twist {
+            kappa = twist_per_ct(d, inp, omega_r, p.radius, p.blades);
             let w = d.alpha * (THIRD + 0.5 * mu2) + d.beta * 0.25 * (1.0 + mu2);
-            (kappa, 1.0 / (1.0 - 0.5 * a0s * w * kappa), d.alpha, d.beta)
-        });
-        if let Some((_, scale, _, _)) = twist {
+            let scale = 1.0 / (1.0 - 0.5 * a0s * w * kappa);
             ct_at_zero *= scale;
             ct_slope *= scale;
         }
@@ -317,9 +328,9 @@ impl MainRotor {
         let ct = ct_at_zero - ct_slope * lambda0;
         let ground_effect_factor = ge.factor(lambda0);
         // From here on the blade pitch includes the elastic twist at this thrust.
-        let tip_twist = twist.map_or(0.0, |(kappa, _, _, _)| kappa * ct);
-        let (th0, thtw) = match twist {
-            Some((_, _, alpha, beta)) => (th0 + alpha * tip_twist, thtw + beta * tip_twist),
+        let tip_twist = kappa * ct;
+        let (th0, thtw) = match &self.dynamic_twist {
+            Some(d) => (th0 + d.alpha * tip_twist, thtw + d.beta * tip_twist),
             None => (th0, thtw),
         };
 
@@ -633,7 +644,7 @@ pub(crate) fn solve_inflow(pr: InflowProblem, guess: f64) -> (f64, u32) {
         let sq = big.sqrt();
         let kg = pr.ground.factor(lambda);
         let g = lambda - kg * ct / (2.0 * sq);
-        // dg/dλ with k_G held: 1 + k_G (a0s/4)/(2√Λ) + k_G CT d / (2 Λ^{3/2}).
+        // dg/dλ with k_G held: 1 + k_G s_CT/(2√Λ) + k_G CT d / (2 Λ^{3/2}), s_CT = −dCT/dλ.
         let dg = 1.0 + kg * pr.ct_slope / (2.0 * sq) + kg * ct * d / (2.0 * big * sq);
         if dg.abs() < 1e-9 || !dg.is_finite() {
             break;

@@ -465,6 +465,9 @@ pub struct MainRotorParams {
 ///   twist is in equilibrium with the thrust it produces, solved exactly (the main rotor's
 ///   evaluation).
 /// - The cyclic twist terms (K_FPC, K_FPS) are zero in CR-166309 and not modelled.
+/// - The controls' blade angles (the trim table's θ0.75, the recording's) are the rigid
+///   blade's; the elastic part is [`MainRotorOutput::tip_twist`](super::MainRotorOutput)
+///   (not recorded).
 #[derive(Debug, Clone, PartialEq)]
 pub struct DynamicTwist {
     /// K (rad of tip twist per newton of blade lift) against airspeed (m/s).

@@ -230,14 +230,19 @@ pub fn trim_from(
             // A wheel on the ground makes the residual non-smooth (tyre contact and
             // friction), and a hover trim close to the ground stalls there: say which.
             const NAMES: [&str; 3] = ["left main", "right main", "tail"];
-            let touching = e.gear.wheels.iter().position(|w| w.normal_force > 0.0);
-            let reason = match touching {
-                Some(i) => format!(
-                    "iteration limit (the {} wheel touches the ground in this attitude: trim \
+            let touching: Vec<&str> = (0..3)
+                .filter(|&i| e.gear.wheels[i].normal_force > 0.0)
+                .map(|i| NAMES[i])
+                .collect();
+            let reason = match touching.len() {
+                0 => "iteration limit".to_string(),
+                n => format!(
+                    "iteration limit (the {} wheel{} {} the ground in this attitude: trim \
                      higher above it)",
-                    NAMES[i]
+                    touching.join(" and "),
+                    if n == 1 { "" } else { "s" },
+                    if n == 1 { "touches" } else { "touch" },
                 ),
-                None => "iteration limit".to_string(),
             };
             return Err(fail(&x, it, norm, &reason));
         }

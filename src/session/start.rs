@@ -135,7 +135,14 @@ impl StartCondition {
                     reference: hover.inputs,
                 })
             }
-            StartCondition::Hover => trimmed(0.0, wheel_h),
+            StartCondition::Hover => trimmed(0.0, wheel_h).map_err(|mut e| {
+                // A hover too low for its attitude: the number to change is the course's.
+                if course.is_some() && e.reason.contains("the ground") {
+                    e.reason +=
+                        &format!("; raise the course's start.wheel_height_m (now {wheel_h} m)");
+                }
+                e
+            }),
             StartCondition::Level { airspeed_kt } => trimmed(
                 airspeed_kt * crate::io::units::MPS_PER_KT,
                 LEVEL_START_WHEEL_HEIGHT_M,

@@ -333,8 +333,8 @@ fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
     );
 }
 
-/// A course whose start hover has its wheels on or in the ground was a trim failure that did
-/// not say which number to change.
+/// A course whose start hover has its wheels on, in or (at 0.5 m) too close to the ground was
+/// a trim failure that did not say which number to change.
 #[test]
 fn a_course_start_on_the_ground_is_an_error_naming_the_key() {
     let d = Scratch::new("ground-start");
@@ -365,6 +365,22 @@ fn a_course_start_on_the_ground_is_an_error_naming_the_key() {
             "{bad}: {err}"
         );
     }
+    // Above the ground but too low for the hover's nose-up attitude: the trim says which
+    // wheel is down and which number to raise.
+    let course = d.join("low.toml");
+    std::fs::write(&course, format!("{}0.5{}", &text[..j], &text[k..])).expect("write");
+    let (ok, _, err) = rotorsim(&[
+        "autopilot",
+        "--course",
+        s(&course),
+        "--out",
+        s(&d.join("r.csv")),
+    ]);
+    assert!(!ok);
+    assert!(
+        err.contains("tail wheel touches the ground") && err.contains("start.wheel_height_m"),
+        "{err}"
+    );
 }
 
 // --- 5. Unbounded resources ---------------------------------------------------------------

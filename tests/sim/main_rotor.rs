@@ -297,8 +297,9 @@ fn the_compressibility_drag_adds_its_torque_and_h_force() {
 /// coning acceleration of θ0 + r θtw + θ_tip (0.28 + 0.72 sin(π r/2)) integrated over the blade
 /// (20 × 5 Gauss points: exact to round-off for this smooth integrand) must equal the rotor's
 /// to 1e-9, with θ_tip = K F, F the thrust per blade, also to 1e-9: the twist is in
-/// equilibrium with the load it changes. In forward flight K follows the equivalent airspeed.
-/// Without the keys the rotor is unchanged to the bit.
+/// equilibrium with the load it changes. In forward flight K follows the equivalent airspeed,
+/// and with cyclic, flap rates and inflow harmonics every output is the rigid rotor's at the
+/// twisted pitch (the linear equivalent), to 1e-12. A zero gain is the rigid rotor to the bit.
 #[test]
 fn the_dynamic_twist_is_its_mode_shape_in_equilibrium_with_the_blade_load() {
     let plain = HelicopterParams::from_toml_str(rotorsim::model::UH60A_TOML, "default")
@@ -325,6 +326,7 @@ fn the_dynamic_twist_is_its_mode_shape_in_equilibrium_with_the_blade_load() {
         p.omega,
     );
     let (theta0, twist) = (0.40, p.twist);
+    let (plain_params, twisted_params) = (plain.clone(), p.clone());
     let (rigid, twisted) = (MainRotor::new(plain), MainRotor::new(p));
     let omega_r = omega * radius;
     let density = 1.06;
@@ -383,13 +385,52 @@ fn the_dynamic_twist_is_its_mode_shape_in_equilibrium_with_the_blade_load() {
     let k = (-0.0003 - 4.4e-6 * (v_eq_kt - 100.0)).to_radians() / n_per_lbf;
     let fast = twisted.evaluate(&inputs(v));
     assert!((fast.tip_twist / (k * fast.thrust / 4.0) - 1.0).abs() < 1e-9);
-    // The same rotor without the keys is the rigid one, to the bit.
-    let again = MainRotor::new(
-        HelicopterParams::from_toml_str(rotorsim::model::UH60A_TOML, "default")
+    // In forward flight with cyclic, flap rates and inflow harmonics, every output is the rigid
+    // rotor's at the twisted pitch θ0 + α θ_tip, θtw + β θ_tip (the exact solve and its µ-terms;
+    // 1e-12: the two compute CT in a different order).
+    let (alpha, beta) = twisted_params
+        .dynamic_twist
+        .as_ref()
+        .expect("twist")
+        .linear_equivalent();
+    let general = MainRotorInputs {
+        theta1s: -0.08,
+        theta1c: 0.02,
+        angular_velocity_body: Vector3::new(0.05, -0.03, 0.02),
+        flap: Some(([0.07, 0.01, -0.02], [0.3, -0.5, 0.4])),
+        inflow: Some([0.03 * omega_r, 0.004 * omega_r, 0.01 * omega_r]),
+        ..inputs(v)
+    };
+    let b = twisted.evaluate(&general);
+    let mut at_pitch = plain_params.clone();
+    at_pitch.twist += beta * b.tip_twist;
+    let c = MainRotor::new(at_pitch).evaluate(&MainRotorInputs {
+        theta0: theta0 + alpha * b.tip_twist,
+        ..general
+    });
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * y.abs().max(1.0);
+    assert!(close(b.thrust, c.thrust), "{} vs {}", b.thrust, c.thrust);
+    assert!(close(b.torque, c.torque), "{} vs {}", b.torque, c.torque);
+    for i in 0..3 {
+        assert!(close(b.loads.force[i], c.loads.force[i]), "{:?}", b.loads);
+        assert!(close(b.flap_acceleration[i], c.flap_acceleration[i]), "{i}");
+        assert!(close(b.inflow_rate[i], c.inflow_rate[i]), "{i}");
+    }
+    // A zero gain is the rigid rotor, to the bit, through the option's own code path.
+    let zero = crate::common::with_dynamic_twist(rotorsim::model::UH60A_TOML)
+        .replace("[-0.0003, -0.00052]", "[0.0, 0.0]");
+    let zero = MainRotor::new(
+        HelicopterParams::from_toml_str(&zero, "zero gain")
             .expect("params")
             .main_rotor,
     );
-    assert_eq!(again.evaluate(&hover).thrust.to_bits(), a.thrust.to_bits());
+    for x in [hover, general] {
+        let (r, z) = (rigid.evaluate(&x), zero.evaluate(&x));
+        assert_eq!(r.thrust.to_bits(), z.thrust.to_bits());
+        assert_eq!(r.torque.to_bits(), z.torque.to_bits());
+        assert_eq!(r.loads.moment, z.loads.moment);
+        assert_eq!(r.flap_acceleration, z.flap_acceleration);
+    }
 }
 
 /// The dynamic-twist keys come together, and a gain that would twist the blade nose-up under
@@ -413,7 +454,11 @@ fn dynamic_twist_keys_are_checked() {
             "[0.0003, -0.00052]",
             "dynamic_twist_gain_deg_per_lbf",
         ),
-        ("= 0.28", "= 1.5", "dynamic_twist_root_fraction"),
+        (
+            "dynamic_twist_root_fraction = 0.28",
+            "dynamic_twist_root_fraction = 1.5",
+            "dynamic_twist_root_fraction",
+        ),
         ("[100.0, 150.0]", "[150.0, 100.0]", "dynamic_twist_speed_kt"),
     ] {
         assert!(base.contains(from), "{from}");
