@@ -156,25 +156,18 @@ fn hover_modes_of_the_flight_model_include_the_rotor() {
     );
 }
 
-/// An absurd parameter (a primary servo of 1e-300 s², which passes the file's "> 0" check)
-/// made the eigenvalue iteration run for ever: `linearize` and `validate` hung. The modes are
+/// An absurd parameter (a primary servo of 1e-300 s², which passed the file's "> 0" check
+/// then and is set in code now) made the eigenvalue iteration run for ever: `linearize` and
+/// `validate` hung. The modes are
 /// now left out after a bounded number of iterations and `check` says why; the bundled
 /// models pass it.
 #[test]
 fn a_linear_model_that_cannot_be_decomposed_is_refused_not_hung() {
-    use rotorsim::model::{HelicopterParams, UH60A_TOML};
-    let text = UH60A_TOML
-        .lines()
-        .map(|l| {
-            if l.starts_with("primary_servo_s2 =") {
-                "primary_servo_s2 = 1e-300".to_string()
-            } else {
-                l.to_string()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
-    let h = Helicopter::new(HelicopterParams::from_toml_str(&text, "servo.toml").expect("parses"));
+    use rotorsim::model::HelicopterParams;
+    // Set in code: a parameter file can no longer give it (positive values are at least 1e-6).
+    let mut p = HelicopterParams::uh60a();
+    p.drive_train.servo_a2 = 1e-300;
+    let h = Helicopter::new(p);
     let env = Environment::default();
     let t = trim(&h, &TrimRequest::level(0.0), &env).expect("trim");
     let lin = linearize(&h, &t, &env);
