@@ -81,39 +81,40 @@ fn nan_and_out_of_range_values_name_the_key() {
         }
         other => panic!("expected Invalid, got {other:?}"),
     }
-    // 1e308 passed every check and surfaced as a trim that did not converge.
-    for (line, key) in [
-        ("mass_kg = 7438.9", "mass.mass_kg"),
-        ("radius_m = 8.178", "main_rotor.radius_m"),
+    // 1e308 passed every check and surfaced as a trim that did not converge; 1e-300 passed
+    // "> 0" and surfaced as a trim with an infinite residual (the mass) or an iteration limit
+    // (the chord).
+    for (line, key, value, says) in [
+        ("mass_kg = 7438.9", "mass.mass_kg", "1e308", "1e12"),
+        ("radius_m = 8.178", "main_rotor.radius_m", "1e308", "1e12"),
+        (
+            "mass_kg = 7438.9",
+            "mass.mass_kg",
+            "1e-300",
+            "at least 1e-6",
+        ),
+        (
+            "chord_m = 0.527",
+            "main_rotor.chord_m",
+            "1e-300",
+            "at least 1e-6",
+        ),
     ] {
         let name = line.split(" =").next().expect("key");
-        let text = with_line_replaced(line, &format!("{name} = 1e308"));
-        let msg = HelicopterParams::from_toml_str(&text, "huge.toml")
-            .expect_err("huge")
+        let text = with_line_replaced(line, &format!("{name} = {value}"));
+        let msg = HelicopterParams::from_toml_str(&text, "odd.toml")
+            .expect_err(value)
             .to_string();
-        assert!(msg.contains(key) && msg.contains("1e308"), "{msg}");
+        assert!(
+            msg.contains(key) && msg.contains(value) && msg.contains(says),
+            "{msg}"
+        );
     }
     let text = with_line_replaced("mass_kg = 7438.9", "mass_kg = -5.0");
     let msg = HelicopterParams::from_toml_str(&text, "neg.toml")
         .expect_err("negative")
         .to_string();
     assert!(msg.contains("mass.mass_kg") && msg.contains("> 0"), "{msg}");
-    // 1e-300 passed "> 0" and surfaced as a trim with an infinite residual (the mass) or an
-    // iteration limit (the chord).
-    for (line, key) in [
-        ("mass_kg = 7438.9", "mass.mass_kg"),
-        ("chord_m = 0.527", "main_rotor.chord_m"),
-    ] {
-        let name = line.split(" =").next().expect("key");
-        let text = with_line_replaced(line, &format!("{name} = 1e-300"));
-        let msg = HelicopterParams::from_toml_str(&text, "tiny.toml")
-            .expect_err("tiny")
-            .to_string();
-        assert!(
-            msg.contains(key) && msg.contains("1e-300") && msg.contains("at least 1e-6"),
-            "{msg}"
-        );
-    }
     // The optional hub drag (uh60a-ballin.toml): NaN and a negative area name the key.
     for bad in ["nan", "-1.0"] {
         let text = UH60A_TOML.replace(

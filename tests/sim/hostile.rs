@@ -305,19 +305,19 @@ fn a_closed_stdout_ends_quietly() {
     assert!(out.status.success(), "{err}");
 }
 
-#[test]
-fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
-    let d = Scratch::new("inf-marker");
-    let text = std::fs::read_to_string(concat!(
+/// The bundled vertical-remask course's text.
+fn remask_course() -> String {
+    std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/assets/courses/vertical_remask.toml"
     ))
-    .expect("course");
-    let i = text.find("[[markers]]").expect("a marker");
-    let j = i + text[i..].find("ground_ned_m = [").expect("marker position") + 16;
-    let bad = format!("{}inf, {}", &text[..j], &text[j..]);
-    let course = d.join("inf.toml");
-    std::fs::write(&course, bad).expect("write");
+    .expect("course")
+}
+
+/// `rotorsim autopilot` on the course `text` (written to `d/name`): success and stderr.
+fn autopilot_on(d: &Scratch, name: &str, text: &str) -> (bool, String) {
+    let course = d.join(name);
+    std::fs::write(&course, text).expect("write");
     let (ok, _, err) = rotorsim(&[
         "autopilot",
         "--course",
@@ -325,8 +325,22 @@ fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
         "--out",
         s(&d.join("r.csv")),
     ]);
-    assert!(!ok);
     assert!(!err.contains("panicked"), "{err}");
+    (ok, err)
+}
+
+#[test]
+fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
+    let d = Scratch::new("inf-marker");
+    let text = remask_course();
+    let i = text.find("[[markers]]").expect("a marker");
+    let j = i + text[i..].find("ground_ned_m = [").expect("marker position") + 16;
+    let (ok, err) = autopilot_on(
+        &d,
+        "inf.toml",
+        &format!("{}inf, {}", &text[..j], &text[j..]),
+    );
+    assert!(!ok);
     assert!(
         err.contains("markers[") && err.contains("must be finite"),
         "{err}"
@@ -338,28 +352,16 @@ fn a_course_marker_at_infinity_is_an_error_naming_the_key() {
 #[test]
 fn a_course_start_on_the_ground_is_an_error_naming_the_key() {
     let d = Scratch::new("ground-start");
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/assets/courses/vertical_remask.toml"
-    ))
-    .expect("course");
+    let text = remask_course();
     let i = text.find("[start]").expect("a start");
     let j = i + text[i..].find("wheel_height_m = ").expect("start height") + 17;
     let k = j + text[j..]
         .find(|c: char| c.is_whitespace())
         .expect("end of value");
+    let at = |h: &str| format!("{}{h}{}", &text[..j], &text[k..]);
     for bad in ["0.0", "-3.0"] {
-        let course = d.join("start.toml");
-        std::fs::write(&course, format!("{}{bad}{}", &text[..j], &text[k..])).expect("write");
-        let (ok, _, err) = rotorsim(&[
-            "autopilot",
-            "--course",
-            s(&course),
-            "--out",
-            s(&d.join("r.csv")),
-        ]);
+        let (ok, err) = autopilot_on(&d, "start.toml", &at(bad));
         assert!(!ok, "{bad}");
-        assert!(!err.contains("panicked"), "{err}");
         assert!(
             err.contains("start.wheel_height_m") && err.contains("above the ground"),
             "{bad}: {err}"
@@ -367,15 +369,7 @@ fn a_course_start_on_the_ground_is_an_error_naming_the_key() {
     }
     // Above the ground but too low for the hover's nose-up attitude: the trim says which
     // wheel is down and which number to raise.
-    let course = d.join("low.toml");
-    std::fs::write(&course, format!("{}0.5{}", &text[..j], &text[k..])).expect("write");
-    let (ok, _, err) = rotorsim(&[
-        "autopilot",
-        "--course",
-        s(&course),
-        "--out",
-        s(&d.join("r.csv")),
-    ]);
+    let (ok, err) = autopilot_on(&d, "low.toml", &at("0.5"));
     assert!(!ok);
     assert!(
         err.contains("tail wheel touches the ground") && err.contains("start.wheel_height_m"),
