@@ -457,8 +457,8 @@ pub struct MainRotorParams {
 /// blades twist elastically under their load, θ_e(r) = θ_tip (f + (1 − f) sin(π r / 2R)),
 /// θ_tip = K(V) F_P0, added to every blade's pitch.
 /// - F_P0 is the blade's mean aerodynamic force, |(F_P, F_T)| per blade. Here it is the thrust
-///   over the blade count: the in-plane force adds about 0.5 % to the magnitude in hover
-///   (torque over 0.7 R per blade is a tenth of the lift).
+///   over the blade count: the in-plane force would add about 0.5 % to the magnitude in hover
+///   (an estimate, not measured: the torque over 0.7 R per blade is a tenth of the lift).
 /// - K(V) is scheduled on the equivalent airspeed (J-GenHel's `Veq`; eyas uses the true
 ///   airspeed).
 /// - GenHel lags the force (J-GenHel: 0.05 s, eyas: 0.01 s, "a numerical choice"); here the

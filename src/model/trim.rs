@@ -229,10 +229,13 @@ pub fn trim_from(
         if it == MAX_ITER {
             // A wheel on the ground makes the residual non-smooth (tyre contact and
             // friction), and a hover trim close to the ground stalls there: say which.
-            const NAMES: [&str; 3] = ["left main", "right main", "tail"];
-            let touching: Vec<&str> = (0..3)
-                .filter(|&i| e.gear.wheels[i].normal_force > 0.0)
-                .map(|i| NAMES[i])
+            let touching: Vec<String> = e
+                .gear
+                .wheels
+                .iter()
+                .zip(&heli.params().gear.wheels)
+                .filter(|(w, _)| w.normal_force > 0.0)
+                .map(|(_, p)| p.name.replace('_', " "))
                 .collect();
             let reason = match touching.len() {
                 0 => "iteration limit".to_string(),
