@@ -469,3 +469,38 @@ fn dynamic_twist_keys_are_checked() {
         assert!(e.contains(key) && e.contains("bad.toml"), "{e}");
     }
 }
+
+/// The dynamic twist in the Ballin configuration's level trims (`uh60a-ballin.toml` with
+/// GenHel's keys, Ballin's condition): at every trim the tip twist is K(V_eq) times the thrust
+/// per blade (1e-9), K from GenHel's law computed here from the trim's air data. Printed
+/// (`--nocapture`) for README: −1.21° in hover, −1.81° at 140 kt (measured 2026-12-18).
+#[test]
+fn the_dynamic_twist_in_the_ballin_trims_follows_genhel_s_law() {
+    use rotorsim::analysis::validation::Condition;
+    use rotorsim::model::{Environment, TrimRequest, trim};
+    let text = crate::common::with_dynamic_twist(rotorsim::model::UH60A_BALLIN_TOML);
+    let c = Condition::BALLIN;
+    let h = c.helicopter(&text, "twisted", None).expect("helicopter");
+    let env = Environment {
+        field_elevation: c.field_elevation_m(TrimRequest::level(0.0).altitude),
+        ..Environment::default()
+    };
+    let n_per_lbf = 0.453_592_37 * 9.806_65;
+    for kt in [0.0, 50.0, 72.0, 100.0, 118.0, 140.0] {
+        let t = trim(&h, &TrimRequest::level(kt * 1852.0 / 3600.0), &env).expect("trim");
+        let (m, air) = (&t.evaluation.main_rotor, &t.evaluation.air);
+        let v_eq_kt = air.velocity_air_body.norm() * (air.density / rotorsim::model::RHO0).sqrt()
+            / (1852.0 / 3600.0);
+        let k = (-0.0003 - 4.4e-6 * (v_eq_kt - 100.0)).clamp(-0.00052, -0.0003);
+        let blade_lbf = m.thrust / 4.0 / n_per_lbf;
+        let expect = k * blade_lbf;
+        let tip = m.tip_twist.to_degrees();
+        eprintln!(
+            "{kt:>5} kt ({v_eq_kt:.1} kt EAS): tip twist {tip:.3} deg, K {k:.6} deg/lbf, {blade_lbf:.0} lbf a blade"
+        );
+        assert!(
+            (tip / expect - 1.0).abs() < 1e-9,
+            "{kt} kt: {tip} vs {expect}"
+        );
+    }
+}
