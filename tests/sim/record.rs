@@ -447,19 +447,8 @@ fn a_whole_last_line_without_its_newline_is_kept_and_a_wrong_row_count_is_named(
 #[test]
 fn a_time_jump_between_rows_is_named() {
     let (text, _) = recording(20);
-    let lines: Vec<&str> = text.lines().collect();
-    let row = lines
-        .iter()
-        .position(|l| l.starts_with("time_s"))
-        .expect("header")
-        + 10;
-    let mut cells: Vec<String> = lines[row].split(',').map(String::from).collect();
-    cells[0] = "1e12".into();
-    let mut bad: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-    bad[row] = cells.join(",");
-    let e = parse(&(bad.join("\n") + "\n"), "jump.csv")
-        .expect_err("refused")
-        .to_string();
+    let bad = with_cells(&text, 10, &[("time_s", "1e12")]);
+    let e = parse(&bad, "jump.csv").expect_err("refused").to_string();
     assert!(
         e.contains("time jumps") && e.contains("1000000000000"),
         "{e}"
@@ -477,14 +466,8 @@ fn a_damaged_quaternion_or_condition_value_is_named() {
         .iter()
         .position(|l| l.starts_with("time_s"))
         .expect("header");
-    let cols: Vec<&str> = lines[header].split(',').collect();
-    let mut bad: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-    let mut cells: Vec<String> = bad[header + 3].split(',').map(String::from).collect();
-    for q in ["qw", "qx", "qy", "qz"] {
-        cells[cols.iter().position(|c| *c == q).expect(q)] = "0.0".into();
-    }
-    bad[header + 3] = cells.join(",");
-    let e = parse(&(bad.join("\n") + "\n"), "q.csv")
+    let zero = ["qw", "qx", "qy", "qz"].map(|q| (q, "0.0"));
+    let e = parse(&with_cells(&text, 3, &zero), "q.csv")
         .expect_err("refused")
         .to_string();
     assert!(e.contains("quaternion") && e.contains("norm 0"), "{e}");
@@ -500,4 +483,22 @@ fn a_damaged_quaternion_or_condition_value_is_named() {
             .to_string();
         assert!(e.contains(key) && e.contains(value), "{e}");
     }
+}
+
+/// `text` with the named columns of its data row `row` (1 = the first after the header) set
+/// to the given cells.
+fn with_cells(text: &str, row: usize, cells: &[(&str, &str)]) -> String {
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let header = lines
+        .iter()
+        .position(|l| l.starts_with("time_s"))
+        .expect("header");
+    let cols: Vec<String> = lines[header].split(',').map(String::from).collect();
+    let mut row_cells: Vec<String> = lines[header + row].split(',').map(String::from).collect();
+    for (name, value) in cells {
+        let i = cols.iter().position(|c| c == name).expect("column");
+        row_cells[i] = (*value).to_string();
+    }
+    lines[header + row] = row_cells.join(",");
+    lines.join("\n") + "\n"
 }
