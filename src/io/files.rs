@@ -68,6 +68,28 @@ fn io_error(path: &Path, what: &str, e: &std::io::Error) -> FileError {
 /// Reads the text file at `path` (read as `what`, e.g. "a course file"), refusing more than
 /// `limit` bytes (it reads at most `limit + 1`, so `/dev/zero` is safe) and binary data.
 pub fn read_text_limited(path: &Path, what: &str, limit: u64) -> Result<String, FileError> {
+    read_limited(path, what, limit, false).map(|(text, _)| text)
+}
+
+/// [`read_text_limited`] for a file a writer may have been killed in the middle of (a
+/// recording): a file that ends inside a multi-byte character reads up to the character
+/// before it, as a file cut at that byte would, and the second value is how many bytes of
+/// the cut character were left out (0 when the file ends on a whole character). Invalid UTF-8
+/// anywhere else is still refused as binary.
+pub fn read_text_limited_cut(
+    path: &Path,
+    what: &str,
+    limit: u64,
+) -> Result<(String, usize), FileError> {
+    read_limited(path, what, limit, true)
+}
+
+fn read_limited(
+    path: &Path,
+    what: &str,
+    limit: u64,
+    cut_ok: bool,
+) -> Result<(String, usize), FileError> {
     let f = std::fs::File::open(path).map_err(|e| io_error(path, "cannot open it", &e))?;
     let too_large = || FileError::TooLarge {
         path: path.display().to_string(),
@@ -93,7 +115,20 @@ pub fn read_text_limited(path: &Path, what: &str, limit: u64) -> Result<String, 
     if let Some(i) = bytes.iter().position(|&b| b == 0) {
         return Err(binary(i));
     }
-    String::from_utf8(bytes).map_err(|e| binary(e.utf8_error().valid_up_to()))
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok((text, 0)),
+        // `error_len` is `None` only for a sequence the end of the input cut short.
+        Err(e) if cut_ok && e.utf8_error().error_len().is_none() => {
+            let valid = e.utf8_error().valid_up_to();
+            let mut bytes = e.into_bytes();
+            let cut = bytes.len() - valid;
+            bytes.truncate(valid);
+            let text =
+                String::from_utf8(bytes).map_err(|e| binary(e.utf8_error().valid_up_to()))?;
+            Ok((text, cut))
+        }
+        Err(e) => Err(binary(e.utf8_error().valid_up_to())),
+    }
 }
 
 /// At most `max_chars` characters of `text` for an error message, control characters

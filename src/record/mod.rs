@@ -17,7 +17,7 @@ use std::io::Write;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use crate::io::config::ConfigSource;
-use crate::io::files::{FileError, Output, RECORDING_LIMIT, excerpt, read_text_limited};
+use crate::io::files::{FileError, Output, RECORDING_LIMIT, excerpt, read_text_limited_cut};
 use crate::io::units::W_PER_KW;
 use crate::model::{BladePitch, Environment, Evaluation, Helicopter, PilotInputs, State};
 use crate::session::{Events, Sink, SinkError, StepData};
@@ -1273,7 +1273,7 @@ pub fn append_rating(
             reason: format!("a rating must be an integer from 1 to 10, got {value}"),
         });
     }
-    let text = read_text_limited(path, "a recording", RECORDING_LIMIT)?;
+    let (text, cut_char) = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?;
     let read = parse(&text, &file)?;
     let comment = comment.replace(['\n', '\r'], " ");
     let mut f = std::fs::OpenOptions::new()
@@ -1289,6 +1289,12 @@ pub fn append_rating(
             f.set_len(whole as u64)
                 .map_err(|e| io("cannot drop the cut-off last line", e))?;
         } else {
+            // A whole line cut inside its last character (a stop reason, a comment): drop
+            // the character's bytes the reader left out, or the file would not be text.
+            if cut_char > 0 {
+                f.set_len(text.len() as u64)
+                    .map_err(|e| io("cannot drop the cut-off character", e))?;
+            }
             sep = "\n";
         }
     }
@@ -1336,7 +1342,8 @@ impl Recording {
     /// Reads and parses the recording at `path` (the only reader of recordings).
     pub fn read(path: &std::path::Path) -> Result<Recording, RecordError> {
         let file = path.display().to_string();
-        let text = read_text_limited(path, "a recording", RECORDING_LIMIT)?;
+        // A writer killed mid-character leaves a file cut inside it: read up to it.
+        let (text, _) = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?;
         parse(&text, &file)
     }
 

@@ -502,3 +502,50 @@ fn with_cells(text: &str, row: usize, cells: &[(&str, &str)]) -> String {
     lines[header + row] = row_cells.join(",");
     lines.join("\n") + "\n"
 }
+
+#[test]
+fn a_file_cut_inside_a_multibyte_character_reads_up_to_it() {
+    use rotorsim::record::{RatingScale, Recording, append_rating};
+    let d = crate::common::Scratch::new("cut-multibyte");
+    let run = d.join("run.csv");
+    let (text, _) = recording(20);
+    // A run stopped with a reason that holds multi-byte characters (an em dash, a degree
+    // sign), the writer killed inside the em dash: the file ends in the middle of it.
+    let reason = "pitch 61 ° — limit 60 °";
+    let text = text.replace(
+        "# end = complete rows=20",
+        &format!("# end = stopped rows=20: {reason}"),
+    );
+    let dash = text.find('—').expect("dash");
+    for cut in [dash + 1, dash + 2] {
+        std::fs::write(&run, &text.as_bytes()[..cut]).expect("write");
+        let r = Recording::read(&run).unwrap_or_else(|e| panic!("cut at {cut}: {e}"));
+        assert_eq!(r.rows.len(), 20, "cut at {cut}");
+        let why = r.incomplete().expect("a stopped run");
+        assert!(why.contains("pitch 61 °"), "{why}");
+        // A rating appended to it leaves the file text: the cut character's bytes go.
+        append_rating(&run, RatingScale::Iai, 4, "ü").expect("rating");
+        let r = Recording::read(&run).expect("still readable");
+        assert_eq!(r.rows.len(), 20);
+        assert_eq!(r.ratings(), vec!["scale=iai value=4 comment=ü"]);
+        assert!(std::str::from_utf8(&std::fs::read(&run).expect("read")).is_ok());
+    }
+    // A rating's comment cut inside its last character keeps the rating.
+    let whole = text.replace(&format!("stopped rows=20: {reason}"), "complete rows=20");
+    let rated = format!("{whole}# rating = scale=iai value=2 comment=Maß");
+    let cut = rated.len() - 1;
+    std::fs::write(&run, &rated.as_bytes()[..cut]).expect("write");
+    let r = Recording::read(&run).expect("reads");
+    assert_eq!(r.rows.len(), 20);
+    assert_eq!(r.ratings(), vec!["scale=iai value=2 comment=Ma"]);
+    // Invalid UTF-8 before the end is still not a recording.
+    let mut bytes = whole.into_bytes();
+    let at = bytes.len() / 2;
+    bytes[at] = 0xff;
+    std::fs::write(&run, &bytes).expect("write");
+    let e = Recording::read(&run).unwrap_err().to_string();
+    assert!(
+        e.contains("not a text file") && e.contains(&format!("byte {at}")),
+        "{e}"
+    );
+}
