@@ -68,15 +68,16 @@ impl BatchArgs {
             "{} holds an earlier study: pass --force to replace it, or choose another --out",
             self.out.display()
         );
-        if self.force {
-            // Replacing a study replaces all of it: no run of the earlier one may be left
-            // beside the new summary (a smaller --runs left them).
-            for old in earlier_runs(&self.out)? {
-                std::fs::remove_file(&old).with_context(|| {
-                    format!("cannot remove the earlier study's {}", old.display())
-                })?;
-            }
-        }
+        // Replacing a study replaces all of it, but only as the new one comes: its summary
+        // goes first (a replacement cut short must leave no summary of other runs), each run
+        // replaces its file as it is written, and the earlier runs the new study did not
+        // write (a smaller --runs, a run that never started) go once its summary is in place.
+        let earlier = if self.force {
+            remove_earlier_summary(&self.out)?;
+            earlier_runs(&self.out)?
+        } else {
+            Vec::new()
+        };
         let progress = std::sync::Mutex::new(crate::io::table::Progress::new("batch"));
         let tell = |done: usize, total: usize| {
             if let Ok(mut p) = progress.lock() {
@@ -87,6 +88,14 @@ impl BatchArgs {
         let results = run_study(&study, &config, runs, &self.out, jobs, self.force, &tell)?;
         let wall = started.elapsed().as_secs_f64();
         let [csv, png] = write_summary(&study, &results, &self.out, self.figures.figure_format)?;
+        let written: Vec<&std::path::Path> = results
+            .iter()
+            .filter_map(|r| r.recording.as_deref())
+            .collect();
+        for old in earlier.iter().filter(|p| !written.contains(&p.as_path())) {
+            std::fs::remove_file(old)
+                .with_context(|| format!("cannot remove the earlier study's {}", old.display()))?;
+        }
         for r in &results {
             if let Err(e) = &r.outcome {
                 eprintln!("run {:03}: {e}", r.spec.index);
@@ -101,6 +110,18 @@ impl BatchArgs {
         )?;
         Ok(())
     }
+}
+
+/// Removes an earlier study's summary table and figure from `dir`, where there are any.
+fn remove_earlier_summary(dir: &std::path::Path) -> anyhow::Result<()> {
+    for name in ["summary.csv", "summary.png", "summary.svg"] {
+        let p = dir.join(name);
+        if p.is_file() {
+            std::fs::remove_file(&p)
+                .with_context(|| format!("cannot remove the earlier study's {}", p.display()))?;
+        }
+    }
+    Ok(())
 }
 
 /// The `run-NNN.csv` recordings of an earlier study in `dir` (only names of that exact form).

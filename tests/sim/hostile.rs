@@ -620,6 +620,14 @@ fn validate_and_batch_refuse_bad_input_up_front_and_force_replaces_a_whole_study
     let (ok, _, err) = rotorsim(&["batch", "--out", s(&study), "--runs", "3"]);
     assert!(ok, "{err}");
     assert!(study.join("run-002.csv").exists());
+    // A replacement that fails keeps what it has not replaced: with its summary unwritable
+    // (a folder in the way) the earlier study's third run is still there.
+    std::fs::remove_file(study.join("summary.csv")).expect("remove");
+    std::fs::create_dir(study.join("summary.csv")).expect("folder");
+    let (ok, _, err) = rotorsim(&["batch", "--out", s(&study), "--runs", "2", "--force"]);
+    assert!(!ok && err.contains("summary.csv"), "{err}");
+    assert!(study.join("run-002.csv").exists());
+    std::fs::remove_dir(study.join("summary.csv")).expect("remove");
     let (ok, _, err) = rotorsim(&["batch", "--out", s(&study), "--runs", "2", "--force"]);
     assert!(ok, "{err}");
     assert!(study.join("run-001.csv").exists() && !study.join("run-002.csv").exists());

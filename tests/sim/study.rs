@@ -147,14 +147,21 @@ fn a_run_that_cannot_fly_is_a_row_with_its_error() {
     )
     .expect("write");
     let out = d.join("out");
+    // It replaces a study whose runs flew: their recordings go with it (the summary says
+    // "no run, no file"; an earlier run-000.csv beside it would contradict that).
+    let (ok, _, stderr) = rotorsim(&["batch", "--out", out.to_str().expect("path"), "--runs", "2"]);
+    assert!(ok, "{stderr}");
+    assert!(out.join("run-000.csv").exists() && out.join("run-001.csv").exists());
     let (ok, stdout, stderr) = rotorsim(&[
         "batch",
         study.to_str().expect("path"),
         "--out",
         out.to_str().expect("path"),
+        "--force",
     ]);
     assert!(ok, "a failing run does not abort the study: {stderr}");
     assert!(stdout.contains("failed 2"), "{stdout}");
+    assert!(!out.join("run-000.csv").exists() && !out.join("run-001.csv").exists());
     let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
     let lines: Vec<&str> = summary.lines().collect();
     assert_eq!(lines.len(), 3);
