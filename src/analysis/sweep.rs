@@ -44,7 +44,7 @@ impl Default for SweepConfig {
 /// An invalid sweep configuration.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("invalid sweep: {0}")]
-pub struct SweepError(pub String);
+pub struct SweepConfigError(pub String);
 
 /// Longest sweep record (s, trims included) the analysis accepts.
 pub const MAX_RECORD_S: f64 = 1200.0;
@@ -53,7 +53,7 @@ impl SweepConfig {
     /// Checks the numbers: every value finite, frequencies ordered and positive with w_max at
     /// most 200 rad/s, the amplitude within (0, 50] % of travel, the long periods shorter than
     /// the record.
-    pub fn validate(&self) -> Result<(), SweepError> {
+    pub fn validate(&self) -> Result<(), SweepConfigError> {
         let all = [
             self.w_min_rad_s,
             self.w_max_rad_s,
@@ -64,39 +64,39 @@ impl SweepConfig {
             self.fade_s,
         ];
         if all.iter().any(|v| !v.is_finite()) {
-            return Err(SweepError("every value must be finite".into()));
+            return Err(SweepConfigError("every value must be finite".into()));
         }
         if !(self.w_min_rad_s > 0.0 && self.w_max_rad_s > self.w_min_rad_s) {
-            return Err(SweepError(format!(
+            return Err(SweepConfigError(format!(
                 "need 0 < w_min < w_max, got {} and {} rad/s",
                 self.w_min_rad_s, self.w_max_rad_s
             )));
         }
         if self.record_s() > MAX_RECORD_S {
-            return Err(SweepError(format!(
+            return Err(SweepConfigError(format!(
                 "a {} s record is longer than {MAX_RECORD_S} s: ADS-33 sweeps take 60-120 s (the analysis holds every record in memory)",
                 self.record_s()
             )));
         }
         if !(self.amplitude_pct > 0.0 && self.amplitude_pct <= 50.0) {
-            return Err(SweepError(format!(
+            return Err(SweepConfigError(format!(
                 "the amplitude must be within (0, 50] % of travel (a sweep swings the stick by it either side of trim), got {}",
                 crate::io::units::readable(self.amplitude_pct)
             )));
         }
         if self.w_max_rad_s > 200.0 {
-            return Err(SweepError(format!(
+            return Err(SweepConfigError(format!(
                 "w_max {} rad/s is beyond 200 rad/s: the model's step resolves no such frequency (ADS-33 sweeps reach 2 w180, about 10-25 rad/s)",
                 crate::io::units::readable(self.w_max_rad_s)
             )));
         }
         if self.long_periods < 0.0 || self.trim_s < 0.0 || self.fade_s < 0.0 {
-            return Err(SweepError(
+            return Err(SweepConfigError(
                 "long periods, trim and fade must be >= 0".into(),
             ));
         }
         if self.long_time() + 5.0 * TAU / self.w_max_rad_s > self.sweep_s {
-            return Err(SweepError(format!(
+            return Err(SweepConfigError(format!(
                 "the {} long periods at {} rad/s take {:.1} s, which leaves no chirp in a {} s sweep",
                 self.long_periods,
                 self.w_min_rad_s,
