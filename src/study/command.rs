@@ -62,22 +62,26 @@ impl BatchArgs {
         crate::model::HelicopterParams::from_toml_str(&config.text, &config.name)?;
         std::fs::create_dir_all(&self.out)
             .with_context(|| format!("cannot create the output folder {}", self.out.display()))?;
+        // An earlier study is its summary or any of its runs (one cut short has no summary).
         let summary = self.out.join("summary.csv");
+        let earlier = earlier_runs(&self.out)?;
         anyhow::ensure!(
-            self.force || !summary.exists(),
-            "{} holds an earlier study: pass --force to replace it, or choose another --out",
-            self.out.display()
+            self.force || (!summary.exists() && earlier.is_empty()),
+            "{} holds an earlier study ({}): pass --force to replace it, or choose another --out",
+            self.out.display(),
+            if summary.exists() {
+                "summary.csv".to_string()
+            } else {
+                format!("{} run-NNN.csv recordings", earlier.len())
+            }
         );
         // Replacing a study replaces all of it, but only as the new one comes: its summary
         // goes first (a replacement cut short must leave no summary of other runs), each run
         // replaces its file as it is written, and the earlier runs the new study did not
         // write (a smaller --runs, a run that never started) go once its summary is in place.
-        let earlier = if self.force {
+        if self.force {
             remove_earlier_summary(&self.out)?;
-            earlier_runs(&self.out)?
-        } else {
-            Vec::new()
-        };
+        }
         let progress = std::sync::Mutex::new(crate::io::table::Progress::new("batch"));
         let tell = |done: usize, total: usize| {
             if let Ok(mut p) = progress.lock() {

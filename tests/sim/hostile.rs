@@ -628,6 +628,12 @@ fn validate_and_batch_refuse_bad_input_up_front_and_force_replaces_a_whole_study
     assert!(!ok && err.contains("summary.csv"), "{err}");
     assert!(study.join("run-002.csv").exists());
     std::fs::remove_dir(study.join("summary.csv")).expect("remove");
+    // Runs without a summary (a study cut short) are an earlier study too.
+    let (ok, _, err) = rotorsim(&["batch", "--out", s(&study), "--runs", "2"]);
+    assert!(
+        !ok && err.contains("3 run-NNN.csv recordings") && err.contains("--force"),
+        "{err}"
+    );
     let (ok, _, err) = rotorsim(&["batch", "--out", s(&study), "--runs", "2", "--force"]);
     assert!(ok, "{err}");
     assert!(study.join("run-001.csv").exists() && !study.join("run-002.csv").exists());
