@@ -439,14 +439,18 @@ fn model_value(q: &str, t: &TrimPoint, power_scale: f64) -> f64 {
     }
 }
 
+/// The signed error model − flight of a row `[x, flight, model]` in `unit` (power: % of the
+/// flight value).
+fn signed_error(unit: &str, r: &[f64; 3]) -> f64 {
+    if unit == "% of flight" {
+        100.0 * (r[2] - r[1]) / r[1]
+    } else {
+        r[2] - r[1]
+    }
+}
+
 fn trim_errors(q: &str, unit: &str, rows: Vec<[f64; 3]>) -> TrimErrors {
-    let err = |r: &[f64; 3]| {
-        if unit == "% of flight" {
-            100.0 * (r[2] - r[1]) / r[1]
-        } else {
-            r[2] - r[1]
-        }
-    };
+    let err = |r: &[f64; 3]| signed_error(unit, r);
     let n = rows.len().max(1) as f64;
     TrimErrors {
         quantity: q.to_string(),
@@ -454,6 +458,16 @@ fn trim_errors(q: &str, unit: &str, rows: Vec<[f64; 3]>) -> TrimErrors {
         worst_error: rows.iter().map(|r| err(r).abs()).fold(0.0, f64::max),
         mean_error: rows.iter().map(|r| err(r).abs()).sum::<f64>() / n,
         rows,
+    }
+}
+
+impl TrimErrors {
+    /// Per point: (x, model − flight in [`TrimErrors::unit`]).
+    pub fn signed_errors(&self) -> Vec<(f64, f64)> {
+        self.rows
+            .iter()
+            .map(|r| (r[0], signed_error(&self.unit, r)))
+            .collect()
     }
 }
 
@@ -991,6 +1005,25 @@ impl ValidationReport {
                         md,
                         "| {} | {} | {:.2} | {:.2} |",
                         t.quantity, t.unit, t.mean_error, t.worst_error
+                    );
+                }
+                // Where each error is: the sign and the speed say more than the mean.
+                let _ = writeln!(
+                    md,
+                    "\nModel − flight at each flight point (its airspeed in kt: the error; the longitudinal cyclic in Fig. B1's sense, 0 = full forward, so + is aft of the flight test):\n\n| quantity | unit | errors |\n|---|---|---|"
+                );
+                for t in v {
+                    let points: Vec<String> = t
+                        .signed_errors()
+                        .iter()
+                        .map(|(x, e)| format!("{x:.0}: {e:+.2}"))
+                        .collect();
+                    let _ = writeln!(
+                        md,
+                        "| {} | {} | {} |",
+                        t.quantity,
+                        t.unit,
+                        points.join(" · ")
                     );
                 }
             }

@@ -531,6 +531,30 @@ fn validate_writes_its_report_and_names_a_bad_output() {
             .expect("parses");
     let worst = j["frequency_responses"][0]["Ok"]["worst_phase_error_deg"].as_f64();
     assert!(worst.is_some_and(f64::is_finite), "{j}");
+    // The summary gives each trim error where it is: model − flight at every flight point,
+    // the same numbers as the JSON's rows (power in % of the flight value).
+    let summary = std::fs::read_to_string(out.join("summary.md")).expect("summary");
+    for t in j["level_trims"]["Ok"].as_array().expect("trims") {
+        let q = t["quantity"].as_str().expect("quantity");
+        let power = t["unit"] == "% of flight";
+        let points: Vec<String> = t["rows"]
+            .as_array()
+            .expect("rows")
+            .iter()
+            .map(|r| {
+                let [x, f, m] = [0, 1, 2].map(|i| r[i].as_f64().expect("number"));
+                let e = if power { 100.0 * (m - f) / f } else { m - f };
+                format!("{x:.0}: {e:+.2}")
+            })
+            .collect();
+        assert!(points.len() >= 5, "{q}: {points:?}");
+        let line = format!(
+            "| {q} | {} | {} |",
+            t["unit"].as_str().expect("unit"),
+            points.join(" · ")
+        );
+        assert!(summary.contains(&line), "{line} not in\n{summary}");
+    }
     // Off a terminal the progress is whole lines (one per stage), never a carriage return.
     assert!(
         !err.contains('\r')
