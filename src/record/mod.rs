@@ -1282,6 +1282,12 @@ pub fn append_rating(
         .map_err(|e| io("cannot open it for appending", e))?;
     // A last line without its newline: the reader dropped it when it was cut mid-row (drop
     // it here too, so the file stays readable), and kept it when it was whole (end it).
+    // A file cut inside a character: drop the bytes of it that the reader left out, or the
+    // rating after them would make the file not text.
+    if cut_char > 0 {
+        f.set_len(text.len() as u64)
+            .map_err(|e| io("cannot drop the cut-off character", e))?;
+    }
     let whole = text.rfind('\n').map_or(0, |i| i + 1);
     let mut sep = "";
     if whole < text.len() {
@@ -1289,12 +1295,6 @@ pub fn append_rating(
             f.set_len(whole as u64)
                 .map_err(|e| io("cannot drop the cut-off last line", e))?;
         } else {
-            // A whole line cut inside its last character (a stop reason, a comment): drop
-            // the character's bytes the reader left out, or the file would not be text.
-            if cut_char > 0 {
-                f.set_len(text.len() as u64)
-                    .map_err(|e| io("cannot drop the cut-off character", e))?;
-            }
             sep = "\n";
         }
     }

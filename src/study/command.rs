@@ -69,11 +69,18 @@ impl BatchArgs {
             self.force || (!summary.exists() && earlier.is_empty()),
             "{} holds an earlier study ({}): pass --force to replace it, or choose another --out",
             self.out.display(),
-            if summary.exists() {
-                "summary.csv".to_string()
-            } else {
-                format!("{} run-NNN.csv recordings", earlier.len())
-            }
+            [
+                summary.exists().then(|| "summary.csv".to_string()),
+                match earlier.len() {
+                    0 => None,
+                    1 => Some("1 run-NNN.csv recording".to_string()),
+                    n => Some(format!("{n} run-NNN.csv recordings")),
+                },
+            ]
+            .into_iter()
+            .flatten()
+            .collect::<Vec<_>>()
+            .join(" and ")
         );
         // Replacing a study replaces all of it, but only as the new one comes: its summary
         // goes first (a replacement cut short must leave no summary of other runs), each run

@@ -538,6 +538,16 @@ fn a_file_cut_inside_a_multibyte_character_reads_up_to_it() {
     let r = Recording::read(&run).expect("reads");
     assert_eq!(r.rows.len(), 20);
     assert_eq!(r.ratings(), vec!["scale=iai value=2 comment=Ma"]);
+    // The first byte of a character after the last newline (a line begun and cut at once):
+    // the rating goes where the line would have begun, and the file stays text.
+    let mut bytes = whole.clone().into_bytes();
+    bytes.push(0xc3);
+    std::fs::write(&run, &bytes).expect("write");
+    assert_eq!(Recording::read(&run).expect("reads").rows.len(), 20);
+    append_rating(&run, RatingScale::Iai, 5, "ok").expect("rating");
+    let r = Recording::read(&run).expect("still readable");
+    assert_eq!(r.ratings(), vec!["scale=iai value=5 comment=ok"]);
+    assert!(std::str::from_utf8(&std::fs::read(&run).expect("read")).is_ok());
     // Invalid UTF-8 before the end is still not a recording.
     let mut bytes = whole.into_bytes();
     let at = bytes.len() / 2;

@@ -133,7 +133,11 @@ fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_sc
         "--out",
         d.join("jobs1").to_str().expect("path"),
     ]);
-    assert!(!ok && err.contains("--force"), "{err}");
+    assert!(
+        !ok && err.contains("(summary.csv and 3 run-NNN.csv recordings)")
+            && err.contains("--force"),
+        "{err}"
+    );
 }
 
 #[test]
