@@ -450,15 +450,18 @@ fn signed_error(unit: &str, r: &[f64; 3]) -> f64 {
 }
 
 fn trim_errors(q: &str, unit: &str, rows: Vec<[f64; 3]>) -> TrimErrors {
-    let err = |r: &[f64; 3]| signed_error(unit, r);
     let n = rows.len().max(1) as f64;
-    TrimErrors {
+    let mut t = TrimErrors {
         quantity: q.to_string(),
         unit: unit.to_string(),
-        worst_error: rows.iter().map(|r| err(r).abs()).fold(0.0, f64::max),
-        mean_error: rows.iter().map(|r| err(r).abs()).sum::<f64>() / n,
         rows,
-    }
+        worst_error: 0.0,
+        mean_error: 0.0,
+    };
+    let abs: Vec<f64> = t.signed_errors().iter().map(|(_, e)| e.abs()).collect();
+    t.worst_error = abs.iter().copied().fold(0.0, f64::max);
+    t.mean_error = abs.iter().sum::<f64>() / n;
+    t
 }
 
 impl TrimErrors {

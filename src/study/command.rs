@@ -63,14 +63,18 @@ impl BatchArgs {
         std::fs::create_dir_all(&self.out)
             .with_context(|| format!("cannot create the output folder {}", self.out.display()))?;
         // An earlier study is its summary or any of its runs (one cut short has no summary).
-        let summary = self.out.join("summary.csv");
+        let [summary, ..] = super::summary_files(&self.out);
         let earlier = earlier_runs(&self.out)?;
         anyhow::ensure!(
             self.force || (!summary.exists() && earlier.is_empty()),
             "{} holds an earlier study ({}): pass --force to replace it, or choose another --out",
             self.out.display(),
             [
-                summary.exists().then(|| "summary.csv".to_string()),
+                summary.exists().then(|| summary
+                    .file_name()
+                    .unwrap_or_default()
+                    .to_string_lossy()
+                    .into_owned()),
                 match earlier.len() {
                     0 => None,
                     1 => Some("1 run-NNN.csv recording".to_string()),
@@ -125,8 +129,7 @@ impl BatchArgs {
 
 /// Removes an earlier study's summary table and figure from `dir`, where there are any.
 fn remove_earlier_summary(dir: &std::path::Path) -> anyhow::Result<()> {
-    for name in ["summary.csv", "summary.png", "summary.svg"] {
-        let p = dir.join(name);
+    for p in super::summary_files(dir) {
         if p.is_file() {
             std::fs::remove_file(&p)
                 .with_context(|| format!("cannot remove the earlier study's {}", p.display()))?;

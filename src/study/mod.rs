@@ -626,6 +626,19 @@ pub fn tally(results: &[RunResult]) -> [usize; 4] {
     n
 }
 
+/// The file stem of a study's summary table and figure.
+const SUMMARY_STEM: &str = "summary";
+
+/// A study's summary files in `dir`: the table, then the figure in each format.
+pub fn summary_files(dir: &Path) -> [PathBuf; 3] {
+    use crate::viz::figure::FigureFormat::{Png, Svg};
+    [
+        dir.join(format!("{SUMMARY_STEM}.csv")),
+        dir.join(format!("{SUMMARY_STEM}.{}", Png.extension())),
+        dir.join(format!("{SUMMARY_STEM}.{}", Svg.extension())),
+    ]
+}
+
 /// Writes `summary.csv` and the figure `summary.png` (or `.svg`) into `dir`; returns their
 /// paths.
 pub fn write_summary(
@@ -634,8 +647,8 @@ pub fn write_summary(
     dir: &Path,
     figure: crate::viz::figure::FigureFormat,
 ) -> anyhow::Result<[PathBuf; 2]> {
-    let csv = dir.join("summary.csv");
+    let [csv, ..] = summary_files(dir);
     write_whole(&csv, summary_csv(study, results)?.as_bytes())?;
-    let fig = summary_figure(study, results).save(dir, "summary", figure)?;
+    let fig = summary_figure(study, results).save(dir, SUMMARY_STEM, figure)?;
     Ok([csv, fig])
 }
