@@ -4,7 +4,7 @@
 //! `--no-default-features`):
 //! - [`model`]: the thesis's 6-DoF model — main rotor (with the optional compressibility drag
 //!   of [`model::compressibility`] and dynamic twist, [`model::DynamicTwist`]), tail rotor,
-//!   fuselage, empennage, controls — with RK4
+//!   fuselage, empennage, controls (with the optional UH-60A SAS of [`model::sas`]) — with RK4
 //!   stepping ([`model::Helicopter::step`]), trim ([`model::trim`]) and, in [`model::ground`],
 //!   terrain, obstacles and landing gear through parry3d queries.
 //!   Pure and deterministic: no files, clocks, GPU or window.

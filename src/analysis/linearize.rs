@@ -10,7 +10,7 @@ use nalgebra::{Complex, DMatrix, Vector3};
 
 use crate::model::{
     Environment, FlapModel, Helicopter, InflowModel, PilotInputs, ROTOR_STATE_LEN,
-    ROTOR_STATE_OFFSET, RotorSpeedModel, RotorStates, ServoModel, State, TrimPoint,
+    ROTOR_STATE_OFFSET, RotorSpeedModel, RotorStates, SAS_STATE_LEN, ServoModel, State, TrimPoint,
     attitude_from_euler,
 };
 
@@ -37,6 +37,16 @@ pub const STATE_NAMES: [&str; N_BODY] = [
     "theta0t_rad",
     "pitch_bias_pct",
 ];
+/// The name of rotor state `i` ([`RotorStates::to_array`] order), or of SAS state
+/// `i − ROTOR_STATE_LEN`.
+pub fn extra_state_name(i: usize) -> &'static str {
+    if i < ROTOR_STATE_LEN {
+        ROTOR_STATE_NAMES[i]
+    } else {
+        crate::model::SAS_STATE_NAMES[i - ROTOR_STATE_LEN]
+    }
+}
+
 /// Names of the rotor states, in [`RotorStates::to_array`] order.
 pub const ROTOR_STATE_NAMES: [&str; ROTOR_STATE_LEN] = crate::model::ROTOR_STATE_NAMES;
 /// Input names with units, in order.
@@ -57,10 +67,12 @@ enum Kind {
     Inflow,
     Servo,
     Drive,
+    Sas,
 }
 
 fn rotor_kind(i: usize) -> Kind {
     match i {
+        ROTOR_STATE_LEN.. => Kind::Sas,
         0 => Kind::Coning,
         1 | 2 => Kind::Flap,
         3 => Kind::ConingRate,
@@ -89,6 +101,10 @@ pub fn rotor_states_of(heli: &Helicopter) -> Vec<usize> {
         v.push(12);
         v.extend((0..p.drive_train.engines).map(|i| 13 + i));
         v.push(15);
+    }
+    if p.sas.as_ref().is_some_and(|s| s.enabled) {
+        // Every SAS state but the 60 kt fade (held at 0 or 1: a zero row and column).
+        v.extend(ROTOR_STATE_LEN..ROTOR_STATE_LEN + SAS_STATE_LEN - 1);
     }
     v
 }
@@ -144,7 +160,11 @@ fn state_from_x(trim: &TrimPoint, rotor: &[usize], x: &[f64]) -> State {
     s.pitch_bias_pct = x[13];
     let mut r = s.rotor.to_array();
     for (k, &i) in rotor.iter().enumerate() {
-        r[i] = x[N_BODY + k];
+        if i < ROTOR_STATE_LEN {
+            r[i] = x[N_BODY + k];
+        } else {
+            s.sas.0[i - ROTOR_STATE_LEN] = x[N_BODY + k];
+        }
     }
     s.rotor = RotorStates::from_array(&r);
     s
@@ -170,7 +190,13 @@ fn x_from_state(s: &State, rotor: &[usize]) -> Vec<f64> {
         b[3],
         s.pitch_bias_pct,
     ];
-    x.extend(rotor.iter().map(|&i| r[i]));
+    x.extend(rotor.iter().map(|&i| {
+        if i < ROTOR_STATE_LEN {
+            r[i]
+        } else {
+            s.sas.0[i - ROTOR_STATE_LEN]
+        }
+    }));
     x
 }
 
@@ -195,7 +221,14 @@ fn xdot(
         d[3], d[4], d[5], d[10], d[11], d[12], phi_dot, theta_dot, psi_dot, d[13], d[14], d[15],
         d[16], d[17],
     ];
-    f.extend(rotor.iter().map(|&i| d[ROTOR_STATE_OFFSET + i]));
+    let sas = heli.sas_rate(&s, &e).unwrap_or_default();
+    f.extend(rotor.iter().map(|&i| {
+        if i < ROTOR_STATE_LEN {
+            d[ROTOR_STATE_OFFSET + i]
+        } else {
+            sas.0[i - ROTOR_STATE_LEN]
+        }
+    }));
     f
 }
 
@@ -246,7 +279,7 @@ pub fn linearize(heli: &Helicopter, trim: &TrimPoint, env: &Environment<'_>) -> 
     let omega = heli.params().main_rotor.omega;
     let modes = name_modes(&a, &rotor, omega);
     let mut names: Vec<&'static str> = STATE_NAMES.to_vec();
-    names.extend(rotor.iter().map(|&i| ROTOR_STATE_NAMES[i]));
+    names.extend(rotor.iter().map(|&i| extra_state_name(i)));
     LinearModel {
         names,
         a,
@@ -338,7 +371,7 @@ fn classify(
     };
     let body: f64 = part[..9].iter().sum();
     let mut act: f64 = part[9..N_BODY].iter().sum();
-    let (mut coning, mut flap, mut inflow, mut drive) = (0.0, 0.0, 0.0, 0.0);
+    let (mut coning, mut flap, mut inflow, mut drive, mut sas) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for (k, &i) in rotor.iter().enumerate() {
         let m = part[N_BODY + k];
         match rotor_kind(i) {
@@ -347,6 +380,7 @@ fn classify(
             Kind::Inflow => inflow += m,
             Kind::Servo => act += m,
             Kind::Drive => drive += m,
+            Kind::Sas => sas += m,
         }
     }
     let lon = w(0) + w(4) + w(7);
@@ -355,6 +389,12 @@ fn classify(
     let yaw = w(5) + w(8);
     let oscill = l.im.abs() > 1e-6;
     let rotor_max = coning.max(flap).max(inflow).max(drive);
+    // A mode the SAS filters dominate is the SAS's, unless the body still carries a quarter of
+    // it: an augmented body mode (the SAS's washouts and lags take part in every slow mode).
+    let total = body + act + coning + flap + inflow + drive + sas;
+    if sas > body.max(act).max(rotor_max) && body < 0.25 * total {
+        return "SAS".to_string();
+    }
     if act > body && act >= rotor_max {
         return "actuator".to_string();
     }

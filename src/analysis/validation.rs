@@ -144,6 +144,23 @@ fn curve(data: &[DataPoint], group: &str, quantity: &str, series: &str) -> Vec<(
     v
 }
 
+/// The model choices a validation run overrides in the parameter file: the rotor model
+/// preset (`--model`) and the UH-60A SAS (`--sas`, where the file has a `[sas]`; Fletcher's
+/// hover is flown SAS off whatever this says).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Choices {
+    /// `--model`.
+    pub preset: Option<ModelPreset>,
+    /// `--sas on|off`.
+    pub sas: Option<bool>,
+}
+
+impl From<Option<ModelPreset>> for Choices {
+    fn from(preset: Option<ModelPreset>) -> Self {
+        Self { preset, sas: None }
+    }
+}
+
 /// A flight-test condition.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Condition {
@@ -155,7 +172,8 @@ pub struct Condition {
     pub cg_wl_in: Option<f64>,
     /// Density altitude (ft).
     pub density_altitude_ft: f64,
-    /// SAS and FPS off as flown: the pitch-bias actuator (an FPS function) is off.
+    /// SAS and FPS off as flown: the UH-60A SAS and the pitch-bias actuator (an FPS function)
+    /// are off.
     pub sas_fps_off: bool,
     /// Stabilator held at this incidence (deg, + trailing edge down) instead of scheduled.
     pub stabilator_fixed_deg: Option<f64>,
@@ -189,7 +207,7 @@ impl Condition {
         &self,
         text: &str,
         source: &str,
-        preset: Option<ModelPreset>,
+        preset: Choices,
     ) -> Result<Helicopter, crate::model::ParamsError> {
         let p = HelicopterParams::from_toml_str_with_cg(
             text,
@@ -198,12 +216,18 @@ impl Condition {
             self.cg_wl_in,
         )?
         .with_mass(self.weight_lb * KG_PER_LB);
-        let mut p = match preset {
+        let mut p = match preset.preset {
             Some(m) => p.with_preset(m),
             None => p,
         };
+        if let (Some(on), Some(sas)) = (preset.sas, p.sas.as_mut()) {
+            sas.enabled = on;
+        }
         if self.sas_fps_off {
             p.controls.pitch_bias_actuator = false;
+            if let Some(sas) = p.sas.as_mut() {
+                sas.enabled = false;
+            }
         }
         if let Some(deg) = self.stabilator_fixed_deg {
             p.tailplane.schedule = false;
@@ -478,7 +502,7 @@ impl TrimErrors {
 pub fn level_trims(
     text: &str,
     source: &str,
-    preset: Option<ModelPreset>,
+    preset: Choices,
     data: &[DataPoint],
 ) -> Result<Vec<TrimErrors>, String> {
     let c = Condition::BALLIN;
@@ -557,7 +581,7 @@ struct CurveSpec<'a> {
 fn trim_curves(
     text: &str,
     source: &str,
-    preset: Option<ModelPreset>,
+    preset: Choices,
     points: &[(f64, TrimRequest)],
     data: &[DataPoint],
     spec: &CurveSpec<'_>,
@@ -613,7 +637,7 @@ fn trim_curves(
 pub fn level_trim_curves(
     text: &str,
     source: &str,
-    preset: Option<ModelPreset>,
+    preset: Choices,
     data: &[DataPoint],
 ) -> Result<Vec<TrimCurves>, String> {
     let points: Vec<(f64, TrimRequest)> = (8..=30)
@@ -635,7 +659,7 @@ pub fn level_trim_curves(
 pub fn climb_trim_curves(
     text: &str,
     source: &str,
-    preset: Option<ModelPreset>,
+    preset: Choices,
     data: &[DataPoint],
 ) -> Result<Vec<TrimCurves>, String> {
     let points: Vec<(f64, TrimRequest)> = (-8..=8)
@@ -691,7 +715,7 @@ fn slope(pts: &[(f64, f64)]) -> f64 {
 pub fn climb_slopes(
     text: &str,
     source: &str,
-    preset: Option<ModelPreset>,
+    preset: Choices,
     data: &[DataPoint],
 ) -> Result<ClimbSlopes, String> {
     let c = Condition::BALLIN;
@@ -854,6 +878,9 @@ pub struct ValidationReport {
     pub frequency_responses: Vec<Result<FrfErrors, String>>,
     /// Hover roll bandwidth and phase delay, model and flight.
     pub roll_hq: Result<RollHq, String>,
+    /// Whether the UH-60A SAS was engaged for Ballin's trims and climbs (the file's `[sas]
+    /// enabled`, or `--sas`; Fletcher's hover is flown without it).
+    pub trims_sas: bool,
     /// Level trims against Ballin Fig. B1 (`aefa_test`, ≥ 45 kt).
     pub level_trims: Result<Vec<TrimErrors>, String>,
     /// 100 kt climb/descent slopes against Ballin Fig. B3.
@@ -882,7 +909,7 @@ impl ValidationReport {
     pub fn run(
         text: &str,
         source: &str,
-        preset: Option<ModelPreset>,
+        preset: Choices,
         progress: &mut dyn FnMut(&str),
     ) -> Result<Self, DataError> {
         let fletcher = parse_data(FLETCHER_FIG3_CSV, "assets/flight-test/fletcher_fig3.csv")?;
@@ -922,9 +949,14 @@ impl ValidationReport {
         progress("trim curves");
         let level_curves = level_trim_curves(text, source, preset, &b1);
         let climb_curves = climb_trim_curves(text, source, preset, &b3);
+        let trims_sas = HelicopterParams::from_toml_str(text, source)
+            .ok()
+            .and_then(|p| p.sas)
+            .is_some_and(|s| preset.sas.unwrap_or(s.enabled));
         Ok(Self {
             model_config: source.to_string(),
             hover_condition: hover,
+            trims_sas,
             frequency_responses: responses,
             roll_hq: roll,
             level_trims: level,
@@ -995,7 +1027,8 @@ impl ValidationReport {
         );
         let _ = writeln!(
             md,
-            "## Level trims (Ballin, TM-88360 Fig. B1, `aefa_test` ≥ 45 kt)\n\nCondition: 16,000 lb, CG FS 351.0 / WL 231.5 in, density altitude 5,250 ft.\n"
+            "## Level trims (Ballin, TM-88360 Fig. B1, `aefa_test` ≥ 45 kt)\n\nCondition: 16,000 lb, CG FS 351.0 / WL 231.5 in, density altitude 5,250 ft; UH-60A SAS {}.\n",
+            if self.trims_sas { "on" } else { "off" }
         );
         match &self.level_trims {
             Ok(v) => {

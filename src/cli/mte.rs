@@ -63,7 +63,12 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         .model
         .recording_meta(DEFAULT_DT, "none", &start, "autopilot", field)?;
     a.turbulence.record(&mut meta);
-    check_size(a.max_duration_s + 30.0, DEFAULT_DT, "--max-duration-s")?;
+    check_size(
+        a.max_duration_s + 30.0,
+        DEFAULT_DT,
+        &heli,
+        "--max-duration-s",
+    )?;
     // Flown in the solid airfield: ground contact, the mask and poles, ground effect over them.
     let mut scenario = Scenario::new(Some(course.clone()));
     scenario.field_elevation_m = field;

@@ -119,7 +119,12 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     )?;
     a.turbulence.record(&mut meta);
     let every = meta.set_output_hz(a.output_hz)?;
-    check_size(a.duration / f64::from(every), a.dt, "--duration / --dt")?;
+    check_size(
+        a.duration / f64::from(every),
+        a.dt,
+        &heli,
+        "--duration / --dt",
+    )?;
     let mut scenario = Scenario::new(None);
     scenario.field_elevation_m = field;
     let mut session = Session::new(heli, scenario, StartCondition::Trim(req))?

@@ -41,18 +41,29 @@ pub fn run(a: &ValidateArgs) -> anyhow::Result<()> {
         given.is_empty(),
         "{} do not apply to validate: each flight-test case is flown at its own condition \
          (Fletcher's hover: 14,350 lb, FS 360 in, sea level; Ballin's trims: 16,000 lb, FS 351.0 / \
-         WL 231.5 in, 5,250 ft density altitude); --config and --model do",
+         WL 231.5 in, 5,250 ft density altitude); --config, --model and --sas (on Ballin's trims; \
+         Fletcher's hover is flown SAS off, as it was) do",
         given.join(", ")
     );
     let src = a.model.config_source()?;
     // A bad file is bad input, not a case that misses: refuse it before any case is flown.
-    rotorsim::model::HelicopterParams::from_toml_str(&src.text, &src.name)?;
+    let params = rotorsim::model::HelicopterParams::from_toml_str(&src.text, &src.name)?;
+    anyhow::ensure!(
+        params.sas.is_some() || c.sas != Some(rotorsim::io::config::SasSwitch::On),
+        "{}: --sas on needs a [sas] section with the SAS constants: copy the one of the bundled \
+         assets/helicopters/uh60a.toml",
+        src.name
+    );
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
     // One step per stage: a bar, or a line per stage off a terminal.
     let (mut bar, mut done) = (rotorsim::io::table::Progress::new("validate"), 0.0);
     let stages = rotorsim::analysis::validation::STAGES as f64;
-    let rep = ValidationReport::run(&src.text, &src.name, a.model.conditions.model, &mut |s| {
+    let choices = rotorsim::analysis::validation::Choices {
+        preset: c.model,
+        sas: c.sas.map(|s| s == rotorsim::io::config::SasSwitch::On),
+    };
+    let rep = ValidationReport::run(&src.text, &src.name, choices, &mut |s| {
         bar.update(done / stages, s);
         done += 1.0;
     })?;

@@ -122,6 +122,40 @@ pub struct Conditions {
     /// inflow dynamics, servos, governed rotor speed) or `thesis` (quasi-steady rotor).
     #[arg(long)]
     pub model: Option<crate::model::ModelPreset>,
+    /// The UH-60A SAS (GenHel's digital and analog pitch, roll and yaw channels), overriding
+    /// the file's `[sas] enabled`: `on` or `off`.
+    #[arg(long)]
+    pub sas: Option<SasSwitch>,
+}
+
+/// `--sas on|off`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SasSwitch {
+    /// Engaged.
+    On,
+    /// Off.
+    Off,
+}
+
+impl SasSwitch {
+    /// `on` or `off`.
+    pub fn name(self) -> &'static str {
+        match self {
+            SasSwitch::On => "on",
+            SasSwitch::Off => "off",
+        }
+    }
+}
+
+impl std::str::FromStr for SasSwitch {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "on" => Ok(SasSwitch::On),
+            "off" => Ok(SasSwitch::Off),
+            _ => Err(format!("'{s}' is not a SAS setting (on or off)")),
+        }
+    }
 }
 
 /// A condition outside the range the model is meant for.
@@ -251,6 +285,20 @@ impl Conditions {
         if let Some(preset) = self.model {
             p = p.with_preset(preset);
         }
+        if let Some(sas) = self.sas {
+            match p.sas.as_mut() {
+                Some(params) => params.enabled = sas == SasSwitch::On,
+                None if sas == SasSwitch::On => {
+                    return Err(ParamsError::Invalid {
+                        source_name: config.name.clone(),
+                        key: "sas".into(),
+                        reason: "--sas on needs a [sas] section with the SAS constants: copy the one of the bundled assets/helicopters/uh60a.toml".into(),
+                    }
+                    .into());
+                }
+                None => {}
+            }
+        }
         Ok(crate::model::Helicopter::new(p))
     }
 
@@ -284,6 +332,9 @@ impl Conditions {
         if let Some(m) = self.model {
             meta.extra.push(("model".into(), m.name().into()));
         }
+        if let Some(s) = self.sas {
+            meta.extra.push(("sas".into(), s.name().into()));
+        }
     }
 
     /// The condition a recording was flown at.
@@ -297,6 +348,7 @@ impl Conditions {
             altitude_ft: get("altitude_ft"),
             temperature_c: get("temperature_c"),
             model: meta.extra_value("model"),
+            sas: meta.extra_value("sas"),
         }
     }
 
@@ -332,6 +384,11 @@ impl Conditions {
         {
             out.push(format!("--model {} differs from the run's", m.name()));
         }
+        if let Some(s) = self.sas
+            && Some(s) != recorded.sas
+        {
+            out.push(format!("--sas {} differs from the run's", s.name()));
+        }
         out
     }
 
@@ -345,6 +402,7 @@ impl Conditions {
             altitude_ft: self.altitude_ft.or(other.altitude_ft),
             temperature_c: self.temperature_c.or(other.temperature_c),
             model: self.model.or(other.model),
+            sas: self.sas.or(other.sas),
         }
     }
 }

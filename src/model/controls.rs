@@ -6,6 +6,7 @@
 //! stick gives θ1c < 0 (A1 = −θ1c).
 
 use super::params::ControlParams;
+use super::sas::StickOffsets;
 
 /// Authority of the pitch-bias actuator (% of its travel).
 const PBA_AUTHORITY_PCT: f64 = 15.0;
@@ -170,16 +171,25 @@ impl FlightControls {
     }
 
     /// Commanded blade angles for clamped pilot inputs; `attitude` = (φ, θ) and `rates` = (p, q)
-    /// feed the SCAS when it is enabled; `pitch_bias_pct` is the pitch-bias actuator position.
+    /// feed the SCAS when it is enabled; `pitch_bias_pct` is the pitch-bias actuator position;
+    /// `sas` what the UH-60A SAS actuators add (`None` without it engaged), ahead of the
+    /// mixing.
     pub fn command(
         &self,
         u: &PilotInputs,
         attitude: (f64, f64),
         rates: (f64, f64),
         pitch_bias_pct: f64,
+        sas: Option<&StickOffsets>,
     ) -> BladePitch {
         let p = &self.p;
         let mut s = self.stick_inches(u);
+        if let Some(sas) = sas {
+            // Percent of full travel: twice the half travel of the cyclic and the pedal.
+            s.longitudinal -= sas.aft_pct / 50.0 * p.cyclic_half_travel_in;
+            s.lateral += sas.right_pct / 50.0 * p.cyclic_half_travel_in;
+            s.pedal += sas.pedal_right_pct / 50.0 * p.pedal_half_travel_in;
+        }
         // The PBA adds −0.1 in of longitudinal stick per % (TM-85890 Fig. 11, S1).
         s.longitudinal -= 0.1 * pitch_bias_pct;
         let theta0 = p.collective_root_pitch + p.collective_gearing * s.collective;

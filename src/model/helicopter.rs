@@ -15,8 +15,9 @@ use super::gear::{ContactEvents, GearOutput, LandingGear};
 use super::loads::Loads;
 use super::main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 use super::params::{FlapModel, HelicopterParams, InflowModel, RotorSpeedModel, ServoModel};
+use super::sas::SasSensors;
 use super::state::{
-    ROTOR_STATE_LEN, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, State, StateVector,
+    ROTOR_STATE_LEN, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, SasStates, State, StateVector,
 };
 use super::tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
 use super::terrain::{FlatGround, Ground};
@@ -112,6 +113,9 @@ pub struct DriveOutput {
 /// Everything computed in one evaluation of F(x, u).
 #[derive(Debug, Clone, Copy)]
 pub struct Evaluation {
+    /// What the UH-60A SAS senses here (zero without it engaged): its states' rates are
+    /// [`Helicopter::sas_rate`].
+    pub sas_sensors: SasSensors,
     /// ẋ.
     pub derivative: StateVector,
     /// Per-component loads.
@@ -378,12 +382,13 @@ impl Helicopter {
             lambda0_tail: 0.05,
             gear: Default::default(),
             rotor: RotorStates::at_speed(self.params.main_rotor.omega),
+            sas: Default::default(),
         };
         s.pitch_bias_pct = self.controls.pitch_bias_command(0.0, 0.0, 0.0);
         let u = inputs.clamped().unwrap_or_default();
         s.blade_pitch = self
             .controls
-            .command(&u, (0.0, 0.0), (0.0, 0.0), s.pitch_bias_pct);
+            .command(&u, (0.0, 0.0), (0.0, 0.0), s.pitch_bias_pct, None);
         self.settle_rotor(&s, &u, &Environment::default())
     }
 
@@ -575,7 +580,8 @@ impl Helicopter {
         // Euler decomposition costs two atan2 per evaluation.
         let q = state.world_from_body.quaternion();
         let pitch = (2.0 * (q.w * q.j - q.k * q.i)).clamp(-1.0, 1.0).asin();
-        let roll = if p.controls.scas_enabled {
+        let sas = p.sas.as_ref().filter(|s| s.enabled);
+        let roll = if p.controls.scas_enabled || sas.is_some() {
             // φ = atan2(2(wx + yz), 1 − 2(x² + y²)): the roll of the ZYX decomposition alone.
             (2.0 * (q.w * q.i + q.j * q.k)).atan2(1.0 - 2.0 * (q.i * q.i + q.j * q.j))
         } else {
@@ -595,9 +601,14 @@ impl Helicopter {
             .controls
             .pitch_bias_command(pitch, w.y, equivalent_airspeed);
         let pba_rate = self.controls.pitch_bias_rate(state.pitch_bias_pct, pba_cmd);
-        let commanded_pitch =
-            self.controls
-                .command(inputs, (roll, pitch), (w.x, w.y), state.pitch_bias_pct);
+        let sas_offsets = sas.map(|s| s.offsets(&state.sas));
+        let commanded_pitch = self.controls.command(
+            inputs,
+            (roll, pitch),
+            (w.x, w.y),
+            state.pitch_bias_pct,
+            sas_offsets.as_ref(),
+        );
         let bp = state.blade_pitch;
 
         let hub_world = state.position_ned + state.world_from_body * p.main_rotor.hub_body;
@@ -699,31 +710,41 @@ impl Helicopter {
             pba_rate,
         ]);
         derivative[ROTOR_STATE_OFFSET..].copy_from_slice(&rotor_dot);
-        out.finish(derivative, (mr.lambda0, tr.lambda0), || Evaluation {
-            derivative,
-            loads: ComponentLoads {
-                main_rotor: mr.loads,
-                tail_rotor: tr.loads,
-                fuselage: fus.loads,
-                tailplane: emp.tailplane,
-                fin: emp.fin,
-                gear: gear.loads,
-                total,
-            },
-            gear,
-            main_rotor: mr,
-            tail_rotor: tr,
-            fuselage: fus,
-            empennage: emp,
-            commanded_pitch,
-            air: AirData {
-                density: rho,
-                airspeed,
-                velocity_air_body: v_air,
-                hub_height_above_ground: hub_height,
-            },
-            specific_force_body: total.force / m,
-            drive,
+        // What the SAS senses (its states' rates come from these: `Helicopter::sas_rate`); the
+        // lateral accelerometer reads the specific force where it sits.
+        let sas_sensors = sas.map_or_else(SasSensors::default, |sas| {
+            let r = sas.accelerometer_body;
+            let f = total.force / m + w_dot.cross(&r) + w.cross(&w.cross(&r));
+            SasSensors::new(w, roll, f.y, equivalent_airspeed)
+        });
+        out.finish(derivative, (mr.lambda0, tr.lambda0), sas_sensors, || {
+            Evaluation {
+                derivative,
+                sas_sensors,
+                loads: ComponentLoads {
+                    main_rotor: mr.loads,
+                    tail_rotor: tr.loads,
+                    fuselage: fus.loads,
+                    tailplane: emp.tailplane,
+                    fin: emp.fin,
+                    gear: gear.loads,
+                    total,
+                },
+                gear,
+                main_rotor: mr,
+                tail_rotor: tr,
+                fuselage: fus,
+                empennage: emp,
+                commanded_pitch,
+                air: AirData {
+                    density: rho,
+                    airspeed,
+                    velocity_air_body: v_air,
+                    hub_height_above_ground: hub_height,
+                },
+                specific_force_body: total.force / m,
+                drive,
+            }
         })
     }
 
@@ -815,6 +836,13 @@ impl Helicopter {
         }
     }
 
+    /// The SAS states' rates at `state`, whose evaluation is `eval`; `None` without the SAS
+    /// engaged.
+    pub fn sas_rate(&self, state: &State, eval: &Evaluation) -> Option<SasStates> {
+        let p = self.params.sas.as_ref().filter(|s| s.enabled)?;
+        Some(p.derivative(&state.sas, &eval.sas_sensors))
+    }
+
     /// Advances `state` by `dt` seconds with classical RK4. Inputs are clamped to 0…100 %;
     /// non-finite inputs, a bad `dt` or a diverged state are errors, never NaN states.
     ///
@@ -846,6 +874,8 @@ impl Helicopter {
         } else {
             STATE_LEN
         };
+        // The SAS's states, beside the vector, only when it is engaged.
+        let sas = self.params.sas.as_ref().filter(|s| s.enabled);
         // The start's evaluation goes straight into the output, and the stages' derivatives
         // are read where they are: an evaluation is about 1.5 kB, and the copies this saves
         // were 3 % of the step's instructions.
@@ -857,41 +887,83 @@ impl Helicopter {
             events: ContactEvents::default(),
         };
         // A stage at the start's altitude (to the bit) reuses its air: the ISA is a pure
-        // function of the altitude, so these are the same numbers.
-        let eval_stage = |k: &StateVector, h: f64| -> Stage {
+        // function of the altitude, so these are the same numbers. `sas_state`: the stage's
+        // SAS states (only with the SAS engaged; otherwise the start's stand).
+        // The stages' states are written into the output's state (a copy of the start's), which
+        // the end of the step overwrites: no copy of a state per stage.
+        let s = &mut out.state;
+        let mut eval_stage = |k: &StateVector, sas_state: Option<&SasStates>, h: f64| -> Stage {
             let mut x = x0;
             for i in 0..n {
                 x[i] += h * k[i];
             }
-            let mut s = state.with_vector(&x);
+            s.set_vector(&x);
             s.time = state.time + h;
-            let a = air_altitude(&s, env);
+            if let Some(z) = sas_state {
+                s.sas = *z;
+            }
+            let a = air_altitude(s, env);
             let air = if a == altitude {
                 air
             } else {
                 atmosphere::isa(a)
             };
-            self.stage_in(&s, &u, env, air)
+            self.stage_in(s, &u, env, air)
         };
         let k1 = &out.at_start.derivative;
-        let e2 = eval_stage(k1, 0.5 * dt);
-        let k2 = &e2.derivative;
-        let e3 = eval_stage(k2, 0.5 * dt);
-        let k3 = &e3.derivative;
-        let e4 = eval_stage(k3, dt);
-        let k4 = &e4.derivative;
+        let (e2, e3, e4, sas_next) = match sas {
+            None => {
+                let e2 = eval_stage(k1, None, 0.5 * dt);
+                let e3 = eval_stage(&e2.derivative, None, 0.5 * dt);
+                let e4 = eval_stage(&e3.derivative, None, dt);
+                (e2, e3, e4, None)
+            }
+            Some(p) => {
+                // The SAS states by RK4 beside the vector, from each stage's sensors.
+                let at = |k: &SasStates, h: f64| {
+                    let mut z = state.sas;
+                    for (z, k) in z.0.iter_mut().zip(&k.0) {
+                        *z += h * k;
+                    }
+                    z
+                };
+                let ks1 = p.derivative(&state.sas, &out.at_start.sas_sensors);
+                let z2 = at(&ks1, 0.5 * dt);
+                let e2 = eval_stage(k1, Some(&z2), 0.5 * dt);
+                let ks2 = p.derivative(&z2, &e2.sas_sensors);
+                let z3 = at(&ks2, 0.5 * dt);
+                let e3 = eval_stage(&e2.derivative, Some(&z3), 0.5 * dt);
+                let ks3 = p.derivative(&z3, &e3.sas_sensors);
+                let z4 = at(&ks3, dt);
+                let e4 = eval_stage(&e3.derivative, Some(&z4), dt);
+                let ks4 = p.derivative(&z4, &e4.sas_sensors);
+                let mut next = state.sas;
+                for i in 0..next.0.len() {
+                    next.0[i] += dt / 6.0 * (ks1.0[i] + 2.0 * ks2.0[i] + 2.0 * ks3.0[i] + ks4.0[i]);
+                }
+                (e2, e3, e4, Some(next))
+            }
+        };
+        let (k2, k3, k4) = (&e2.derivative, &e3.derivative, &e4.derivative);
         let mut x = x0;
         for i in 0..n {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
         let next = &mut out.state;
-        *next = state.with_vector(&x); // renormalises the quaternion
+        next.set_vector(&x); // renormalises the quaternion
+        if let Some(z) = sas_next {
+            next.sas = z; // without the SAS, the start's (no stage wrote them)
+        }
         next.time = state.time + dt;
         next.lambda0_main = e4.lambda0_main;
         next.lambda0_tail = e4.lambda0_tail;
         // `x` differs from the new state's vector only in the renormalised quaternion.
         let q = next.world_from_body.quaternion();
-        if !(all_finite(&x) && all_finite(&[q.w, q.i, q.j, q.k]) && next.extras_finite()) {
+        if !(all_finite(&x)
+            && all_finite(&[q.w, q.i, q.j, q.k])
+            && next.extras_finite()
+            && all_finite(&next.sas.0))
+        {
             return Err(StepError::NonFinite { time: state.time });
         }
         let (gear, events) = self.gear.update_memory(
@@ -916,6 +988,7 @@ struct Stage {
     derivative: StateVector,
     lambda0_main: f64,
     lambda0_tail: f64,
+    sas_sensors: SasSensors,
 }
 
 /// How [`Helicopter::evaluate_body`] finishes: the whole [`Evaluation`], or a [`Stage`].
@@ -927,6 +1000,7 @@ trait Finish {
         self,
         derivative: StateVector,
         lambda0: (f64, f64),
+        sas_sensors: SasSensors,
         whole: impl FnOnce() -> Evaluation,
     ) -> Self::Output;
 }
@@ -941,6 +1015,7 @@ impl Finish for Full {
         self,
         _: StateVector,
         _: (f64, f64),
+        _: SasSensors,
         whole: impl FnOnce() -> Evaluation,
     ) -> Evaluation {
         whole()
@@ -957,12 +1032,14 @@ impl Finish for StageOnly {
         self,
         derivative: StateVector,
         lambda0: (f64, f64),
+        sas_sensors: SasSensors,
         _: impl FnOnce() -> Evaluation,
     ) -> Stage {
         Stage {
             derivative,
             lambda0_main: lambda0.0,
             lambda0_tail: lambda0.1,
+            sas_sensors,
         }
     }
 }

@@ -14,6 +14,7 @@ mod helicopter;
 mod loads;
 mod main_rotor;
 mod params;
+pub mod sas;
 mod state;
 mod tail_rotor;
 mod trim;
@@ -33,12 +34,12 @@ pub use loads::Loads;
 pub use main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 pub use params::{
     DriveTrainParams, DynamicTwist, DynamicsParams, EnvelopeParams, FlapModel, GearParams,
-    HelicopterParams, InflowModel, ModelPreset, ParamsError, ParamsFile, RotorSpeedModel,
+    HelicopterParams, InflowModel, ModelPreset, ParamsError, ParamsFile, RotorSpeedModel, SasFile,
     ServoModel, Table1, UH60A_BALLIN_TOML, UH60A_TOML, WheelParams,
 };
 pub use state::{
-    ROTOR_STATE_LEN, ROTOR_STATE_NAMES, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, State,
-    StateVector, attitude_from_euler, join_names,
+    ROTOR_STATE_LEN, ROTOR_STATE_NAMES, ROTOR_STATE_OFFSET, RotorStates, SAS_STATE_LEN,
+    SAS_STATE_NAMES, STATE_LEN, SasStates, State, StateVector, attitude_from_euler, join_names,
 };
 pub use tail_rotor::{TailRotor, TailRotorInputs, TailRotorOutput};
 pub use terrain::{

@@ -129,6 +129,25 @@ file_section!(
     /// `[scas]`: proportional stability augmentation.
     ScasFile { enabled: bool, k_theta: f64, k_q: f64, k_phi: f64, k_p: f64 }
 );
+/// `[sas]`: the UH-60A stability augmentation ([`crate::model::sas`]): whether it is on,
+/// which channels, where the lateral accelerometer is, and the constants of
+/// [`crate::model::sas::SAS_KEYS`] (all of them, each a number).
+#[derive(Debug, Clone, Deserialize)]
+pub struct SasFile {
+    /// Engaged.
+    pub enabled: bool,
+    /// The digital channels (SAS 2).
+    pub digital: bool,
+    /// The analog channels (SAS 1).
+    pub analog: bool,
+    /// Lateral accelerometer station (in).
+    pub accelerometer_station_in: f64,
+    /// Lateral accelerometer waterline (in).
+    pub accelerometer_waterline_in: f64,
+    /// The block constants, by key.
+    #[serde(flatten)]
+    pub constants: std::collections::BTreeMap<String, toml::Value>,
+}
 file_section!(
     /// `[dynamics]`: which rotor, servo and rotor-speed models run. `model` picks a preset;
     /// each of `flap`, `inflow`, `servo`, `rotor_speed` overrides its part of the preset.
@@ -352,6 +371,8 @@ pub struct ParamsFile {
     pub fin: FinFile,
     pub controls: ControlsFile,
     pub scas: ScasFile,
+    #[serde(default)]
+    pub sas: Option<SasFile>,
     pub gear: GearFile,
     pub dynamics: DynamicsFile,
     pub drive_train: DriveTrainFile,
@@ -714,6 +735,8 @@ pub struct HelicopterParams {
     pub fin: FinParams,
     /// Controls.
     pub controls: ControlParams,
+    /// The UH-60A SAS, when the file has a `[sas]` section (engaged or not).
+    pub sas: Option<super::sas::SasParams>,
     /// Landing gear.
     pub gear: GearParams,
     /// Model choices.
@@ -1111,6 +1134,11 @@ impl HelicopterParams {
             k_p: f.scas.k_p,
         };
 
+        let sas = match &f.sas {
+            Some(file) => Some(sas_params(file, &v, &body)?),
+            None => None,
+        };
+
         let g = &f.gear;
         for (k, x) in [
             ("gear.main_wheel_station_in", g.main_wheel_station_in),
@@ -1375,6 +1403,7 @@ impl HelicopterParams {
             tailplane,
             fin,
             controls,
+            sas,
         })
     }
 
@@ -1401,6 +1430,61 @@ const POSITIVE_FLOOR: f64 = 1e-6;
 
 struct Validator<'a> {
     source_name: &'a str,
+}
+
+/// `[sas]`: every constant of [`super::sas::SAS_KEYS`] present, a number, and of its kind.
+fn sas_params(
+    file: &SasFile,
+    v: &Validator<'_>,
+    body: &dyn Fn(f64, f64, f64) -> Vector3<f64>,
+) -> Result<super::sas::SasParams, ParamsError> {
+    use super::sas::{SAS_CONSTANTS, SAS_KEYS, SasKeyKind};
+    if let Some(extra) = file
+        .constants
+        .keys()
+        .find(|k| !SAS_KEYS.iter().any(|(name, _)| name == k))
+    {
+        return Err(v.invalid(
+            &format!("sas.{extra}"),
+            "unknown key: the [sas] constants are those of the bundled uh60a.toml (GenHel's names)",
+        ));
+    }
+    let mut k = [0.0; SAS_CONSTANTS];
+    for (slot, (name, kind)) in k.iter_mut().zip(SAS_KEYS) {
+        let key = format!("sas.{name}");
+        let value = match file.constants.get(*name) {
+            None => return Err(v.invalid(&key, "missing: every [sas] constant must be given")),
+            Some(toml::Value::Float(x)) => *x,
+            Some(toml::Value::Integer(i)) => *i as f64,
+            Some(other) => {
+                return Err(v.invalid(&key, &format!("must be a number, got {}", other.type_str())));
+            }
+        };
+        match kind {
+            SasKeyKind::Gain => v.finite(&key, value)?,
+            SasKeyKind::Time | SasKeyKind::Limit => v.positive(&key, value)?,
+        }
+        *slot = value;
+    }
+    v.finite(
+        "sas.accelerometer_station_in",
+        file.accelerometer_station_in,
+    )?;
+    v.finite(
+        "sas.accelerometer_waterline_in",
+        file.accelerometer_waterline_in,
+    )?;
+    Ok(super::sas::SasParams::new(
+        file.enabled,
+        k,
+        file.digital,
+        file.analog,
+        body(
+            file.accelerometer_station_in,
+            0.0,
+            file.accelerometer_waterline_in,
+        ),
+    ))
 }
 
 impl Validator<'_> {

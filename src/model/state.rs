@@ -10,13 +10,16 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use super::controls::BladePitch;
 use super::gear::GearMemory;
+pub use super::sas::{SAS_STATE_LEN, SAS_STATE_NAMES, SasStates};
 
-/// Number of integrated states.
+/// Number of states in the integration vector.
 pub const STATE_LEN: usize = 34;
 
 /// The flat integration vector: position (3), velocity (3), quaternion w,x,y,z (4), rates (3),
 /// blade pitch θ0, θ1s, θ1c, θ0T (4), pitch-bias actuator (%) (1), then the rotor states of
 /// [`RotorStates`] (16). Models that do not use a rotor state keep its derivative at zero.
+/// The SAS states ([`SasStates`]) are integrated beside it, only when the SAS is engaged, so
+/// that a model without it copies none of them through a step.
 pub type StateVector = [f64; STATE_LEN];
 
 /// Rotor, servo and drive-train states (used by the `flight` model; the `thesis` preset
@@ -157,6 +160,8 @@ pub struct State {
     pub gear: GearMemory,
     /// Rotor, servo and drive-train states.
     pub rotor: RotorStates,
+    /// SAS states (zero when the model has no SAS engaged).
+    pub sas: SasStates,
 }
 
 impl State {
@@ -190,24 +195,25 @@ impl State {
         x
     }
 
-    /// Unpacks the integrated states (the quaternion is renormalised), keeping `self`'s time
-    /// and inflow warm starts.
+    /// Unpacks the integration vector (the quaternion is renormalised), keeping `self`'s
+    /// time, inflow warm starts and SAS states.
     pub fn with_vector(&self, x: &StateVector) -> State {
-        State {
-            time: self.time,
-            position_ned: Vector3::new(x[0], x[1], x[2]),
-            velocity_body: Vector3::new(x[3], x[4], x[5]),
-            world_from_body: UnitQuaternion::from_quaternion(Quaternion::new(
-                x[6], x[7], x[8], x[9],
-            )),
-            angular_velocity_body: Vector3::new(x[10], x[11], x[12]),
-            blade_pitch: BladePitch::from_array([x[13], x[14], x[15], x[16]]),
-            pitch_bias_pct: x[17],
-            lambda0_main: self.lambda0_main,
-            lambda0_tail: self.lambda0_tail,
-            gear: self.gear,
-            rotor: RotorStates::read(&x[ROTOR_STATE_OFFSET..]),
-        }
+        let mut s = *self;
+        s.set_vector(x);
+        s
+    }
+
+    /// [`State::with_vector`] in place: only the vector's fields are written (a step's stages
+    /// copy no more of the state than that).
+    pub fn set_vector(&mut self, x: &StateVector) {
+        self.position_ned = Vector3::new(x[0], x[1], x[2]);
+        self.velocity_body = Vector3::new(x[3], x[4], x[5]);
+        self.world_from_body =
+            UnitQuaternion::from_quaternion(Quaternion::new(x[6], x[7], x[8], x[9]));
+        self.angular_velocity_body = Vector3::new(x[10], x[11], x[12]);
+        self.blade_pitch = BladePitch::from_array([x[13], x[14], x[15], x[16]]);
+        self.pitch_bias_pct = x[17];
+        self.rotor = RotorStates::read(&x[ROTOR_STATE_OFFSET..]);
     }
 
     /// Euler angles (φ roll, θ pitch, ψ yaw), rad, ZYX.
@@ -227,7 +233,9 @@ impl State {
 
     /// Whether every number in the state is finite.
     pub fn is_finite(&self) -> bool {
-        self.to_vector().iter().all(|v| v.is_finite()) && self.extras_finite()
+        self.to_vector().iter().all(|v| v.is_finite())
+            && self.sas.0.iter().all(|v| v.is_finite())
+            && self.extras_finite()
     }
 
     /// Whether what [`State::is_finite`] checks beyond the state vector (the inflow warm

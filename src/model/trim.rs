@@ -130,6 +130,7 @@ fn state_for(
         lambda0_tail: lambda.1,
         gear: Default::default(),
         rotor: crate::model::RotorStates::at_speed(heli.params().main_rotor.omega),
+        sas: Default::default(),
     };
     // The PBA's steady command, from the equivalent airspeed it reads (as in the dynamics).
     let rho = super::atmosphere::isa(env.field_elevation + req.altitude).density;
@@ -137,11 +138,25 @@ fn state_for(
     s.pitch_bias_pct = heli
         .controls()
         .pitch_bias_command(pitch, w_body.y, equivalent_airspeed);
+    // The SAS at its steady state for this flight: the rate paths washed out or at their
+    // steady value, the attitude and accelerometer paths holding their outputs. In steady
+    // flight the specific force is ω × v − g (v̇ = 0, ω̇ = 0), plus ω × (ω × r) at the sensor.
+    let mut offsets = None;
+    if let Some(sas) = heli.params().sas.as_ref().filter(|p| p.enabled) {
+        let g_body = q.inverse() * Vector3::new(0.0, 0.0, super::atmosphere::G0);
+        let r = sas.accelerometer_body;
+        let f = w_body.cross(&v_body) - g_body + w_body.cross(&w_body.cross(&r));
+        let v_air = v_body - q.inverse() * env.wind_ned;
+        let eas = super::atmosphere::equivalent_airspeed(v_air.norm(), rho);
+        s.sas = sas.steady(&super::sas::SasSensors::new(w_body, roll, f.y, eas));
+        offsets = Some(sas.offsets(&s.sas));
+    }
     s.blade_pitch = heli.controls().command(
         &inputs,
         (roll, pitch),
         (w_body.x, w_body.y),
         s.pitch_bias_pct,
+        offsets.as_ref(),
     );
     (heli.settle_rotor(&s, &inputs, env), inputs)
 }

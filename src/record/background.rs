@@ -11,7 +11,7 @@ use std::sync::mpsc::{Receiver, SyncSender, TryRecvError, sync_channel};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
-use super::{NUMERIC, Recorder, RowValues, row_values};
+use super::{Recorder, RowValues, row_values};
 use crate::session::{Events, Sink, SinkError, StepData};
 
 /// Rows per batch handed to the writer thread (1 s at the default step, as
@@ -183,7 +183,6 @@ impl Sink for BackgroundRecorder {
             self.batch.push(Item::Phase(d.phase.to_string()));
         }
         let values = row_values(self.wheel_offset, d.state, d.inputs, d.eval, d.env);
-        debug_assert_eq!(values.len(), NUMERIC);
         self.batch.push(Item::Row(values, *d.events));
         self.rows_in_batch += 1;
         if self.rows_in_batch >= BATCH_ROWS {

@@ -33,7 +33,8 @@ pub const FORMAT_VERSION: u32 = 4;
 /// Rows between flushes.
 pub const FLUSH_EVERY: usize = 256;
 
-/// The columns, in order. The first 28, the rotor states (`flap_beta0_rad` …
+/// The columns, in order ([`SAS_COLUMNS`] join them, before `phase`, for a model with the
+/// UH-60A SAS engaged). The first 28, the rotor states (`flap_beta0_rad` …
 /// `governor_integral_rad`), `engines_failed` and `wheel_brake` are the exact simulation state
 /// and inputs; the rest are derived values for people and tools.
 pub const COLUMNS: [&str; 97] = crate::model::join_names(&[
@@ -132,6 +133,13 @@ const TAIL_COLUMNS: [&str; 7] = [
 pub const NUMERIC: usize = COLUMNS.len() - 2;
 /// Index of the first rotor-state column.
 const ROTOR_COLUMN: usize = HEAD_COLUMNS.len();
+/// The SAS-state columns: a recording of a model with the UH-60A SAS engaged has them between
+/// `wheel_brake` and `phase` (the state the replay needs); without it, none (the same bytes as
+/// before the SAS). The reader finds them by name.
+pub const SAS_COLUMNS: [&str; crate::model::SAS_STATE_LEN] = crate::model::SAS_STATE_NAMES;
+/// Numbers a row holds in memory: the [`NUMERIC`] columns, then the SAS states (written only
+/// when the SAS is engaged).
+pub const ROW_LEN: usize = NUMERIC + crate::model::SAS_STATE_LEN;
 
 /// Metadata at the head of a recording.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -358,6 +366,8 @@ pub struct Recorder<W: Write> {
     ended: bool,
     rows_since_flush: usize,
     wheel_offset: f64,
+    /// Whether the rows carry the SAS states ([`SAS_COLUMNS`]).
+    sas: bool,
     /// The row being formatted (reused).
     line: Vec<u8>,
     /// The phase and event fields being formatted (reused).
@@ -400,7 +410,17 @@ impl<W: Write> Recorder<W> {
             .has_headers(false)
             .flexible(true)
             .from_writer(RowBuf::default());
-        csv.write_record(COLUMNS)?;
+        let sas = heli.params().sas.as_ref().is_some_and(|s| s.enabled);
+        if sas {
+            csv.write_record(
+                COLUMNS[..NUMERIC]
+                    .iter()
+                    .chain(&SAS_COLUMNS)
+                    .chain(&COLUMNS[NUMERIC..]),
+            )?;
+        } else {
+            csv.write_record(COLUMNS)?;
+        }
         csv.flush()?;
         out.write_all(&csv.get_ref().0.take())?;
         out.flush()?;
@@ -413,6 +433,7 @@ impl<W: Write> Recorder<W> {
             ended: false,
             rows_since_flush: 0,
             wheel_offset: heli.params().gear.cg_above_wheels,
+            sas,
             line: Vec::with_capacity(2048),
             phase: Vec::with_capacity(64),
             events: Vec::with_capacity(64),
@@ -467,7 +488,8 @@ impl<W: Write> Recorder<W> {
         let line = &mut self.line;
         line.clear();
         let mut digits = zmij::Buffer::new();
-        for &v in values {
+        let n = if self.sas { ROW_LEN } else { NUMERIC };
+        for &v in &values[..n] {
             if v == 0.0 {
                 line.extend_from_slice(if v.is_sign_negative() {
                     b"-0.0,"
@@ -753,6 +775,25 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             )
         })?;
     }
+    // The SAS states: all of their columns or none (a model without the SAS engaged).
+    let sas_index: Vec<Option<usize>> = SAS_COLUMNS
+        .iter()
+        .map(|c| headers.iter().position(|h| h.trim() == *c))
+        .collect();
+    let sas_index: Option<Vec<usize>> = if sas_index.iter().all(Option::is_none) {
+        None
+    } else if let Some(k) = sas_index.iter().position(Option::is_none) {
+        return Err(err(
+            header_line,
+            format!(
+                "the column header has some SAS-state columns but not '{}': a recording has all {} or none; re-record, or restore the header line",
+                SAS_COLUMNS[k],
+                SAS_COLUMNS.len()
+            ),
+        ));
+    } else {
+        Some(sas_index.into_iter().flatten().collect())
+    };
     let row_dt = meta.row_dt_s();
     let mut rows: Vec<Row> = Vec::new();
     // Every row read, before and after resets: what the end marker counts.
@@ -823,6 +864,34 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             }
             *x = parsed;
         }
+        let mut sas = crate::model::SasStates::default();
+        if let Some(sas_index) = sas_index.as_ref().filter(|_| !cut_in_row) {
+            for (k, (x, &i)) in sas.0.iter_mut().zip(sas_index).enumerate() {
+                let f = std::str::from_utf8(&record[i]).unwrap_or("\u{fffd}");
+                match f.parse::<f64>().or_else(|_| f.trim().parse()) {
+                    Ok(p) if p.is_finite() => *x = p,
+                    Ok(_) => {
+                        return Err(err(
+                            line_no,
+                            format!(
+                                "column '{}' holds {f}: recordings must not contain NaN or infinity",
+                                SAS_COLUMNS[k]
+                            ),
+                        ));
+                    }
+                    Err(_) if cut => {
+                        cut_in_row = true;
+                        break;
+                    }
+                    Err(_) => {
+                        return Err(err(
+                            line_no,
+                            format!("column '{}': '{f}' is not a number", SAS_COLUMNS[k]),
+                        ));
+                    }
+                }
+            }
+        }
         if cut_in_row || cut {
             truncated = true;
             break;
@@ -855,6 +924,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             rotor: crate::model::RotorStates::from_array(&std::array::from_fn(|i| {
                 v[ROTOR_COLUMN + i]
             })),
+            sas,
         };
         let mask = v[NUMERIC - 2];
         if ![0.0, 1.0, 2.0, 3.0].contains(&mask) {
@@ -952,8 +1022,9 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
     })
 }
 
-/// The numeric columns of one row, in [`COLUMNS`] order.
-pub type RowValues = [f64; NUMERIC];
+/// The numbers of one row: the numeric columns in [`COLUMNS`] order, then the SAS states
+/// ([`ROW_LEN`]).
+pub type RowValues = [f64; ROW_LEN];
 
 /// The numeric columns of the row for `state` (the [`Recorder::write`] arguments; wheels
 /// `wheel_offset` below the CG).
@@ -1028,7 +1099,7 @@ pub fn row_values(
     ];
     let rotor = state.rotor.to_array();
     // Every value of the row in one array (no chained iterators in the hot loop).
-    let mut values = [0.0; NUMERIC];
+    let mut values = [0.0; ROW_LEN];
     let mut n = 0;
     for chunk in [&head[..]]
         .into_iter()
@@ -1043,6 +1114,7 @@ pub fn row_values(
         n += chunk.len();
     }
     debug_assert_eq!(n, NUMERIC);
+    values[NUMERIC..].copy_from_slice(&state.sas.0);
     values
 }
 
@@ -1102,10 +1174,22 @@ pub fn output_every(hz: Option<f64>, dt_s: f64) -> Result<u32, RecordError> {
 }
 
 /// Refuses a run whose recording would be larger than rotorsim reads back
-/// ([`RECORDING_LIMIT`]): `duration_s` at step `dt_s`, set by `what` (the option to change).
-pub fn check_size(duration_s: f64, dt_s: f64, what: &str) -> Result<(), RecordError> {
+/// ([`RECORDING_LIMIT`]): `duration_s` at step `dt_s` of `heli` (its rows carry the SAS
+/// columns when it has the SAS engaged), set by `what` (the option to change).
+pub fn check_size(
+    duration_s: f64,
+    dt_s: f64,
+    heli: &Helicopter,
+    what: &str,
+) -> Result<(), RecordError> {
     let rows = (duration_s / dt_s).ceil() as u64;
-    let bytes = rows.saturating_mul(ROW_BYTES_ESTIMATE);
+    let sas = heli.params().sas.as_ref().is_some_and(|s| s.enabled);
+    let per_row = if sas {
+        ROW_BYTES_ESTIMATE + SAS_COLUMNS.len() as u64 * 25
+    } else {
+        ROW_BYTES_ESTIMATE
+    };
+    let bytes = rows.saturating_mul(per_row);
     if bytes > WRITE_LIMIT {
         return Err(RecordError::File {
             file: what.into(),

@@ -6,9 +6,9 @@ use crate::session::{Session, SessionError, StartCondition};
 
 use super::Recording;
 
-/// Number of values compared by [`state_bits`]: the integrated state, the two inflow warm
-/// starts and the time.
-pub const N_FIELDS: usize = crate::model::STATE_LEN + 3;
+/// Number of values compared by [`state_bits`]: the integrated state, the SAS states, the
+/// two inflow warm starts and the time.
+pub const N_FIELDS: usize = crate::model::STATE_LEN + crate::model::SAS_STATE_LEN + 3;
 
 /// Names of the values compared by [`state_bits`], in order (recording column names).
 pub const FIELD_NAMES: [&str; N_FIELDS] = crate::model::join_names(&[
@@ -33,6 +33,7 @@ pub const FIELD_NAMES: [&str; N_FIELDS] = crate::model::join_names(&[
         "pitch_bias_pct",
     ],
     &crate::model::ROTOR_STATE_NAMES,
+    &crate::model::SAS_STATE_NAMES,
     &["lambda0_main", "lambda0_tail", "time_s"],
 ]);
 
@@ -42,6 +43,7 @@ pub fn state_bits(s: &State) -> [u64; N_FIELDS] {
     let mut out = [0u64; N_FIELDS];
     for (o, v) in out.iter_mut().zip(
         x.iter()
+            .chain(&s.sas.0)
             .chain([s.lambda0_main, s.lambda0_tail, s.time].iter()),
     ) {
         *o = v.to_bits();

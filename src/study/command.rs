@@ -52,14 +52,15 @@ impl BatchArgs {
         );
         let jobs = self.jobs.unwrap_or(0);
         anyhow::ensure!(jobs <= 1024, "--jobs must be 0..=1024, got {jobs}");
+        let config = ConfigSource::load(self.config.as_deref())?;
+        // A bad file is bad input, not a failure of every run: refuse it before any run.
+        let params = crate::model::HelicopterParams::from_toml_str(&config.text, &config.name)?;
         crate::record::check_size(
             study.file.study.max_duration_s + 30.0,
             crate::session::DEFAULT_DT,
+            &crate::model::Helicopter::new(params),
             "[study] max_duration_s",
         )?;
-        let config = ConfigSource::load(self.config.as_deref())?;
-        // A bad file is bad input, not a failure of every run: refuse it before any run.
-        crate::model::HelicopterParams::from_toml_str(&config.text, &config.name)?;
         std::fs::create_dir_all(&self.out)
             .with_context(|| format!("cannot create the output folder {}", self.out.display()))?;
         // An earlier study is its summary or any of its runs (one cut short has no summary).

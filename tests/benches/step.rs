@@ -20,7 +20,22 @@ fn benches(c: &mut Criterion) {
         rotorsim::model::HelicopterParams::uh60a()
             .with_preset(rotorsim::model::ModelPreset::Thesis),
     );
-    for (name, h) in [("", &heli), ("_thesis", &thesis)] {
+    // Every option on (issue 10's "≤ 3 µs"): uh60a-ballin.toml's hub drag, stabilator wash
+    // table and drag rise, GenHel's dynamic twist (keys as tests/sim/common.rs writes them)
+    // and the UH-60A SAS engaged.
+    let twisted = rotorsim::model::UH60A_BALLIN_TOML.replacen(
+        "[main_rotor]\n",
+        "[main_rotor]\ndynamic_twist_speed_kt = [100.0, 150.0]\n\
+         dynamic_twist_gain_deg_per_lbf = [-0.0003, -0.00052]\n\
+         dynamic_twist_root_fraction = 0.28\n",
+        1,
+    );
+    let mut p = rotorsim::model::HelicopterParams::from_toml_str(&twisted, "every option")
+        .expect("bundled file");
+    assert!(p.main_rotor.dynamic_twist.is_some());
+    p.sas.as_mut().expect("[sas]").enabled = true;
+    let every = Helicopter::new(p);
+    for (name, h) in [("", &heli), ("_thesis", &thesis), ("_every_option", &every)] {
         for kt in [0.0, 100.0] {
             let t = trim(h, &TrimRequest::level(kt * MPS_PER_KT), &env).expect("trim");
             c.bench_function(&format!("rk4_step_{kt}kt{name}"), |b| {

@@ -370,7 +370,7 @@ mod nonlinear {
             .helicopter(
                 rotorsim::model::UH60A_TOML,
                 "uh60a.toml",
-                Some(ModelPreset::Thesis),
+                Some(ModelPreset::Thesis).into(),
             )
             .expect("helicopter");
         let env = Environment {

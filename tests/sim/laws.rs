@@ -22,6 +22,7 @@ fn still_state(altitude: f64) -> State {
         lambda0_tail: 0.05,
         gear: Default::default(),
         rotor: rotorsim::model::RotorStates::at_speed(27.0),
+        sas: Default::default(),
     }
 }
 

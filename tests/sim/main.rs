@@ -17,6 +17,7 @@ mod main_rotor;
 mod motion;
 mod record;
 mod robustness;
+mod sas;
 mod scoring;
 mod session;
 mod stability;

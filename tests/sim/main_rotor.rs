@@ -480,7 +480,9 @@ fn the_dynamic_twist_in_the_ballin_trims_follows_genhel_s_law() {
     use rotorsim::model::{Environment, TrimRequest, trim};
     let text = crate::common::with_dynamic_twist(rotorsim::model::UH60A_BALLIN_TOML);
     let c = Condition::BALLIN;
-    let h = c.helicopter(&text, "twisted", None).expect("helicopter");
+    let h = c
+        .helicopter(&text, "twisted", Default::default())
+        .expect("helicopter");
     let env = Environment {
         field_elevation: c.field_elevation_m(TrimRequest::level(0.0).altitude),
         ..Environment::default()

@@ -242,8 +242,9 @@ fn raw_rows(text: &str) -> Vec<(rotorsim::record::RowValues, String, Events)> {
     let mut rows = Vec::new();
     for record in rd.records() {
         let record = record.expect("record");
-        let mut v = [0.0; rotorsim::record::NUMERIC];
-        for (x, f) in v.iter_mut().zip(record.iter()) {
+        // The file has no SAS columns (the model had none engaged): its rows hold zeros.
+        let mut v = [0.0; rotorsim::record::ROW_LEN];
+        for (x, f) in v[..rotorsim::record::NUMERIC].iter_mut().zip(record.iter()) {
             *x = f.parse().expect("number");
         }
         let n = rotorsim::record::NUMERIC;

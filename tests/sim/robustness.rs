@@ -34,17 +34,19 @@ fn ten_thousand_seconds_of_random_inputs_stay_finite() {
 /// The same with every option of the parameter file on as well: `uh60a-ballin.toml` adds the
 /// hub drag, GenHel's stabilator wash table and the blades' compressibility drag rise to the
 /// default's flap, inflow, servo and rotor-speed dynamics, and the test adds GenHel's
-/// dynamic twist (no bundled file has it).
+/// dynamic twist and engages the UH-60A SAS (no bundled file has either on).
 #[test]
 fn ten_thousand_seconds_with_every_option_on_stay_finite() {
     random_flight(&every_option());
 }
 
-/// `uh60a-ballin.toml` with GenHel's dynamic twist added, checked to have its optional tables.
+/// `uh60a-ballin.toml` with GenHel's dynamic twist added and the SAS engaged, checked to have
+/// its optional tables.
 fn every_option() -> Helicopter {
     let text = crate::common::with_dynamic_twist(UH60A_BALLIN_TOML);
-    let p = HelicopterParams::from_toml_str(&text, "uh60a-ballin.toml + dynamic twist")
+    let mut p = HelicopterParams::from_toml_str(&text, "uh60a-ballin.toml + dynamic twist")
         .expect("bundled file");
+    p.sas.as_mut().expect("[sas]").enabled = true;
     assert!(p.main_rotor.compressibility_drag.is_some() && p.tailplane.downwash_table.is_some());
     assert!(p.main_rotor.dynamic_twist.is_some());
     Helicopter::new(p)

@@ -117,8 +117,12 @@ fn a_condition_moves_the_cg_and_sets_the_weight() {
         cg_fs_in: 350.4,
         ..base
     };
-    let a = base.helicopter(UH60A_TOML, "uh60a", None).expect("model");
-    let b = fwd.helicopter(UH60A_TOML, "uh60a", None).expect("model");
+    let a = base
+        .helicopter(UH60A_TOML, "uh60a", Default::default())
+        .expect("model");
+    let b = fwd
+        .helicopter(UH60A_TOML, "uh60a", Default::default())
+        .expect("model");
     // Body x is forward: a CG 10 in further forward puts the hub 10 in further aft of it.
     let dx = b.params().main_rotor.hub_body.x - a.params().main_rotor.hub_body.x;
     assert!((dx + 10.0 * 0.0254).abs() < 1e-9, "{dx}");
@@ -129,7 +133,8 @@ fn a_condition_moves_the_cg_and_sets_the_weight() {
 
 #[test]
 fn the_model_meets_the_flight_test_criteria_it_is_held_to() {
-    let rep = ValidationReport::run(UH60A_TOML, "uh60a.toml", None, &mut |_| {}).expect("data");
+    let rep = ValidationReport::run(UH60A_TOML, "uh60a.toml", Default::default(), &mut |_| {})
+        .expect("data");
     let worst = hover_and_climb_criteria(&rep);
     assert!(worst("pedal") <= 5.5, "pedal {}", worst("pedal"));
 }
@@ -144,8 +149,13 @@ fn the_model_meets_the_flight_test_criteria_it_is_held_to() {
 /// bands, so those are not asserted for it.
 #[test]
 fn the_ballin_configuration_meets_the_power_and_pitch_bands() {
-    let rep = ValidationReport::run(UH60A_BALLIN_TOML, "uh60a-ballin.toml", None, &mut |_| {})
-        .expect("data");
+    let rep = ValidationReport::run(
+        UH60A_BALLIN_TOML,
+        "uh60a-ballin.toml",
+        Default::default(),
+        &mut |_| {},
+    )
+    .expect("data");
     let worst = hover_and_climb_criteria(&rep);
     assert!(
         worst("main_rotor_power") <= 8.0,
@@ -159,7 +169,8 @@ fn the_ballin_configuration_meets_the_power_and_pitch_bands() {
     );
     // README's claim: the collective and longitudinal errors (worst and mean) are below the
     // TM-85890 file's.
-    let base = ValidationReport::run(UH60A_TOML, "uh60a.toml", None, &mut |_| {}).expect("data");
+    let base = ValidationReport::run(UH60A_TOML, "uh60a.toml", Default::default(), &mut |_| {})
+        .expect("data");
     let errors = |r: &ValidationReport, q: &str| {
         let t = r.level_trims.as_ref().expect("trims");
         let t = t.iter().find(|t| t.quantity == q).expect(q);
