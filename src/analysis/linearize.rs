@@ -103,7 +103,8 @@ pub fn rotor_states_of(heli: &Helicopter) -> Vec<usize> {
         v.push(15);
     }
     if p.sas.as_ref().is_some_and(|s| s.enabled) {
-        // Every SAS state but the 60 kt fade (held at 0 or 1: a zero row and column).
+        // Every SAS state but the 60 kt fade (a switch clamped to 0 or 1, not a dynamic state:
+        // a central difference across its clamp is meaningless).
         v.extend(ROTOR_STATE_LEN..ROTOR_STATE_LEN + SAS_STATE_LEN - 1);
     }
     v
@@ -493,11 +494,17 @@ impl LinearModel {
 
     /// The rigid-body model u…ψ (9 states) with every actuator, servo, flap, inflow and
     /// drive-train state residualised (taken at its steady state for the body states and
-    /// inputs: A_ss − A_sf A_ff⁻¹ A_fs, B_s − A_sf A_ff⁻¹ B_f); the PBA, which is slow,
-    /// stays out of it (held). `None` if A_ff is singular.
+    /// inputs: A_ss − A_sf A_ff⁻¹ A_fs, B_s − A_sf A_ff⁻¹ B_f); the PBA and the SAS states,
+    /// which are slow (the SAS's washouts), stay out of it (held). `None` if A_ff is singular.
     pub fn quasi_steady(&self) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
         let n = self.n_states();
-        let fast: Vec<usize> = (N_RIGID..n).filter(|&i| i != N_BODY - 1).collect();
+        // The PBA and the SAS states are held at the trim: the SAS's washouts (2 and 7 s) are
+        // slower than the body modes, and residualised they would take its damping with them.
+        let fast: Vec<usize> = (N_RIGID..n)
+            .filter(|&i| {
+                i != N_BODY - 1 && !(i >= N_BODY && self.rotor[i - N_BODY] >= ROTOR_STATE_LEN)
+            })
+            .collect();
         let slow: Vec<usize> = (0..N_RIGID).collect();
         let pick = |m: &DMatrix<f64>, rows: &[usize], cols: &[usize]| {
             DMatrix::from_fn(rows.len(), cols.len(), |i, j| m[(rows[i], cols[j])])

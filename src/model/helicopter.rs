@@ -157,6 +157,18 @@ pub enum StepError {
     /// The step size is not a positive finite number.
     #[error("time step must be a positive finite number of seconds, got {0}")]
     BadStep(f64),
+    /// The step is longer than RK4 integrates this model stably.
+    #[error(
+        "time step {dt} s is longer than the {max} s RK4 integrates this model stably ({why}): use a shorter step"
+    )]
+    StepTooLong {
+        /// The step asked for (s).
+        dt: f64,
+        /// The longest (s).
+        max: f64,
+        /// What sets it.
+        why: &'static str,
+    },
     /// The state left the model's validity envelope (`[envelope]` in the parameter file).
     #[error("{0}")]
     Envelope(EnvelopeExit),
@@ -834,6 +846,17 @@ impl Helicopter {
             power_required,
             power_limited: limited,
         }
+    }
+
+    /// The longest step RK4 integrates this model stably, where something in it sets one: with
+    /// the UH-60A SAS engaged, 1/64 s (its fastest state, the 5.8 ms roll-attitude lag, is at
+    /// |λ| dt = 2.7 of RK4's 2.785 there), with what sets it.
+    pub fn max_step(&self) -> Option<(f64, &'static str)> {
+        self.params
+            .sas
+            .as_ref()
+            .filter(|s| s.enabled)
+            .map(|_| (1.0 / 64.0, "the UH-60A SAS's 5.8 ms roll-attitude lag"))
     }
 
     /// The SAS states' rates at `state`, whose evaluation is `eval`; `None` without the SAS

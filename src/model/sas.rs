@@ -221,7 +221,7 @@ sas_constants! {
     KLAYF1 = "klayf1", Gain;
     KLAYRR = "klayrr", Gain;
     TLAYRR = "tlayrr_s", Time;
-    KRPPYA = "krppya_pct_per_deg_s", Gain;
+    KRPPYA = "krppya_pct_per_pct", Gain;
     KYA_HALF = "kya_half", Gain;
     LMYA = "lmya_pct", Limit;
     V_SW = "switch_speed_kt", Limit;

@@ -30,6 +30,9 @@ pub use verify::{Divergence, FIELD_NAMES, Verified, state_bits};
 
 /// Recording format version written and accepted.
 pub const FORMAT_VERSION: u32 = 4;
+/// The version a recording with the SAS columns ([`SAS_COLUMNS`]) is written as, so that a
+/// rotorsim without the SAS refuses it rather than replaying it without them. Also accepted.
+pub const FORMAT_VERSION_SAS: u32 = 5;
 /// Rows between flushes.
 pub const FLUSH_EVERY: usize = 256;
 
@@ -390,7 +393,13 @@ impl<W: Write> Recorder<W> {
     /// Writes the header block and the column line.
     pub fn new(mut out: W, meta: &Meta, heli: &Helicopter) -> std::io::Result<Self> {
         writeln!(out, "# rotorsim recording")?;
-        writeln!(out, "# format_version = {FORMAT_VERSION}")?;
+        let sas = heli.params().sas.as_ref().is_some_and(|s| s.enabled);
+        let version = if sas {
+            FORMAT_VERSION_SAS
+        } else {
+            FORMAT_VERSION
+        };
+        writeln!(out, "# format_version = {version}")?;
         writeln!(out, "# rotorsim_version = {}", meta.rotorsim_version)?;
         writeln!(out, "# model_config_hash = {}", meta.model_config_hash)?;
         writeln!(out, "# model_config = {}", meta.model_config)?;
@@ -410,7 +419,6 @@ impl<W: Write> Recorder<W> {
             .has_headers(false)
             .flexible(true)
             .from_writer(RowBuf::default());
-        let sas = heli.params().sas.as_ref().is_some_and(|s| s.enabled);
         if sas {
             csv.write_record(
                 COLUMNS[..NUMERIC]
@@ -666,11 +674,11 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                 let n: u32 = v
                     .parse()
                     .map_err(|_| err(line_no, format!("format_version '{v}' is not a number")))?;
-                if n != FORMAT_VERSION {
+                if n != FORMAT_VERSION && n != FORMAT_VERSION_SAS {
                     return Err(err(
                         line_no,
                         format!(
-                            "format version {n} is not supported (this rotorsim reads version {FORMAT_VERSION}); re-record or use a matching rotorsim"
+                            "format version {n} is not supported (this rotorsim reads versions {FORMAT_VERSION} and {FORMAT_VERSION_SAS}, the latter with the SAS columns); re-record or use a matching rotorsim"
                         ),
                     ));
                 }

@@ -314,6 +314,11 @@ impl Session {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(StepError::BadStep(dt).into());
         }
+        if let Some((max, why)) = self.heli.max_step()
+            && dt > max
+        {
+            return Err(StepError::StepTooLong { dt, max, why }.into());
+        }
         self.dt = dt;
         self.clock = FixedStepClock::new(dt, MAX_CATCH_UP_S);
         Ok(self)

@@ -3,13 +3,16 @@
 //! References and tolerances:
 //! - a trim with the SAS sees the same blade pitch as without it, so the pilot's controls
 //!   differ by exactly the SAS actuators' steady offsets: 1e-4 % of travel is the trim
-//!   solver's convergence (its residual 1e-9 in accelerations moves the controls by less);
+//!   solver's convergence (its residual, at most 1e-7 m/s², moves the controls by less). This
+//!   checks the trim's consistency, not the offsets' signs (it uses `controls`' own): the
+//!   damping test and the unit tests check those;
 //! - the SAS's own states are at rest in that trim: derivatives below 1e-9 of their units
 //!   (the steady state is solved in closed form, so only rounding remains), but for the
 //!   accelerometer, which reads the trim's residual acceleration (bound in the test);
-//! - rate damping: with the SAS the hover's peak roll and pitch rates after a 0.5 s pulse of
-//!   2 % cyclic are 22 % and 19 % lower than without (measured, `-- --nocapture` prints
-//!   them); the test asks for 10 %: a wrong sign or a dead channel raises the peak instead;
+//! - rate damping: with the SAS the hover's peak roll, pitch and yaw rates during and after a
+//!   0.5 s pulse of 2 % cyclic or pedal are 22, 19 and 25 % lower than without (measured,
+//!   `-- --nocapture` prints them); the test asks for 10 %: a wrong sign or a dead channel
+//!   raises the peak instead;
 //! - a recorded run re-simulates bit for bit (the recording's contract).
 
 use rotorsim::io::units::MPS_PER_KT;
@@ -78,8 +81,9 @@ fn a_trim_with_the_sas_holds_its_steady_state_and_the_pilot_takes_up_its_offsets
     }
 }
 
-/// Peak |rate| (deg/s) of `axis` (0 roll, 1 pitch) from 1.5 to 3 s after a 0.5 s pulse of
-/// 2 % of travel on its cyclic at 1 s, from the hover trim.
+/// Peak |rate| (deg/s) of `axis` (0 roll, 1 pitch, 2 yaw) from the start of a 0.5 s pulse of
+/// 2 % of travel on its control (lateral, longitudinal cyclic, pedal) at 1 s to 3 s, from the
+/// hover trim.
 fn rate_left_after_pulse(heli: &Helicopter, axis: usize) -> f64 {
     let env = Environment::default();
     let t = trim(heli, &TrimRequest::level(0.0), &env).expect("hover trim");
@@ -89,16 +93,16 @@ fn rate_left_after_pulse(heli: &Helicopter, axis: usize) -> f64 {
         let time = k as f64 * DT;
         let mut u: PilotInputs = t.inputs;
         if (1.0..1.5).contains(&time) {
-            if axis == 0 {
-                u.lat_cyclic_pct += 2.0;
-            } else {
-                u.lon_cyclic_pct += 2.0;
+            match axis {
+                0 => u.lat_cyclic_pct += 2.0,
+                1 => u.lon_cyclic_pct += 2.0,
+                _ => u.pedal_pct += 2.0,
             }
         }
         s = heli.step(&s, &u, &env, DT).expect("step").state;
         if time >= 1.0 {
             let w = s.angular_velocity_body;
-            worst = worst.max([w.x, w.y][axis].abs().to_degrees());
+            worst = worst.max([w.x, w.y, w.z][axis].abs().to_degrees());
         }
     }
     worst
@@ -106,7 +110,7 @@ fn rate_left_after_pulse(heli: &Helicopter, axis: usize) -> f64 {
 
 #[test]
 fn the_sas_damps_the_hover_rates_a_pulse_leaves() {
-    let r: Vec<(f64, f64)> = (0..2)
+    let r: Vec<(f64, f64)> = (0..3)
         .map(|axis| {
             (
                 rate_left_after_pulse(&with_sas(true), axis),
@@ -115,10 +119,10 @@ fn the_sas_damps_the_hover_rates_a_pulse_leaves() {
         })
         .collect();
     eprintln!(
-        "peak rate with / without the SAS (deg/s): roll {:?}, pitch {:?}",
-        r[0], r[1]
+        "peak rate with / without the SAS (deg/s): roll {:?}, pitch {:?}, yaw {:?}",
+        r[0], r[1], r[2]
     );
-    for ((aug, bare), name) in r.into_iter().zip(["roll", "pitch"]) {
+    for ((aug, bare), name) in r.into_iter().zip(["roll", "pitch", "yaw"]) {
         assert!(
             aug < 0.9 * bare,
             "{name}: {aug:.3} deg/s with the SAS, {bare:.3} without"
@@ -134,8 +138,8 @@ fn the_linearised_hover_with_the_sas_has_its_modes_and_stays_within_rk4s_step() 
     assert!(lin.names.iter().any(|n| n.starts_with("sas_")));
     assert!(!lin.modes.is_empty(), "eigenvalues converge");
     assert!(lin.modes.iter().any(|m| m.name == "SAS"), "{:?}", lin.modes);
-    // RK4's stability region reaches |λ dt| ≈ 2.8 on the real axis: the fastest SAS mode
-    // must sit well inside it at the default step.
+    // RK4's stability region reaches |λ dt| ≈ 2.8 on the real axis: the fastest mode (a SAS
+    // lag, −172 /s) must sit well inside it at the default step.
     let fastest = lin
         .modes
         .iter()
@@ -173,9 +177,19 @@ fn a_run_with_sas_on_records_its_states_and_replays_bit_for_bit() {
     assert_eq!(rec.meta.extra_value::<String>("sas").as_deref(), Some("on"));
     let text = std::fs::read_to_string(&out).expect("text");
     assert!(text.contains(",sas_yaw_actuator_pct,"), "SAS columns");
-    // The SAS moved: its roll actuator is off zero during the doublet.
     assert!(
-        rec.rows.iter().any(|r| r.state.sas.0[24].abs() > 0.01),
+        text.contains("# format_version = 5\n"),
+        "version 5 with the SAS columns"
+    );
+    // The SAS moved: its roll actuator is off zero during the doublet.
+    let roll_actuator = rotorsim::model::SAS_STATE_NAMES
+        .iter()
+        .position(|n| *n == "sas_roll_actuator_pct")
+        .expect("name");
+    assert!(
+        rec.rows
+            .iter()
+            .any(|r| r.state.sas.0[roll_actuator].abs() > 0.01),
         "roll SAS actuator never moved"
     );
     rec.verify(&with_sas(true))
@@ -195,6 +209,39 @@ fn a_run_with_sas_on_records_its_states_and_replays_bit_for_bit() {
     assert!(ok, "{err}");
     let text = std::fs::read_to_string(&out).expect("text");
     assert!(!text.contains("sas_"), "no SAS columns");
+    assert!(text.contains("# format_version = 4\n"), "version 4 without");
+    // With the SAS a step longer than 1/64 s is refused, naming the step and why.
+    let (ok, _, err) = rotorsim(&[
+        "simulate",
+        "--speed",
+        "80",
+        "--duration",
+        "0.1",
+        "--dt",
+        "0.02",
+        "--sas",
+        "on",
+        "--out",
+        out_s,
+        "--force",
+    ]);
+    assert!(
+        !ok && err.contains("0.02") && err.contains("SAS") && !err.contains("panicked"),
+        "{err}"
+    );
+    let (ok, _, err) = rotorsim(&[
+        "simulate",
+        "--speed",
+        "80",
+        "--duration",
+        "0.1",
+        "--dt",
+        "0.02",
+        "--out",
+        out_s,
+        "--force",
+    ]);
+    assert!(ok, "without the SAS 0.02 s is a step: {err}");
 }
 
 #[test]
