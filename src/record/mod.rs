@@ -846,57 +846,26 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
         // row before it must still be read.
         let mut cut_in_row = false;
         for (j, x) in v.iter_mut().enumerate() {
-            let f = field(&record, &index, j);
-            // Trimmed only when needed: rotorsim writes no spaces, a hand-edited file may.
-            let parsed: f64 = match f.parse().or_else(|_| f.trim().parse()) {
-                Ok(p) => p,
-                Err(_) if cut => {
+            match number(field(&record, &index, j), COLUMNS[j], cut) {
+                Ok(Some(p)) => *x = p,
+                Ok(None) => {
                     cut_in_row = true;
                     break;
                 }
-                Err(_) => {
-                    return Err(err(
-                        line_no,
-                        format!("column '{}': '{f}' is not a number", COLUMNS[j]),
-                    ));
-                }
-            };
-            if !parsed.is_finite() {
-                return Err(err(
-                    line_no,
-                    format!(
-                        "column '{}' holds {f}: recordings must not contain NaN or infinity",
-                        COLUMNS[j]
-                    ),
-                ));
+                Err(reason) => return Err(err(line_no, reason)),
             }
-            *x = parsed;
         }
         let mut sas = crate::model::SasStates::default();
         if let Some(sas_index) = sas_index.as_ref().filter(|_| !cut_in_row) {
             for (k, (x, &i)) in sas.0.iter_mut().zip(sas_index).enumerate() {
                 let f = std::str::from_utf8(&record[i]).unwrap_or("\u{fffd}");
-                match f.parse::<f64>().or_else(|_| f.trim().parse()) {
-                    Ok(p) if p.is_finite() => *x = p,
-                    Ok(_) => {
-                        return Err(err(
-                            line_no,
-                            format!(
-                                "column '{}' holds {f}: recordings must not contain NaN or infinity",
-                                SAS_COLUMNS[k]
-                            ),
-                        ));
-                    }
-                    Err(_) if cut => {
+                match number(f, SAS_COLUMNS[k], cut) {
+                    Ok(Some(p)) => *x = p,
+                    Ok(None) => {
                         cut_in_row = true;
                         break;
                     }
-                    Err(_) => {
-                        return Err(err(
-                            line_no,
-                            format!("column '{}': '{f}' is not a number", SAS_COLUMNS[k]),
-                        ));
-                    }
+                    Err(reason) => return Err(err(line_no, reason)),
                 }
             }
         }
@@ -1028,6 +997,20 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
         end,
         resets,
     })
+}
+
+/// One numeric field of a row: its number; `None` when it does not parse and the row is the
+/// file's cut last line (`cut`); otherwise what is wrong, naming the `column`. Trimmed only
+/// when needed: rotorsim writes no spaces, a hand-edited file may.
+fn number(f: &str, column: &str, cut: bool) -> Result<Option<f64>, String> {
+    match f.parse::<f64>().or_else(|_| f.trim().parse()) {
+        Ok(p) if p.is_finite() => Ok(Some(p)),
+        Ok(_) => Err(format!(
+            "column '{column}' holds {f}: recordings must not contain NaN or infinity"
+        )),
+        Err(_) if cut => Ok(None),
+        Err(_) => Err(format!("column '{column}': '{f}' is not a number")),
+    }
 }
 
 /// The numbers of one row: the numeric columns in [`COLUMNS`] order, then the SAS states

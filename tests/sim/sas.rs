@@ -195,6 +195,33 @@ fn a_run_with_sas_on_records_its_states_and_replays_bit_for_bit() {
     rec.verify(&with_sas(true))
         .expect("re-simulates bit for bit");
     assert!(rec.verify(&with_sas(false)).is_err());
+    // Damage to the SAS columns is named: one of them missing from the header, and a NaN in
+    // one of them.
+    let bad = text.replacen(",sas_fade,", ",sas_fadeX,", 1);
+    let e = rotorsim::record::parse(&bad, "bad.csv")
+        .expect_err("refused")
+        .to_string();
+    assert!(e.contains("'sas_fade'") && e.contains("bad.csv"), "{e}");
+    let header = text
+        .lines()
+        .find(|l| l.starts_with("time_s,"))
+        .expect("header");
+    let col = header
+        .split(',')
+        .position(|c| c == "sas_fade")
+        .expect("column");
+    let row = text
+        .lines()
+        .skip_while(|l| !l.starts_with("time_s,"))
+        .nth(1)
+        .expect("row");
+    let mut cells: Vec<&str> = row.split(',').collect();
+    cells[col] = "NaN";
+    let bad = text.replacen(row, &cells.join(","), 1);
+    let e = rotorsim::record::parse(&bad, "bad.csv")
+        .expect_err("refused")
+        .to_string();
+    assert!(e.contains("'sas_fade'") && e.contains("NaN"), "{e}");
     // Without the SAS the recording has no SAS columns: the bytes of before.
     let (ok, _, err) = rotorsim(&[
         "simulate",
