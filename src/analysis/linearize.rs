@@ -2,7 +2,10 @@
 //!
 //! States, model-sized: the 14 body and actuator states u, v, w (m/s), p, q, r (rad/s), φ, θ,
 //! ψ (rad), θ0, θ1s, θ1c, θ0T (rad, the actuators), PBA (%), then the rotor states the model
-//! integrates ([`ROTOR_STATE_NAMES`]: servo rates, flap, inflow, rotor speed and engines).
+//! integrates ([`ROTOR_STATE_NAMES`]: servo rates, flap, inflow, rotor speed and engines) and,
+//! with the UH-60A SAS engaged, its states but the fade ([`crate::model::SAS_STATE_NAMES`]).
+//! The extra states are indexed as [`RotorStates::to_array`] continued: index
+//! `ROTOR_STATE_LEN + k` is SAS state k.
 //! Inputs (4): collective, longitudinal, lateral, pedal (% of travel). The pitch-bias
 //! actuator is linear only below its 3 %/s rate limit (small perturbations).
 
@@ -83,7 +86,8 @@ fn rotor_kind(i: usize) -> Kind {
     }
 }
 
-/// The rotor states (indices into [`RotorStates::to_array`]) that `heli` integrates.
+/// The rotor and SAS states that `heli` integrates (indices into [`RotorStates::to_array`],
+/// then `ROTOR_STATE_LEN + k` for SAS state k).
 pub fn rotor_states_of(heli: &Helicopter) -> Vec<usize> {
     let p = heli.params();
     let dy = &p.dynamics;
@@ -102,7 +106,7 @@ pub fn rotor_states_of(heli: &Helicopter) -> Vec<usize> {
         v.extend((0..p.drive_train.engines).map(|i| 13 + i));
         v.push(15);
     }
-    if p.sas.as_ref().is_some_and(|s| s.enabled) {
+    if p.engaged_sas().is_some() {
         // Every SAS state but the 60 kt fade (a switch clamped to 0 or 1, not a dynamic state:
         // a central difference across its clamp is meaningless).
         v.extend(ROTOR_STATE_LEN..ROTOR_STATE_LEN + SAS_STATE_LEN - 1);
@@ -113,7 +117,7 @@ pub fn rotor_states_of(heli: &Helicopter) -> Vec<usize> {
 /// A linear model ẋ = A x + B u about a trim.
 #[derive(Debug, Clone)]
 pub struct LinearModel {
-    /// State names with units: [`STATE_NAMES`], then the model's rotor states.
+    /// State names with units: [`STATE_NAMES`], then the model's rotor and SAS states.
     pub names: Vec<&'static str>,
     /// State matrix (n × n).
     pub a: DMatrix<f64>,
@@ -123,7 +127,7 @@ pub struct LinearModel {
     /// when A holds a non-finite number or its eigenvalues do not converge (see
     /// [`LinearModel::check`]).
     pub modes: Vec<Mode>,
-    /// The rotor states included (indices into [`RotorStates::to_array`]).
+    /// The rotor and SAS states included (as [`rotor_states_of`] indexes them).
     rotor: Vec<usize>,
 }
 
@@ -522,7 +526,7 @@ impl LinearModel {
         Some((a, b))
     }
 
-    /// The rotor states included (indices into [`RotorStates::to_array`]).
+    /// The rotor and SAS states included (as [`rotor_states_of`] indexes them).
     pub fn rotor_states(&self) -> &[usize] {
         &self.rotor
     }

@@ -592,7 +592,7 @@ impl Helicopter {
         // Euler decomposition costs two atan2 per evaluation.
         let q = state.world_from_body.quaternion();
         let pitch = (2.0 * (q.w * q.j - q.k * q.i)).clamp(-1.0, 1.0).asin();
-        let sas = p.sas.as_ref().filter(|s| s.enabled);
+        let sas = p.engaged_sas();
         let roll = if p.controls.scas_enabled || sas.is_some() {
             // φ = atan2(2(wx + yz), 1 − 2(x² + y²)): the roll of the ZYX decomposition alone.
             (2.0 * (q.w * q.i + q.j * q.k)).atan2(1.0 - 2.0 * (q.i * q.i + q.j * q.j))
@@ -853,16 +853,14 @@ impl Helicopter {
     /// |λ| dt = 2.7 of RK4's 2.785 there), with what sets it.
     pub fn max_step(&self) -> Option<(f64, &'static str)> {
         self.params
-            .sas
-            .as_ref()
-            .filter(|s| s.enabled)
+            .engaged_sas()
             .map(|_| (1.0 / 64.0, "the UH-60A SAS's 5.8 ms roll-attitude lag"))
     }
 
     /// The SAS states' rates at `state`, whose evaluation is `eval`; `None` without the SAS
     /// engaged.
     pub fn sas_rate(&self, state: &State, eval: &Evaluation) -> Option<SasStates> {
-        let p = self.params.sas.as_ref().filter(|s| s.enabled)?;
+        let p = self.params.engaged_sas()?;
         Some(p.derivative(&state.sas, &eval.sas_sensors))
     }
 
@@ -898,7 +896,7 @@ impl Helicopter {
             STATE_LEN
         };
         // The SAS's states, beside the vector, only when it is engaged.
-        let sas = self.params.sas.as_ref().filter(|s| s.enabled);
+        let sas = self.params.engaged_sas();
         // The start's evaluation goes straight into the output, and the stages' derivatives
         // are read where they are: an evaluation is about 1.5 kB, and the copies this saves
         // were 3 % of the step's instructions.

@@ -1407,6 +1407,11 @@ impl HelicopterParams {
         })
     }
 
+    /// The UH-60A SAS when the file has one and it is engaged.
+    pub fn engaged_sas(&self) -> Option<&super::sas::SasParams> {
+        self.sas.as_ref().filter(|s| s.enabled)
+    }
+
     /// The same parameters with every model choice set to `preset`'s.
     pub fn with_preset(mut self, preset: ModelPreset) -> Self {
         self.dynamics = DynamicsParams::preset(preset);

@@ -142,7 +142,7 @@ fn state_for(
     // steady value, the attitude and accelerometer paths holding their outputs. In steady
     // flight the specific force is ω × v − g (v̇ = 0, ω̇ = 0), plus ω × (ω × r) at the sensor.
     let mut offsets = None;
-    if let Some(sas) = heli.params().sas.as_ref().filter(|p| p.enabled) {
+    if let Some(sas) = heli.params().engaged_sas() {
         let g_body = q.inverse() * Vector3::new(0.0, 0.0, super::atmosphere::G0);
         let r = sas.accelerometer_body;
         let f = w_body.cross(&v_body) - g_body + w_body.cross(&w_body.cross(&r));

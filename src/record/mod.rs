@@ -393,7 +393,7 @@ impl<W: Write> Recorder<W> {
     /// Writes the header block and the column line.
     pub fn new(mut out: W, meta: &Meta, heli: &Helicopter) -> std::io::Result<Self> {
         writeln!(out, "# rotorsim recording")?;
-        let sas = heli.params().sas.as_ref().is_some_and(|s| s.enabled);
+        let sas = heli.params().engaged_sas().is_some();
         let version = if sas {
             FORMAT_VERSION_SAS
         } else {
@@ -1174,7 +1174,7 @@ pub fn check_size(
     what: &str,
 ) -> Result<(), RecordError> {
     let rows = (duration_s / dt_s).ceil() as u64;
-    let sas = heli.params().sas.as_ref().is_some_and(|s| s.enabled);
+    let sas = heli.params().engaged_sas().is_some();
     let per_row = if sas {
         ROW_BYTES_ESTIMATE + SAS_COLUMNS.len() as u64 * 25
     } else {

@@ -237,38 +237,32 @@ fn a_run_with_sas_on_records_its_states_and_replays_bit_for_bit() {
     let text = std::fs::read_to_string(&out).expect("text");
     assert!(!text.contains("sas_"), "no SAS columns");
     assert!(text.contains("# format_version = 4\n"), "version 4 without");
-    // With the SAS a step longer than 1/64 s is refused, naming the step and why.
-    let (ok, _, err) = rotorsim(&[
-        "simulate",
-        "--speed",
-        "80",
-        "--duration",
-        "0.1",
-        "--dt",
-        "0.02",
-        "--sas",
-        "on",
-        "--out",
-        out_s,
-        "--force",
-    ]);
-    assert!(
-        !ok && err.contains("0.02") && err.contains("SAS") && !err.contains("panicked"),
-        "{err}"
-    );
-    let (ok, _, err) = rotorsim(&[
-        "simulate",
-        "--speed",
-        "80",
-        "--duration",
-        "0.1",
-        "--dt",
-        "0.02",
-        "--out",
-        out_s,
-        "--force",
-    ]);
-    assert!(ok, "without the SAS 0.02 s is a step: {err}");
+    // With the SAS a step longer than 1/64 s is refused, naming the step and why; without
+    // it, 0.02 s is a step.
+    for sas in ["on", "off"] {
+        let (ok, _, err) = rotorsim(&[
+            "simulate",
+            "--speed",
+            "80",
+            "--duration",
+            "0.1",
+            "--dt",
+            "0.02",
+            "--sas",
+            sas,
+            "--out",
+            out_s,
+            "--force",
+        ]);
+        if sas == "on" {
+            assert!(
+                !ok && err.contains("0.02") && err.contains("SAS") && !err.contains("panicked"),
+                "{err}"
+            );
+        } else {
+            assert!(ok, "without the SAS 0.02 s is a step: {err}");
+        }
+    }
 }
 
 #[test]
