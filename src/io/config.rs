@@ -128,8 +128,9 @@ pub struct Conditions {
     pub sas: Option<SasSwitch>,
 }
 
-/// `--sas on|off`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+/// `--sas on|off` (and a study file's `sas = "on"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum SasSwitch {
     /// Engaged.
     On,

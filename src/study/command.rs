@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::Context;
 
 use super::{Study, run_study, tally, write_summary};
-use crate::io::config::ConfigSource;
+use crate::io::config::{Conditions, ConfigSource, SasSwitch};
 
 /// Arguments of `rotorsim batch`.
 #[derive(Debug, Clone, clap::Args)]
@@ -25,6 +25,10 @@ pub struct BatchArgs {
     /// Helicopter parameter file (TOML); default: the bundled UH-60A.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// The UH-60A SAS in every run, `on` or `off`, overriding the study's `sas` and the
+    /// parameter file's `[sas] enabled`.
+    #[arg(long)]
+    pub sas: Option<SasSwitch>,
     /// Replace the recordings and summary of an earlier study in the folder.
     #[arg(long)]
     pub force: bool,
@@ -55,10 +59,24 @@ impl BatchArgs {
         let config = ConfigSource::load(self.config.as_deref())?;
         // A bad file is bad input, not a failure of every run: refuse it before any run.
         let params = crate::model::HelicopterParams::from_toml_str(&config.text, &config.name)?;
+        // Every run's SAS setting, resolved here so that summary.csv says which it was:
+        // --sas, else the study's, else the parameter file's.
+        let file_sas = match params.sas.as_ref() {
+            Some(s) if s.enabled => SasSwitch::On,
+            _ => SasSwitch::Off,
+        };
+        let sas = self.sas.or(study.sas).unwrap_or(file_sas);
+        let study = study.with_sas(Some(sas));
+        // `--sas on` with a file without a [sas] section: said once, before any run.
+        let heli = Conditions {
+            sas: study.sas,
+            ..Conditions::default()
+        }
+        .helicopter(&config)?;
         crate::record::check_size(
             study.file.study.max_duration_s + 30.0,
             crate::session::DEFAULT_DT,
-            &crate::model::Helicopter::new(params),
+            &heli,
             "[study] max_duration_s",
         )?;
         std::fs::create_dir_all(&self.out)

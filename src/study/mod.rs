@@ -14,7 +14,7 @@ use std::sync::{Arc, Mutex};
 
 use serde::Deserialize;
 
-use crate::io::config::{Conditions, ConfigSource};
+use crate::io::config::{Conditions, ConfigSource, SasSwitch};
 use crate::io::files::{read_text_limited, write_whole};
 use crate::pilot::autopilot::AutopilotGains;
 use crate::record::{Meta, RecordingFile};
@@ -68,6 +68,9 @@ pub struct StudySection {
     /// Free text: what the study is for.
     #[serde(default)]
     pub description: String,
+    /// The UH-60A SAS in every run, `"on"` or `"off"` (`--sas` overrides); absent: the
+    /// parameter file's `[sas] enabled`.
+    pub sas: Option<SasSwitch>,
 }
 
 fn default_start_hover() -> f64 {
@@ -129,6 +132,9 @@ pub struct Study {
     pub course: Course,
     /// Where it was loaded from.
     pub path: String,
+    /// The SAS setting every run flies with: the file's `[study] sas`, or what
+    /// [`Study::with_sas`] set; `None`: the parameter file's.
+    pub sas: Option<SasSwitch>,
     turbulence: Vec<Option<Intensity>>,
 }
 
@@ -257,11 +263,18 @@ impl Study {
             )));
         }
         Ok(Self {
+            sas: file.study.sas,
             file,
             course,
             path: name.to_string(),
             turbulence,
         })
+    }
+
+    /// The study with every run's SAS set to `sas` (`batch --sas`; `None` keeps the study's).
+    pub fn with_sas(mut self, sas: Option<SasSwitch>) -> Self {
+        self.sas = sas.or(self.sas);
+        self
     }
 
     /// The conditions and pilot of run `index` (0-based): drawn from a generator seeded by the
@@ -280,6 +293,7 @@ impl Study {
             density_altitude_ft: draw(v.density_altitude_ft),
             cg_fs_in: draw(v.cg_fs_in),
             cg_wl_in: draw(v.cg_wl_in),
+            sas: self.sas,
             ..Conditions::default()
         };
         let pilot_speed_scale = draw(v.pilot_speed_scale).unwrap_or(1.0);
@@ -538,6 +552,7 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
         "cg_wl_in",
         "pilot_speed_scale",
         "pilot_gain_scale",
+        "sas",
         "status",
         "overall",
         "route_finished_s",
@@ -567,6 +582,8 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
             Table::num(c.cg_wl_in),
             Table::num(s.pilot_speed_scale),
             Table::num(s.pilot_gain_scale),
+            // Empty: the parameter file's setting (`batch` always resolves it).
+            c.sas.map_or("", SasSwitch::name).to_string(),
         ];
         let file = r
             .recording

@@ -207,6 +207,10 @@ fn bad_study_files_name_the_file_and_field() {
             "[study]\nname = \"x\"\ncourse = \"hover\"\nruns = 2\nseed = 1\nmax_duration_s = nan\n",
             "[study] max_duration_s",
         ),
+        (
+            "[study]\nname = \"x\"\ncourse = \"hover\"\nruns = 2\nseed = 1\nsas = \"maybe\"\n",
+            "unknown variant `maybe`",
+        ),
     ] {
         let f = d.join("bad.toml");
         std::fs::write(&f, text).expect("write");
@@ -223,4 +227,82 @@ fn bad_study_files_name_the_file_and_field() {
         );
         assert!(!err.contains("panicked"), "{err}");
     }
+}
+
+/// The SAS in a study: `[study] sas`, overridden by `batch --sas`; each run's recording says
+/// it (and replays with it), `summary.csv` has the setting in its `sas` column, and the runs
+/// with the SAS differ from the runs without (the scripted pilot flies a different aircraft).
+#[test]
+fn a_study_flies_with_the_sas_its_file_or_the_command_sets() {
+    let d = Scratch::new("study-sas");
+    let study = d.join("sas.toml");
+    std::fs::write(
+        &study,
+        "[study]\nname = \"sas\"\ncourse = \"vertical-remask\"\nruns = 1\nseed = 5\nsas = \"on\"\n",
+    )
+    .expect("write study");
+    let mut rows = Vec::new();
+    for (extra, expect) in [(None, "on"), (Some("off"), "off")] {
+        let out = d.join(format!("out-{expect}"));
+        let mut args = vec![
+            "batch",
+            study.to_str().expect("path"),
+            "--out",
+            out.to_str().expect("path"),
+        ];
+        if let Some(s) = extra {
+            args.extend(["--sas", s]);
+        }
+        let (ok, _, stderr) = rotorsim(&args);
+        assert!(ok, "{stderr}");
+        let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
+        let lines: Vec<&str> = summary.lines().collect();
+        assert_eq!(column(lines[0], lines[1], "sas"), expect, "{summary}");
+        assert_eq!(column(lines[0], lines[1], "status"), "ok", "{summary}");
+        let run = out.join("run-000.csv");
+        let text = std::fs::read_to_string(&run).expect("recording");
+        assert_eq!(
+            text.contains("# sas = on") && text.contains("sas_fade"),
+            expect == "on",
+            "the recording's SAS metadata and columns"
+        );
+        // The recording re-simulates bit for bit with the SAS it was flown with, not without.
+        let rec = rotorsim::record::Recording::read(&run).expect("reads");
+        let heli = |on: bool| {
+            let mut p = rotorsim::model::HelicopterParams::uh60a();
+            p.sas.as_mut().expect("[sas]").enabled = on;
+            rotorsim::model::Helicopter::new(p)
+        };
+        rec.verify(&heli(expect == "on"))
+            .expect("re-simulates bit for bit");
+        assert!(rec.verify(&heli(expect != "on")).is_err());
+        // Everything but the `sas` column: the SAS changed the flight.
+        let i = lines[0].split(',').position(|h| h == "sas").expect("sas");
+        let mut fields: Vec<&str> = lines[1].split(',').collect();
+        fields.remove(i);
+        rows.push(fields.join(","));
+    }
+    assert_ne!(rows[0], rows[1], "the SAS changed nothing in the run");
+    // --sas on with a parameter file that has no [sas]: refused once, before any run.
+    let cfg = d.join("no-sas.toml");
+    let bundled = rotorsim::model::UH60A_TOML;
+    let cut = bundled.find("[sas]").expect("[sas] section");
+    let rest = &bundled[cut + 5..];
+    let next = rest.find("\n[").map_or(bundled.len(), |i| cut + 5 + i + 1);
+    std::fs::write(&cfg, format!("{}{}", &bundled[..cut], &bundled[next..])).expect("write");
+    let out = d.join("out-none");
+    let (ok, _, stderr) = rotorsim(&[
+        "batch",
+        study.to_str().expect("path"),
+        "--config",
+        cfg.to_str().expect("path"),
+        "--out",
+        out.to_str().expect("path"),
+    ]);
+    assert!(!ok, "a SAS study without [sas] flew");
+    assert!(
+        stderr.contains("[sas]") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    assert!(!out.join("run-000.csv").exists(), "a run started");
 }
