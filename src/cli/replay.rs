@@ -155,7 +155,8 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         );
         let overlay = (!a.no_hud).then(|| {
             let mut hud =
-                HudFrame::replayed(r, &states[row], &eval, course.as_ref(), score.as_ref());
+                HudFrame::replayed(r, &states[row], &eval, course.as_ref(), score.as_ref())
+                    .with_sas(&heli, &states[row]);
             hud.alerts = recent_alerts(&alert_events, t);
             let burn: Overlay = Box::new(move |img: &mut image::RgbaImage| burn_in(img, &hud));
             burn

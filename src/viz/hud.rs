@@ -56,6 +56,9 @@ pub struct HudFrame {
     pub engine_torque_pct: [f64; 2],
     /// Controls (collective, lon, lat, pedal) in % of travel.
     pub controls_pct: [f64; 4],
+    /// The UH-60A SAS, when engaged: what it adds to the longitudinal (+ aft), lateral
+    /// (+ right) and pedal (+ right) controls, % of travel ([`HudFrame::with_sas`]).
+    pub sas_pct: Option<[f64; 3]>,
     /// MTE status, when a course is active.
     pub mte: Option<MteStatus>,
     /// Warnings shown in red at the top centre (hard landing, rotor strike, unplugged stick,
@@ -90,6 +93,7 @@ impl HudFrame {
             rotor_speed_pct: eval.drive.rotor_speed_pct,
             engine_torque_pct: eval.drive.engine_torque_pct,
             controls_pct: inputs.to_array(),
+            sas_pct: None,
             mte: None,
             alerts: Vec::new(),
             help: Vec::new(),
@@ -127,9 +131,24 @@ impl HudFrame {
         hud
     }
 
+    /// The frame with the SAS line of `heli` at `state`: its stick offsets when the SAS is
+    /// engaged, none otherwise.
+    pub fn with_sas(
+        mut self,
+        heli: &crate::model::Helicopter,
+        state: &crate::model::State,
+    ) -> Self {
+        self.sas_pct = heli.params().engaged_sas().map(|p| {
+            let o = p.offsets(&state.sas);
+            [o.aft_pct, o.right_pct, o.pedal_right_pct]
+        });
+        self
+    }
+
     /// The flight data and, on a course, the live MTE panel of a session's outputs.
     pub fn from_outputs(o: &crate::session::Outputs<'_>) -> Self {
-        let mut hud = Self::flight(o.state, &o.eval, o.wheel_height_m, &o.inputs);
+        let mut hud =
+            Self::flight(o.state, &o.eval, o.wheel_height_m, &o.inputs).with_sas(o.model, o.state);
         let sample = crate::scoring::Sample::from_state(o.state, o.wheel_height_m);
         hud.mte = o
             .course
@@ -267,7 +286,7 @@ pub fn draw(c: &mut Canvas, h: &HudFrame) {
     let s = scale_for(c);
     let line = 10 * s;
     let pad = 4 * s;
-    let lines = [
+    let mut lines = vec![
         format!("T {:7.2} S", h.time_s),
         format!(
             "IAS {:5.1} KT  GS {:5.1} KT",
@@ -289,6 +308,11 @@ pub fn draw(c: &mut Canvas, h: &HudFrame) {
             h.rotor_speed_pct, h.engine_torque_pct[0], h.engine_torque_pct[1]
         ),
     ];
+    if let Some(sas) = h.sas_pct {
+        // Rounded first, so that a small negative offset reads +0.0, not -0.0.
+        let [lon, lat, ped] = sas.map(|v| (v * 10.0).round() / 10.0 + 0.0);
+        lines.push(format!("SAS LON {lon:+4.1} LAT {lat:+4.1} PED {ped:+4.1}%"));
+    }
     let w = lines.iter().map(|l| text_width(l, s)).max().unwrap_or(0) + 2 * pad;
     let bottom = line * lines.len() as i64 + 2 * pad;
     shade(c, 0, 0, w, bottom);
@@ -431,6 +455,7 @@ mod tests {
             rotor_speed_pct: 100.0,
             engine_torque_pct: [60.0, 60.0],
             controls_pct: [60.0, 50.0, 50.0, 50.0],
+            sas_pct: None,
             mte: rating.map(|rating| MteStatus {
                 title: "Vertical remask".into(),
                 phase: "unmask".into(),
@@ -448,6 +473,32 @@ mod tests {
 
     fn count(c: &Canvas, color: Rgba) -> usize {
         c.pixels.chunks(4).filter(|p| *p == color).count()
+    }
+
+    #[test]
+    fn the_sas_line_shows_only_with_the_sas_engaged() {
+        let mut p = crate::model::HelicopterParams::uh60a();
+        let bare = crate::model::Helicopter::new(p.clone());
+        let state = bare.on_ground([0.0, 0.0], 0.0, 0.0, &crate::model::PilotInputs::default());
+        let off = frame(None).with_sas(&bare, &state);
+        assert_eq!(off.sas_pct, None);
+        p.sas.as_mut().expect("[sas]").enabled = true;
+        let mut moved = state;
+        moved.sas.0[crate::model::SAS_STATE_NAMES
+            .iter()
+            .position(|n| *n == "sas_roll_actuator_pct")
+            .expect("name")] = 2.0;
+        let on = frame(None).with_sas(&crate::model::Helicopter::new(p), &moved);
+        let [lon, lat, ped] = on.sas_pct.expect("engaged");
+        assert!(lon == 0.0 && ped == 0.0 && lat > 0.0, "{:?}", on.sas_pct);
+        // One more line of text over the shaded panel.
+        let (mut a, mut b) = (
+            Canvas::new(640, 480, [90, 120, 160, 255]),
+            Canvas::new(640, 480, [90, 120, 160, 255]),
+        );
+        draw(&mut a, &off);
+        draw(&mut b, &on);
+        assert!(count(&b, TEXT) > count(&a, TEXT) + 50);
     }
 
     #[test]
