@@ -962,6 +962,7 @@ impl Helicopter {
                 for i in 0..next.0.len() {
                     next.0[i] += dt / 6.0 * (ks1.0[i] + 2.0 * ks2.0[i] + 2.0 * ks3.0[i] + ks4.0[i]);
                 }
+                next.end_of_step();
                 (e2, e3, e4, Some(next))
             }
         };

@@ -45,6 +45,15 @@ impl Default for SasStates {
     }
 }
 
+impl SasStates {
+    /// Holds the fade within 0…1 after a step. It is a ramp at a constant rate until it reaches
+    /// an end, so a step that crosses the end would carry it past by up to dt / T_fade; the end
+    /// is where the ramp stops, so clamping is the exact solution there.
+    pub(crate) fn end_of_step(&mut self) {
+        self.0[FADE] = self.0[FADE].clamp(0.0, 1.0);
+    }
+}
+
 // State indices.
 const P_GYRO: usize = 0; // + 1: its rate
 const P_AD: usize = 2;

@@ -318,3 +318,29 @@ fn a_bad_sas_section_is_refused_by_key() {
     ]);
     assert!(ok, "a file without [sas] still flies: {err}");
 }
+
+/// The fade is a ramp between 0 and 1 at 1/T_fade (GenHel's 2 s): a step that reaches an end
+/// stops there. Without the end-of-step hold, the step from 0.9995 at 100 kt ended at
+/// 1.00048 (measured: the stages read it clamped, so the last stage's rate is already 0).
+#[test]
+fn the_fade_stops_at_its_ends() {
+    let heli = with_sas(true);
+    let env = Environment::default();
+    let fade = rotorsim::model::SAS_STATE_NAMES
+        .iter()
+        .position(|n| *n == "sas_fade")
+        .expect("name");
+    // Above 60 kt it ramps up to 1; in hover down to 0.
+    for (kt, start, end) in [(100.0, 0.9995, 1.0), (0.0, 0.0005, 0.0)] {
+        let t = trim(&heli, &TrimRequest::level(kt * MPS_PER_KT), &env).expect("trim");
+        let mut s = t.state;
+        s.sas.0[fade] = start;
+        let next = heli.step(&s, &t.inputs, &env, DT).expect("step").state;
+        assert_eq!(next.sas.0[fade], end, "{kt} kt");
+        // Mid-ramp it moves by dt / T_fade, the ramp's rate.
+        s.sas.0[fade] = 0.5;
+        let mid = heli.step(&s, &t.inputs, &env, DT).expect("step").state;
+        let moved = (mid.sas.0[fade] - 0.5).abs();
+        assert!((moved - DT / 2.0).abs() < 1e-12, "{kt} kt: {moved}");
+    }
+}
