@@ -198,7 +198,9 @@ impl Output {
         let mut open = std::fs::OpenOptions::new();
         open.write(true);
         if force {
-            open.create(true).truncate(true);
+            // Not truncated on open: first the lock, so that a --force never empties a
+            // `.partial` another run is writing now.
+            open.create(true);
         } else {
             open.create_new(true);
         }
@@ -217,6 +219,18 @@ impl Output {
                 )
             }
         })?;
+        // The writer holds an exclusive advisory lock on its file while it writes (released
+        // when the file closes): another run forced onto the same name, or a rating
+        // (`record::append_rating`), waits for no one and is refused instead.
+        if !lock_exclusive(&file)? {
+            return Err(FileError::Io {
+                path: partial.display().to_string(),
+                what: "is being written".into(),
+                reason: "another rotorsim is recording into it now: let it finish, or choose another name".into(),
+            });
+        }
+        file.set_len(0)
+            .map_err(|e| io_error(&partial, "cannot empty it", &e))?;
         Ok((
             Self {
                 target: target.to_path_buf(),
@@ -274,6 +288,17 @@ impl Output {
         if !self.direct {
             let _ = std::fs::remove_file(&self.partial);
         }
+    }
+}
+
+/// Takes an exclusive advisory lock on `file` without waiting: `Ok(false)` when another open
+/// file holds one (a writer at work). A file system without locks counts as unlocked, so
+/// a recording on it still works (unguarded, as before locks).
+pub fn lock_exclusive(file: &std::fs::File) -> Result<bool, FileError> {
+    match file.try_lock() {
+        Ok(()) => Ok(true),
+        Err(std::fs::TryLockError::WouldBlock) => Ok(false),
+        Err(std::fs::TryLockError::Error(_)) => Ok(true),
     }
 }
 

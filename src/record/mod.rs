@@ -1348,13 +1348,21 @@ pub fn append_rating(
             reason: format!("a rating must be an integer from 1 to 10, got {value}"),
         });
     }
-    let (text, cut_char) = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?;
-    let read = parse(&text, &file)?;
-    let comment = comment.replace(['\n', '\r'], " ");
+    // Locked before it is read: a run still recording into this file holds the lock, and
+    // the rating must neither land among its rows nor cut what it adds meanwhile.
     let mut f = std::fs::OpenOptions::new()
         .append(true)
         .open(path)
         .map_err(|e| io("cannot open it for appending", e))?;
+    if !crate::io::files::lock_exclusive(&f)? {
+        return Err(RecordError::File {
+            file,
+            reason: "a run is recording into it now: rate it once that run has ended".into(),
+        });
+    }
+    let (text, cut_char) = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?;
+    let read = parse(&text, &file)?;
+    let comment = comment.replace(['\n', '\r'], " ");
     // A last line without its newline: the reader dropped it when it was cut mid-row (drop
     // it here too, so the file stays readable), and kept it when it was whole (end it).
     // A file cut inside a character: drop the bytes of it that the reader left out, or the
