@@ -21,8 +21,11 @@
 //!   discrete memory);
 //! - the 60 kt switches and the 2 s fade read the equivalent airspeed (GenHel's VXBIKT); the
 //!   fade runs both ways (the diagram shows it fading in above 60 kt);
-//! - the SAS percent is percent of the control's full travel (the UH-60A SAS has ±10 %
-//!   authority, two ±5 % channels: `output_travel_pct_per_pct` in the file, an assumption).
+//! - the SAS percent is percent of the control's full travel (`output_travel_pct_per_pct` in
+//!   the file). That is GenHel's descaling in stick inches (CR-166309 p. 5.5-20: KPCDGP,
+//!   KPCDGR, KPCDGY over KXBB1S, KXAA1S, KXPTHR give 0.1, 0.1 and 0.0538 in per %); in blade
+//!   pitch the yaw channel has 0.80 of GenHel's, since the bundled pedal gearing is
+//!   TM-85890's (4.43 against 5.539 deg/in).
 //!
 //! Signs: each channel's output is + for a nose-up, right-roll or nose-right moment (every
 //! rate and attitude gain then opposes the motion, as the transcription notes); so + pitch is
