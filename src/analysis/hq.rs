@@ -271,13 +271,16 @@ pub enum SweepError {
     },
 }
 
-/// Runs the sweep records from trim. `progress` receives the fraction done (0..1).
+/// Runs the sweep records from trim. `progress` receives the fraction done (0..1), never
+/// going back (a sweep flown again holds the bar until it passes where the last one got).
 ///
 /// A roll or pitch sweep with a drift hold (gain > 0) whose attitude wanders more than
-/// [`SWEEP_ATTITUDE_LIMIT_DEG`] from trim is flown again with the drift hold's gain doubled, up to [`DRIFT_HOLD_DOUBLINGS`]
-/// times; then it is [`SweepError::Wandered`]. (The frequency response is taken from the total
-/// stick, hold included, so a stronger hold does not bias it.) Records within the limit the
-/// first time are the only ones flown, unchanged.
+/// [`SWEEP_ATTITUDE_LIMIT_DEG`] from trim, or whose model diverges on the way (the far end of
+/// wandering), is flown again with the drift hold's gain doubled, up to
+/// [`DRIFT_HOLD_DOUBLINGS`] times; then it is [`SweepError::Wandered`] (or the last
+/// attempt's [`SweepError::Step`]). (The frequency response is taken from the total stick,
+/// hold included, so a stronger hold does not bias it.) Records within the limit the first
+/// time are the only ones flown, unchanged.
 pub fn run_sweeps(
     heli: &Helicopter,
     trim: &TrimPoint,
@@ -286,38 +289,72 @@ pub fn run_sweeps(
     test: &SweepTest,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Vec<TimeHistory>, SweepError> {
-    let mut k = test.drift_hold_pct_per_rad;
-    let checked = matches!(test.axis, HqAxis::Roll | HqAxis::Pitch) && k > 0.0;
+    let checked =
+        matches!(test.axis, HqAxis::Roll | HqAxis::Pitch) && test.drift_hold_pct_per_rad > 0.0;
+    let a0 = attitude_of(&trim.state, test.axis);
+    let mut shown = 0.0;
+    retry_with_stronger_hold(
+        test.axis,
+        test.drift_hold_pct_per_rad,
+        checked,
+        |k| {
+            fly_sweeps(heli, trim, env, gains, test, k, &mut |f| {
+                if f > shown {
+                    shown = f;
+                    progress(f);
+                }
+            })
+        },
+        |recs| {
+            recs.iter()
+                .flat_map(|r| &r.euler)
+                .map(|e| {
+                    let a = if test.axis == HqAxis::Roll {
+                        e[0]
+                    } else {
+                        e[1]
+                    };
+                    (a - a0).abs().to_degrees()
+                })
+                .fold(0.0, f64::max)
+        },
+    )
+}
+
+/// [`run_sweeps`]'s loop: `fly(k)` with the drift-hold gain `k` from `k0`, doubled after an
+/// attempt that diverged or whose `excursion_deg` passed the limit (only when `checked`).
+fn retry_with_stronger_hold<T>(
+    axis: HqAxis,
+    k0: f64,
+    checked: bool,
+    mut fly: impl FnMut(f64) -> Result<T, StepError>,
+    excursion_deg: impl Fn(&T) -> f64,
+) -> Result<T, SweepError> {
+    let mut k = k0;
     let mut doublings = 0;
     loop {
-        let recs = fly_sweeps(heli, trim, env, gains, test, k, progress)?;
-        if !checked {
-            return Ok(recs);
-        }
-        let a0 = attitude_of(&trim.state, test.axis);
-        let excursion_deg = recs
-            .iter()
-            .flat_map(|r| &r.euler)
-            .map(|e| {
-                let a = if test.axis == HqAxis::Roll {
-                    e[0]
-                } else {
-                    e[1]
-                };
-                (a - a0).abs().to_degrees()
-            })
-            .fold(0.0, f64::max);
-        if excursion_deg <= SWEEP_ATTITUDE_LIMIT_DEG {
-            return Ok(recs);
-        }
-        if doublings == DRIFT_HOLD_DOUBLINGS {
-            return Err(SweepError::Wandered {
-                axis: test.axis,
-                excursion_deg,
-                limit_deg: SWEEP_ATTITUDE_LIMIT_DEG,
-                gain_pct_per_rad: k,
-                doublings,
-            });
+        let last = doublings == DRIFT_HOLD_DOUBLINGS;
+        match fly(k) {
+            Err(e) if !checked || last => return Err(e.into()),
+            Err(_) => {}
+            Ok(recs) => {
+                if !checked {
+                    return Ok(recs);
+                }
+                let excursion_deg = excursion_deg(&recs);
+                if excursion_deg <= SWEEP_ATTITUDE_LIMIT_DEG {
+                    return Ok(recs);
+                }
+                if last {
+                    return Err(SweepError::Wandered {
+                        axis,
+                        excursion_deg,
+                        limit_deg: SWEEP_ATTITUDE_LIMIT_DEG,
+                        gain_pct_per_rad: k,
+                        doublings,
+                    });
+                }
+            }
         }
         k *= 2.0;
         doublings += 1;
@@ -576,4 +613,73 @@ pub fn run_quickness(
         });
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_diverged_or_wandering_sweep_is_flown_again_with_a_doubled_hold() {
+        // Diverges, then wanders (20° > 15°), then holds: three attempts at 1, 2, 4 %/rad.
+        let mut tried = Vec::new();
+        let r = retry_with_stronger_hold(
+            HqAxis::Roll,
+            1.0,
+            true,
+            |k| {
+                tried.push(k);
+                match tried.len() {
+                    1 => Err(StepError::NonFinite { time: 3.0 }),
+                    2 => Ok(20.0),
+                    _ => Ok(5.0),
+                }
+            },
+            |x: &f64| *x,
+        );
+        assert_eq!(r, Ok(5.0));
+        assert_eq!(tried, [1.0, 2.0, 4.0]);
+        // Diverging at every gain: the last attempt's error, after every doubling.
+        let mut n = 0;
+        let r = retry_with_stronger_hold(
+            HqAxis::Pitch,
+            1.0,
+            true,
+            |_| {
+                n += 1;
+                Err::<f64, _>(StepError::NonFinite { time: n as f64 })
+            },
+            |x| *x,
+        );
+        assert_eq!(n, DRIFT_HOLD_DOUBLINGS + 1);
+        assert_eq!(
+            r,
+            Err(SweepError::Step(StepError::NonFinite { time: n as f64 }))
+        );
+        // Wandering at every gain: said with the last gain tried.
+        let r = retry_with_stronger_hold(HqAxis::Roll, 1.0, true, |_| Ok(30.0), |x| *x);
+        assert!(
+            matches!(r, Err(SweepError::Wandered { gain_pct_per_rad, doublings, .. })
+                if gain_pct_per_rad == 8.0 && doublings == DRIFT_HOLD_DOUBLINGS),
+            "{r:?}"
+        );
+        // Without a hold to strengthen (yaw, heave, or no drift hold): flown once.
+        let mut n = 0;
+        let r = retry_with_stronger_hold(
+            HqAxis::Yaw,
+            0.0,
+            false,
+            |_| {
+                n += 1;
+                Err::<f64, _>(StepError::NonFinite { time: 1.0 })
+            },
+            |x| *x,
+        );
+        assert_eq!(n, 1);
+        assert!(r.is_err());
+        assert_eq!(
+            retry_with_stronger_hold(HqAxis::Yaw, 0.0, false, |_| Ok(90.0), |x| *x),
+            Ok(90.0)
+        );
+    }
 }
