@@ -155,6 +155,10 @@ pub struct Output {
     /// The target is not a regular file (`/dev/null`, a FIFO, a terminal): written in place,
     /// never renamed over or removed — a rename would replace the device with a file.
     direct: bool,
+    /// A second handle on the partial file: it keeps the writer's lock (locks belong to the
+    /// open file, which both handles share) until the rename, after the writer has closed its
+    /// own handle.
+    _lock: Option<std::fs::File>,
 }
 
 impl Output {
@@ -181,6 +185,7 @@ impl Output {
                     target: target.to_path_buf(),
                     partial: target.to_path_buf(),
                     direct: true,
+                    _lock: None,
                 },
                 file,
             ));
@@ -219,23 +224,31 @@ impl Output {
                 )
             }
         })?;
-        // The writer holds an exclusive advisory lock on its file while it writes (released
-        // when the file closes): another run forced onto the same name, or a rating
+        // The writer holds an exclusive advisory lock on its file from here until it is
+        // renamed into place: another run forced onto the same name, or a rating
         // (`record::append_rating`), waits for no one and is refused instead.
-        if !lock_exclusive(&file)? {
-            return Err(FileError::Io {
-                path: partial.display().to_string(),
-                what: "is being written".into(),
-                reason: "another rotorsim is recording into it now: let it finish, or choose another name".into(),
-            });
+        let busy = || FileError::Io {
+            path: partial.display().to_string(),
+            what: "is being written".into(),
+            reason:
+                "another rotorsim is recording into it now: let it finish, or choose another name"
+                    .into(),
+        };
+        if !lock_exclusive(&file) || !still_named(&file, &partial) {
+            // Not emptied: it is another run's (or that run has just renamed it into place).
+            return Err(busy());
         }
         file.set_len(0)
             .map_err(|e| io_error(&partial, "cannot empty it", &e))?;
+        let lock = file
+            .try_clone()
+            .map_err(|e| io_error(&partial, "cannot open a second handle on it", &e))?;
         Ok((
             Self {
                 target: target.to_path_buf(),
                 partial,
                 direct: false,
+                _lock: Some(lock),
             },
             file,
         ))
@@ -291,14 +304,32 @@ impl Output {
     }
 }
 
-/// Takes an exclusive advisory lock on `file` without waiting: `Ok(false)` when another open
-/// file holds one (a writer at work). A file system without locks counts as unlocked, so
-/// a recording on it still works (unguarded, as before locks).
-pub fn lock_exclusive(file: &std::fs::File) -> Result<bool, FileError> {
+/// Takes an exclusive advisory lock on `file` without waiting: `false` when another open
+/// file holds one (a writer at work). A file system without locks counts as unlocked, so a
+/// recording on it still works (unguarded, as before locks).
+pub fn lock_exclusive(file: &std::fs::File) -> bool {
     match file.try_lock() {
-        Ok(()) => Ok(true),
-        Err(std::fs::TryLockError::WouldBlock) => Ok(false),
-        Err(std::fs::TryLockError::Error(_)) => Ok(true),
+        Ok(()) | Err(std::fs::TryLockError::Error(_)) => true,
+        Err(std::fs::TryLockError::WouldBlock) => false,
+    }
+}
+
+/// Whether `path` still names the file `file` was opened as (Unix: the same device and
+/// inode). Between opening a `.partial` and locking it, its writer may have renamed it into
+/// place and let go of its lock: the lock then holds another name's file.
+fn still_named(file: &std::fs::File, path: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        match (file.metadata(), std::fs::metadata(path)) {
+            (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+            _ => false,
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (file, path);
+        true
     }
 }
 

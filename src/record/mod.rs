@@ -1354,10 +1354,26 @@ pub fn append_rating(
         .append(true)
         .open(path)
         .map_err(|e| io("cannot open it for appending", e))?;
-    if !crate::io::files::lock_exclusive(&f)? {
+    if !crate::io::files::lock_exclusive(&f) {
         return Err(RecordError::File {
             file,
             reason: "a run is recording into it now: rate it once that run has ended".into(),
+        });
+    }
+    // A run re-recording this name (--force) writes NAME.partial and renames it over this
+    // file when it ends: a rating here would go with the file it replaces.
+    let mut name = path.file_name().unwrap_or_default().to_os_string();
+    name.push(".partial");
+    let partial = path.with_file_name(name);
+    if let Ok(p) = std::fs::File::open(&partial)
+        && !crate::io::files::lock_exclusive(&p)
+    {
+        return Err(RecordError::File {
+            file,
+            reason: format!(
+                "a run is recording over it now ({} will replace it): rate that run once it has ended",
+                partial.display()
+            ),
         });
     }
     let (text, cut_char) = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?;

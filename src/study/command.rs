@@ -66,8 +66,17 @@ impl BatchArgs {
             _ => SasSwitch::Off,
         };
         let sas = self.sas.or(study.sas).unwrap_or(file_sas);
+        anyhow::ensure!(
+            sas == SasSwitch::Off || params.sas.is_some(),
+            "{}: the study flies with the SAS on ({}), but it has no [sas] section with the SAS constants: copy the one of the bundled assets/helicopters/uh60a.toml, or fly the study with --sas off",
+            config.name,
+            if self.sas.is_some() {
+                "--sas on".to_string()
+            } else {
+                format!("[study] sas = \"on\" in {}", study.path)
+            }
+        );
         let study = study.with_sas(Some(sas));
-        // `--sas on` with a file without a [sas] section: said once, before any run.
         let heli = Conditions {
             sas: study.sas,
             ..Conditions::default()

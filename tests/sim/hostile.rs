@@ -125,53 +125,63 @@ fn rating_keeps_a_whole_last_row_that_lacks_its_newline() {
     assert_eq!(r.ratings().len(), 1);
 }
 
-/// A file being written holds its writer's lock: a rating given meanwhile, or a --force run
-/// onto the same name, is refused and leaves the bytes as they are (before the lock, the
-/// rating could cut what the writer added between its read and its truncation, and the
-/// --force run emptied the other run's `.partial`). The lock here is the test's own, as a
-/// recording writer takes it.
+/// A file being written holds its writer's lock, from its creation until it is renamed into
+/// place: a rating given meanwhile (of the `.partial`, or of the name it will replace), or a
+/// --force run onto the same name, is refused and leaves the bytes as they are. Before the
+/// lock, the rating could cut what the writer added between its read and its truncation, a
+/// rating of the name was silently lost with the file the run replaced, and the --force run
+/// emptied the other run's `.partial`. The writer is a real `simulate --realtime`.
 #[test]
 fn a_file_being_recorded_is_neither_rated_nor_overwritten() {
     let d = Scratch::new("locked");
     let run = d.join("run.csv");
     assert!(simulate(&run, &[]).0);
     let before = std::fs::read(&run).expect("read");
-    let writer = std::fs::OpenOptions::new()
-        .append(true)
-        .open(&run)
-        .expect("open");
-    writer.lock().expect("lock");
+    // A second run recording over the same name, in real time (about 6 s).
+    let mut writer = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+        .args([
+            "simulate",
+            "--duration",
+            "6",
+            "--realtime",
+            "--force",
+            "--out",
+            s(&run),
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn");
+    let partial = d.join("run.csv.partial");
+    let t0 = std::time::Instant::now();
+    while std::fs::metadata(&partial).map_or(true, |m| m.len() == 0) {
+        assert!(t0.elapsed().as_secs() < 30, "the writer never started");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
     let (ok, _, err) = rotorsim(&["rate", s(&run), "--scale", "iai", "--value", "4"]);
-    assert!(!ok, "rated a file being written");
+    assert!(!ok, "rated a name being recorded over");
     assert!(
-        err.contains("run.csv") && err.contains("recording into it now"),
+        err.contains("run.csv.partial") && err.contains("recording over it"),
         "{err}"
     );
     assert_eq!(std::fs::read(&run).expect("read"), before);
-    // Another run forced onto a name whose .partial is being written.
-    let partial = d.join("next.csv.partial");
-    std::fs::write(&partial, "another run's rows\n").expect("write");
-    let other = std::fs::OpenOptions::new()
-        .append(true)
-        .open(&partial)
-        .expect("open");
-    other.lock().expect("lock");
-    let (ok, _, err) = simulate(&d.join("next.csv"), &["--force"]);
+    let (ok, _, err) = rotorsim(&["rate", s(&partial), "--scale", "iai", "--value", "4"]);
+    assert!(!ok, "rated a file being written");
+    assert!(err.contains("recording into it now"), "{err}");
+    let (ok, _, err) = simulate(&run, &["--force"]);
     assert!(!ok, "forced over a .partial being written");
     assert!(
-        err.contains("next.csv.partial") && err.contains("being written"),
+        err.contains("run.csv.partial") && err.contains("being written"),
         "{err}"
     );
-    assert_eq!(
-        std::fs::read_to_string(&partial).expect("kept"),
-        "another run's rows\n"
-    );
-    // Once the writers are gone, both go through.
-    drop((writer, other));
+    let status = writer.wait().expect("wait");
+    assert!(status.success(), "the writer was disturbed");
+    // The writer's run is whole, and now it can be rated.
+    let r = Recording::read(&run).expect("reads");
+    assert!(r.incomplete().is_none() && r.ratings().is_empty());
     let (ok, _, err) = rotorsim(&["rate", s(&run), "--scale", "iai", "--value", "4"]);
     assert!(ok, "{err}");
     assert_eq!(Recording::read(&run).expect("reads").ratings().len(), 1);
-    assert!(simulate(&d.join("next.csv"), &["--force"]).0);
 }
 
 // --- 2. Silent wrong results --------------------------------------------------------------

@@ -283,14 +283,49 @@ fn a_study_flies_with_the_sas_its_file_or_the_command_sets() {
         rows.push(fields.join(","));
     }
     assert_ne!(rows[0], rows[1], "the SAS changed nothing in the run");
-    // --sas on with a parameter file that has no [sas]: refused once, before any run.
+    // The SAS on (by the study file, or by --sas on over a study that does not set it) with
+    // a parameter file that has no [sas]: refused once, before any run, naming who set it.
     let cfg = d.join("no-sas.toml");
     let bundled = rotorsim::model::UH60A_TOML;
     let cut = bundled.find("[sas]").expect("[sas] section");
     let rest = &bundled[cut + 5..];
     let next = rest.find("\n[").map_or(bundled.len(), |i| cut + 5 + i + 1);
     std::fs::write(&cfg, format!("{}{}", &bundled[..cut], &bundled[next..])).expect("write");
-    let out = d.join("out-none");
+    let plain = d.join("plain.toml");
+    std::fs::write(
+        &plain,
+        "[study]\nname = \"plain\"\ncourse = \"vertical-remask\"\nruns = 1\nseed = 5\n",
+    )
+    .expect("write study");
+    for (file, extra, who) in [
+        (&study, None, "[study] sas = \"on\" in"),
+        (&plain, Some("on"), "--sas on"),
+    ] {
+        let out = d.join("out-none");
+        let mut args = vec![
+            "batch",
+            file.to_str().expect("path"),
+            "--config",
+            cfg.to_str().expect("path"),
+            "--out",
+            out.to_str().expect("path"),
+        ];
+        if let Some(s) = extra {
+            args.extend(["--sas", s]);
+        }
+        let (ok, _, stderr) = rotorsim(&args);
+        assert!(!ok, "a SAS study without [sas] flew");
+        assert!(
+            stderr.contains("no-sas.toml")
+                && stderr.contains("[sas]")
+                && stderr.contains(who)
+                && !stderr.contains("panicked"),
+            "{stderr}"
+        );
+        assert!(!out.join("run-000.csv").exists(), "a run started");
+    }
+    // --sas off flies it.
+    let out = d.join("out-off-nosas");
     let (ok, _, stderr) = rotorsim(&[
         "batch",
         study.to_str().expect("path"),
@@ -298,11 +333,8 @@ fn a_study_flies_with_the_sas_its_file_or_the_command_sets() {
         cfg.to_str().expect("path"),
         "--out",
         out.to_str().expect("path"),
+        "--sas",
+        "off",
     ]);
-    assert!(!ok, "a SAS study without [sas] flew");
-    assert!(
-        stderr.contains("[sas]") && !stderr.contains("panicked"),
-        "{stderr}"
-    );
-    assert!(!out.join("run-000.csv").exists(), "a run started");
+    assert!(ok, "{stderr}");
 }
