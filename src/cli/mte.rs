@@ -29,6 +29,15 @@ pub struct AutopilotArgs {
     /// Replace an existing output file.
     #[arg(long)]
     pub force: bool,
+    /// The scripted pilot's loop gains, times this (0.1 to 3; a study's `pilot_gain_scale`).
+    /// With the UH-60A SAS on, the bundled gains are at their damping margin: 1.3 to 2.0
+    /// fly the bundled remask adequately (README, Studies).
+    #[arg(long, default_value_t = 1.0)]
+    pub pilot_gain_scale: f64,
+    /// The scripted pilot's route speeds and climb rates, times this (0.1 to 3; a study's
+    /// `pilot_speed_scale`).
+    #[arg(long, default_value_t = 1.0)]
+    pub pilot_speed_scale: f64,
     #[command(flatten)]
     pub turbulence: TurbulenceOptions,
     #[command(flatten)]
@@ -50,6 +59,12 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         .map_err(anyhow::Error::msg)?;
     range("--max-duration-s", a.max_duration_s, (0.0, 1e5), true, "s")
         .map_err(anyhow::Error::msg)?;
+    for (name, v) in [
+        ("--pilot-gain-scale", a.pilot_gain_scale),
+        ("--pilot-speed-scale", a.pilot_speed_scale),
+    ] {
+        range(name, v, (0.1, 3.0), false, "").map_err(anyhow::Error::msg)?;
+    }
     let heli = a.model.helicopter()?;
     let field = a
         .model
@@ -63,6 +78,14 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         .model
         .recording_meta(DEFAULT_DT, "none", &start, "autopilot", field)?;
     a.turbulence.record(&mut meta);
+    for (k, v) in [
+        ("pilot_speed_scale", a.pilot_speed_scale),
+        ("pilot_gain_scale", a.pilot_gain_scale),
+    ] {
+        if v != 1.0 {
+            meta.extra.push((k.into(), v.to_string()));
+        }
+    }
     check_size(
         a.max_duration_s + 30.0,
         DEFAULT_DT,
@@ -74,7 +97,14 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     scenario.field_elevation_m = field;
     let mut session = Session::new(heli, scenario, StartCondition::Hover)?;
     let reference = session.start().reference;
-    let pilot = ScriptedPilot::route(&course, a.start_hover_s, session.model(), reference);
+    let pilot = ScriptedPilot::route_with(
+        &course,
+        a.start_hover_s,
+        session.model(),
+        reference,
+        rotorsim::pilot::autopilot::AutopilotGains::uh60a().scaled(a.pilot_gain_scale),
+        a.pilot_speed_scale,
+    );
     session = session.with_pilot(pilot);
     session = session.with_turbulence(a.turbulence.dryden());
     // Streams first: a bad URL must fail before the recording is reserved.

@@ -52,8 +52,13 @@ pub fn check_range(
         return Ok(());
     }
     let open = if lo_open { "(" } else { "[" };
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
     Err(format!(
-        "{option} must be within {open}{lo}, {hi}] {unit}, got {}",
+        "{option} must be within {open}{lo}, {hi}]{unit}, got {}",
         readable(value)
     ))
 }

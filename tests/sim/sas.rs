@@ -344,3 +344,48 @@ fn the_fade_stops_at_its_ends() {
         assert!((moved - DT / 2.0).abs() < 1e-12, "{kt} kt: {moved}");
     }
 }
+
+/// The scripted remask with the SAS on (README, Studies): at the bundled pilot gains the
+/// lateral loop is at its damping margin and the completion time is not adequate (61.2 s
+/// measured); `--pilot-gain-scale 1.6` flies it adequately (25.4 s). Both ways the recording
+/// says what was flown. A scale outside 0.1..3 is refused, naming the option.
+#[test]
+fn the_scripted_remask_with_the_sas_needs_more_pilot_gain() {
+    let d = Scratch::new("sas-remask");
+    let mut results = Vec::new();
+    for g in ["1.0", "1.6"] {
+        let out = d.join(format!("remask-{g}.csv"));
+        let (ok, stdout, err) = rotorsim(&[
+            "autopilot",
+            "--sas",
+            "on",
+            "--pilot-gain-scale",
+            g,
+            "--out",
+            out.to_str().expect("utf8"),
+        ]);
+        assert!(ok, "{err}");
+        let text = std::fs::read_to_string(&out).expect("recording");
+        assert!(text.contains("# sas = on\n"), "SAS in the metadata");
+        assert_eq!(text.contains("# pilot_gain_scale = 1.6\n"), g == "1.6");
+        results.push(
+            stdout
+                .lines()
+                .find(|l| l.starts_with("overall:"))
+                .expect("overall")
+                .to_string(),
+        );
+    }
+    assert_eq!(results, ["overall: not_adequate", "overall: adequate"]);
+    let (ok, _, err) = rotorsim(&[
+        "autopilot",
+        "--pilot-gain-scale",
+        "5",
+        "--out",
+        d.join("x.csv").to_str().expect("utf8"),
+    ]);
+    assert!(
+        !ok && err.contains("--pilot-gain-scale must be within [0.1, 3], got 5"),
+        "{err}"
+    );
+}
