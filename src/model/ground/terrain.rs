@@ -240,9 +240,11 @@ impl ContactWorld {
 
     /// Cells covering north `n0..n1`, east `e0..e1` (clamped to the grid).
     fn cell_range(&self, n0: f64, n1: f64, e0: f64, e1: f64) -> ([usize; 2], [usize; 2]) {
+        // `max(0.0) as usize` is `floor().max(0.0) as usize` for every f64 (the cast
+        // truncates, which is the floor from 0 up; below 0 both give 0, and NaN gives 0),
+        // without the libm `floor` call: 1,000 instructions a step in the airfield.
         let c = |v: f64, i: usize| {
-            (((v - self.grid_origin[i]) / GRID_CELL_M).floor().max(0.0) as usize)
-                .min(self.grid_size[i] - 1)
+            (((v - self.grid_origin[i]) / GRID_CELL_M).max(0.0) as usize).min(self.grid_size[i] - 1)
         };
         ([c(n0, 0), c(e0, 1)], [c(n1, 0), c(e1, 1)])
     }
@@ -463,6 +465,33 @@ impl Ground for ContactWorld {
 
 #[cfg(test)]
 mod tests {
+
+    /// `cell_range`'s cast without `floor`: the same cell for every value, NaN and the
+    /// infinities included.
+    #[test]
+    fn a_truncating_cast_from_zero_up_is_the_floor() {
+        let mut xs = vec![
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -0.0,
+            0.0,
+            -1e-300,
+            1e-300,
+            -0.5,
+            0.5,
+            0.999_999_999_999_999_9,
+            1.0,
+            4095.999_999,
+            1e20,
+            -1e20,
+        ];
+        xs.extend((-2000..2000).map(|k| k as f64 * 0.137));
+        for x in xs {
+            assert_eq!(x.max(0.0) as usize, x.floor().max(0.0) as usize, "{x}");
+        }
+    }
+
     use super::*;
 
     #[test]
