@@ -60,25 +60,37 @@ impl BatchArgs {
         // A bad file is bad input, not a failure of every run: refuse it before any run.
         let params = crate::model::HelicopterParams::from_toml_str(&config.text, &config.name)?;
         // Every run's SAS setting, resolved here so that summary.csv says which it was:
-        // --sas, else the study's, else the parameter file's.
+        // --sas, else the study's fixed one, else drawn per run from [vary] sas, else the
+        // parameter file's.
         let file_sas = match params.sas.as_ref() {
             Some(s) if s.enabled => SasSwitch::On,
             _ => SasSwitch::Off,
         };
-        let sas = self.sas.or(study.sas).unwrap_or(file_sas);
+        let fixed = self.sas.or(study.sas);
+        let varied = &study.file.vary.sas;
+        let drawn = fixed.is_none() && !varied.is_empty();
+        let sas = (!drawn).then(|| fixed.unwrap_or(file_sas));
+        let may_be_on = sas == Some(SasSwitch::On) || (drawn && varied.contains(&SasSwitch::On));
         anyhow::ensure!(
-            sas == SasSwitch::Off || params.sas.is_some(),
+            !may_be_on || params.sas.is_some(),
             "{}: the study flies with the SAS on ({}), but it has no [sas] section with the SAS constants: copy the one of the bundled assets/helicopters/uh60a.toml, or fly the study with --sas off",
             config.name,
             if self.sas.is_some() {
                 "--sas on".to_string()
+            } else if drawn {
+                format!("[vary] sas in {}", study.path)
             } else {
                 format!("[study] sas = \"on\" in {}", study.path)
             }
         );
-        let study = study.with_sas(Some(sas));
+        let study = study.with_sas(sas);
+        // The largest recording a run can write: with the SAS's columns if any run has them.
         let heli = Conditions {
-            sas: study.sas,
+            sas: Some(if may_be_on {
+                SasSwitch::On
+            } else {
+                SasSwitch::Off
+            }),
             ..Conditions::default()
         }
         .helicopter(&config)?;

@@ -111,6 +111,10 @@ pub struct Vary {
     pub pilot_speed_scale: Option<Range>,
     /// The scripted pilot's loop gains, times this.
     pub pilot_gain_scale: Option<Range>,
+    /// The UH-60A SAS, one setting drawn per run (`["on", "off"]`: an A/B study). Not with
+    /// `[study] sas`; `batch --sas` overrides it.
+    #[serde(default)]
+    pub sas: Vec<SasSwitch>,
 }
 
 /// A study that cannot be run, naming the file and field.
@@ -133,7 +137,8 @@ pub struct Study {
     /// Where it was loaded from.
     pub path: String,
     /// The SAS setting every run flies with: the file's `[study] sas`, or what
-    /// [`Study::with_sas`] set; `None`: the parameter file's.
+    /// [`Study::with_sas`] set; `None`: drawn per run from `[vary] sas`, else the parameter
+    /// file's.
     pub sas: Option<SasSwitch>,
     turbulence: Vec<Option<Intensity>>,
 }
@@ -232,6 +237,12 @@ impl Study {
                 )));
             }
         }
+        if s.sas.is_some() && !v.sas.is_empty() {
+            return Err(err(
+                "[study] sas and [vary] sas both set: keep one (a fixed setting, or one drawn per run)"
+                    .into(),
+            ));
+        }
         let mut turbulence = Vec::new();
         for t in &v.turbulence {
             turbulence.push(match t.as_str() {
@@ -288,7 +299,7 @@ impl Study {
             let u = rng.uniform();
             r.map(|r| r.min + u * (r.max - r.min))
         };
-        let conditions = Conditions {
+        let mut conditions = Conditions {
             weight_kg: draw(v.weight_kg),
             density_altitude_ft: draw(v.density_altitude_ft),
             cg_fs_in: draw(v.cg_fs_in),
@@ -306,6 +317,12 @@ impl Study {
             self.turbulence[k]
         };
         let turbulence_seed = rng.next_u64() >> 1;
+        // Drawn after the others (so a study without the key draws as before), and always.
+        let u = rng.uniform();
+        if self.sas.is_none() && !v.sas.is_empty() {
+            let k = ((u * v.sas.len() as f64) as usize).min(v.sas.len() - 1);
+            conditions.sas = Some(v.sas[k]);
+        }
         RunSpec {
             index,
             turbulence,

@@ -211,6 +211,10 @@ fn bad_study_files_name_the_file_and_field() {
             "[study]\nname = \"x\"\ncourse = \"hover\"\nruns = 2\nseed = 1\nsas = \"maybe\"\n",
             "unknown variant `maybe`",
         ),
+        (
+            "[study]\nname = \"x\"\ncourse = \"hover\"\nruns = 2\nseed = 1\nsas = \"on\"\n[vary]\nsas = [\"on\", \"off\"]\n",
+            "[study] sas and [vary] sas both set",
+        ),
     ] {
         let f = d.join("bad.toml");
         std::fs::write(&f, text).expect("write");
@@ -337,4 +341,54 @@ fn a_study_flies_with_the_sas_its_file_or_the_command_sets() {
         "off",
     ]);
     assert!(ok, "{stderr}");
+}
+
+/// An A/B study: `[vary] sas = ["on", "off"]` draws the SAS per run (after every other draw, so
+/// a study without the key draws as before); each row's `sas` is its recording's, the draws do
+/// not depend on `--jobs`, and `--sas off` overrides the draw.
+#[test]
+fn a_study_can_draw_the_sas_per_run() {
+    let d = Scratch::new("study-sas-ab");
+    let study = d.join("ab.toml");
+    std::fs::write(
+        &study,
+        "[study]\nname = \"ab\"\ncourse = \"vertical-remask\"\nruns = 4\nseed = 11\n[vary]\nsas = [\"on\", \"off\"]\n",
+    )
+    .expect("write study");
+    let mut summaries = Vec::new();
+    for (jobs, extra) in [("1", None), ("2", None), ("2", Some("off"))] {
+        let out = d.join(format!("out-{jobs}-{}", extra.unwrap_or("drawn")));
+        let mut args = vec![
+            "batch",
+            study.to_str().expect("path"),
+            "--out",
+            out.to_str().expect("path"),
+            "--jobs",
+            jobs,
+        ];
+        if let Some(s) = extra {
+            args.extend(["--sas", s]);
+        }
+        let (ok, _, stderr) = rotorsim(&args);
+        assert!(ok, "{stderr}");
+        let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
+        let lines: Vec<&str> = summary.lines().collect();
+        let mut seen = Vec::new();
+        for (i, row) in lines[1..].iter().enumerate() {
+            let sas = column(lines[0], row, "sas").to_string();
+            let text = std::fs::read_to_string(out.join(format!("run-{i:03}.csv"))).expect("run");
+            assert_eq!(text.contains("# sas = on\n"), sas == "on", "run {i}");
+            seen.push(sas);
+        }
+        match extra {
+            // Seed 11 draws both settings (measured: on, on, off, on).
+            None => assert!(
+                seen.contains(&"on".into()) && seen.contains(&"off".into()),
+                "{seen:?}"
+            ),
+            Some(s) => assert!(seen.iter().all(|x| x == s), "{seen:?}"),
+        }
+        summaries.push(summary);
+    }
+    assert_eq!(summaries[0], summaries[1], "--jobs changed the draws");
 }
