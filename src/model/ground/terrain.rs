@@ -465,6 +465,7 @@ impl Ground for ContactWorld {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
 
     /// `cell_range`'s cast without `floor`: the same cell for every value, NaN and the
     /// infinities included.
@@ -491,8 +492,6 @@ mod tests {
             assert_eq!(x.max(0.0) as usize, x.floor().max(0.0) as usize, "{x}");
         }
     }
-
-    use super::*;
 
     #[test]
     fn a_sphere_on_flat_ground_and_on_a_box() {
