@@ -73,14 +73,20 @@ impl BatchArgs {
         let may_be_on = sas == Some(SasSwitch::On) || (drawn && varied.contains(&SasSwitch::On));
         anyhow::ensure!(
             !may_be_on || params.sas.is_some(),
-            "{}: the study flies with the SAS on ({}), but it has no [sas] section with the SAS constants: copy the one of the bundled assets/helicopters/uh60a.toml, or fly the study with --sas off",
+            "{}: {}, but it has no [sas] section with the SAS constants: copy the one of the bundled assets/helicopters/uh60a.toml, or fly the study with --sas off",
             config.name,
             if self.sas.is_some() {
-                "--sas on".to_string()
+                "the study flies with the SAS on (--sas on)".to_string()
             } else if drawn {
-                format!("[vary] sas in {}", study.path)
+                format!(
+                    "some of the study's runs may fly with the SAS on ([vary] sas in {}; or drop \"on\" from it)",
+                    study.path
+                )
             } else {
-                format!("[study] sas = \"on\" in {}", study.path)
+                format!(
+                    "the study flies with the SAS on ([study] sas = \"on\" in {})",
+                    study.path
+                )
             }
         );
         let study = study.with_sas(sas);

@@ -166,8 +166,14 @@ impl Study {
             file: name.to_string(),
             reason,
         };
-        let file: StudyFile =
-            toml::from_str(text).map_err(|e| err(format!("not a valid study file: {e}")))?;
+        let file: StudyFile = toml::from_str(text).map_err(|e| {
+            let hint = if e.to_string().contains("expected a sequence") {
+                " (a [vary] key is a list: turbulence = [\"light\"], sas = [\"on\", \"off\"]; a setting for every run goes in [study], e.g. sas = \"on\")"
+            } else {
+                ""
+            };
+            err(format!("not a valid study file: {e}{hint}"))
+        })?;
         let s = &file.study;
         if s.runs == 0 || s.runs > MAX_RUNS {
             return Err(err(format!(

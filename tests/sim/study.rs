@@ -20,6 +20,17 @@ pilot_speed_scale = { min = 0.9, max = 1.1 }
 pilot_gain_scale = { min = 0.95, max = 1.05 }
 "#;
 
+/// The bundled parameter file without its `[sas]` section, written in `d`.
+fn config_without_sas(d: &Scratch) -> std::path::PathBuf {
+    let cfg = d.join("no-sas.toml");
+    let bundled = rotorsim::model::UH60A_TOML;
+    let cut = bundled.find("[sas]").expect("[sas] section");
+    let rest = &bundled[cut + 5..];
+    let next = rest.find("\n[").map_or(bundled.len(), |i| cut + 5 + i + 1);
+    std::fs::write(&cfg, format!("{}{}", &bundled[..cut], &bundled[next..])).expect("write");
+    cfg
+}
+
 fn column<'a>(header: &'a str, row: &'a str, name: &str) -> &'a str {
     let i = header
         .split(',')
@@ -215,6 +226,10 @@ fn bad_study_files_name_the_file_and_field() {
             "[study]\nname = \"x\"\ncourse = \"hover\"\nruns = 2\nseed = 1\nsas = \"on\"\n[vary]\nsas = [\"on\", \"off\"]\n",
             "[study] sas and [vary] sas both set",
         ),
+        (
+            "[study]\nname = \"x\"\ncourse = \"hover\"\nruns = 2\nseed = 1\n[vary]\nsas = \"on\"\n",
+            "a [vary] key is a list",
+        ),
     ] {
         let f = d.join("bad.toml");
         std::fs::write(&f, text).expect("write");
@@ -289,12 +304,7 @@ fn a_study_flies_with_the_sas_its_file_or_the_command_sets() {
     assert_ne!(rows[0], rows[1], "the SAS changed nothing in the run");
     // The SAS on (by the study file, or by --sas on over a study that does not set it) with
     // a parameter file that has no [sas]: refused once, before any run, naming who set it.
-    let cfg = d.join("no-sas.toml");
-    let bundled = rotorsim::model::UH60A_TOML;
-    let cut = bundled.find("[sas]").expect("[sas] section");
-    let rest = &bundled[cut + 5..];
-    let next = rest.find("\n[").map_or(bundled.len(), |i| cut + 5 + i + 1);
-    std::fs::write(&cfg, format!("{}{}", &bundled[..cut], &bundled[next..])).expect("write");
+    let cfg = config_without_sas(&d);
     let plain = d.join("plain.toml");
     std::fs::write(
         &plain,
@@ -391,4 +401,55 @@ fn a_study_can_draw_the_sas_per_run() {
         summaries.push(summary);
     }
     assert_eq!(summaries[0], summaries[1], "--jobs changed the draws");
+    // The same study without the key draws the same conditions, turbulence seeds and pilots
+    // (every column before `sas`): the SAS's draw comes after them.
+    let plain = d.join("plain.toml");
+    std::fs::write(
+        &plain,
+        "[study]\nname = \"ab\"\ncourse = \"vertical-remask\"\nruns = 4\nseed = 11\n[vary]\nturbulence = [\"none\", \"light\"]\nweight_kg = { min = 7000.0, max = 7600.0 }\n",
+    )
+    .expect("write study");
+    std::fs::write(
+        &study,
+        "[study]\nname = \"ab\"\ncourse = \"vertical-remask\"\nruns = 4\nseed = 11\n[vary]\nturbulence = [\"none\", \"light\"]\nweight_kg = { min = 7000.0, max = 7600.0 }\nsas = [\"on\", \"off\"]\n",
+    )
+    .expect("write study");
+    let mut drawn = Vec::new();
+    for (f, name) in [(&plain, "plain"), (&study, "ab")] {
+        let out = d.join(format!("draws-{name}"));
+        let (ok, _, stderr) = rotorsim(&[
+            "batch",
+            f.to_str().expect("path"),
+            "--out",
+            out.to_str().expect("path"),
+        ]);
+        assert!(ok, "{stderr}");
+        let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
+        let header = summary.lines().next().expect("header").to_string();
+        let k = header.split(',').position(|h| h == "sas").expect("sas");
+        drawn.push(
+            summary
+                .lines()
+                .map(|l| l.split(',').take(k).collect::<Vec<_>>().join(","))
+                .collect::<Vec<_>>(),
+        );
+    }
+    assert_eq!(drawn[0], drawn[1], "the SAS's draw moved the others");
+    // A drawn "on" with a parameter file without [sas]: refused before any run, naming the key.
+    let cfg = config_without_sas(&d);
+    let out = d.join("out-nosas");
+    let (ok, _, stderr) = rotorsim(&[
+        "batch",
+        study.to_str().expect("path"),
+        "--config",
+        cfg.to_str().expect("path"),
+        "--out",
+        out.to_str().expect("path"),
+    ]);
+    assert!(!ok, "an A/B study without [sas] flew");
+    assert!(
+        stderr.contains("no-sas.toml") && stderr.contains("[vary] sas") && stderr.contains("[sas]"),
+        "{stderr}"
+    );
+    assert!(!out.join("run-000.csv").exists(), "a run started");
 }

@@ -242,7 +242,7 @@ impl ContactWorld {
     fn cell_range(&self, n0: f64, n1: f64, e0: f64, e1: f64) -> ([usize; 2], [usize; 2]) {
         // `max(0.0) as usize` is `floor().max(0.0) as usize` for every f64 (the cast
         // truncates, which is the floor from 0 up; below 0 both give 0, and NaN gives 0),
-        // without the libm `floor` call: 1,000 instructions a step in the airfield.
+        // without the libm `floor` call: about 1,300 instructions a step in the airfield.
         let c = |v: f64, i: usize| {
             (((v - self.grid_origin[i]) / GRID_CELL_M).max(0.0) as usize).min(self.grid_size[i] - 1)
         };
@@ -467,29 +467,42 @@ impl Ground for ContactWorld {
 mod tests {
     use super::*;
 
-    /// `cell_range`'s cast without `floor`: the same cell for every value, NaN and the
-    /// infinities included.
+    /// `cell_range` casts where it took `floor` (the libm call was about 1,300 instructions a
+    /// step in the airfield): the same cells as the floor-based formula for points before the
+    /// grid's origin, on a cell's edge and just below it, inside, past its end, and for NaN and
+    /// the infinities.
     #[test]
-    fn a_truncating_cast_from_zero_up_is_the_floor() {
-        let mut xs = vec![
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            -0.0,
+    fn cell_range_finds_the_cells_the_floor_did() {
+        let w = ContactWorld::new(
             0.0,
-            -1e-300,
-            1e-300,
-            -0.5,
-            0.5,
-            0.999_999_999_999_999_9,
-            1.0,
-            4_095.999_999,
-            1e20,
-            -1e20,
-        ];
-        xs.extend((-2000..2000).map(|k| k as f64 * 0.137));
-        for x in xs {
-            assert_eq!(x.max(0.0) as usize, x.floor().max(0.0) as usize, "{x}");
+            vec![
+                Obstacle::box_on_ground("a", [0.0, 0.0], 0.0, [4.0, 4.0, 2.0], 0.3),
+                Obstacle::box_on_ground("b", [160.0, 130.0], 0.0, [4.0, 4.0, 2.0], 0.3),
+            ],
+        );
+        let floor_cell = |v: f64, i: usize| {
+            (((v - w.grid_origin[i]) / GRID_CELL_M).floor().max(0.0) as usize)
+                .min(w.grid_size[i] - 1)
+        };
+        let edge = |i: usize, k: f64| w.grid_origin[i] + k * GRID_CELL_M;
+        let mut vs = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1e300, 1e300];
+        for i in 0..2 {
+            for k in [-3.0, -1.0, -0.5, 0.0, 1.0, 2.0, 7.0, 1e3] {
+                let e = edge(i, k);
+                vs.extend([e, e.next_down(), e.next_up(), e + 0.37 * GRID_CELL_M]);
+            }
+        }
+        assert!(
+            w.grid_size[0] > 2 && w.grid_size[1] > 2,
+            "{:?}",
+            w.grid_size
+        );
+        for &n in &vs {
+            for &e in &vs {
+                let (c0, c1) = w.cell_range(n, n, e, e);
+                assert_eq!(c0, [floor_cell(n, 0), floor_cell(e, 1)], "{n} {e}");
+                assert_eq!(c1, c0);
+            }
         }
     }
 
