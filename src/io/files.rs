@@ -195,9 +195,7 @@ impl Output {
                 path: target.display().to_string(),
             });
         }
-        let mut name = target.file_name().unwrap_or_default().to_os_string();
-        name.push(".partial");
-        let partial = target.with_file_name(name);
+        let partial = partial_path(target);
         // Never over an earlier `.partial` (a crashed run's data, or a run writing now)
         // unless forced.
         let mut open = std::fs::OpenOptions::new();
@@ -302,6 +300,14 @@ impl Output {
             let _ = std::fs::remove_file(&self.partial);
         }
     }
+}
+
+/// Where [`Output::create`] writes `target` until it is renamed into place: `NAME.partial`
+/// beside it.
+pub fn partial_path(target: &Path) -> PathBuf {
+    let mut name = target.file_name().unwrap_or_default().to_os_string();
+    name.push(".partial");
+    target.with_file_name(name)
 }
 
 /// Takes an exclusive advisory lock on `file` without waiting: `false` when another open

@@ -1362,9 +1362,7 @@ pub fn append_rating(
     }
     // A run re-recording this name (--force) writes NAME.partial and renames it over this
     // file when it ends: a rating here would go with the file it replaces.
-    let mut name = path.file_name().unwrap_or_default().to_os_string();
-    name.push(".partial");
-    let partial = path.with_file_name(name);
+    let partial = crate::io::files::partial_path(path);
     if let Ok(p) = std::fs::File::open(&partial)
         && !crate::io::files::lock_exclusive(&p)
     {

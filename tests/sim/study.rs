@@ -4,6 +4,8 @@
 //!
 //! No tolerances: the summaries are compared byte for byte, the scores value for value.
 
+use std::path::Path;
+
 use crate::common::{Scratch, rotorsim};
 
 /// A three-run study of the bundled remask, turbulence and pilot varied.
@@ -31,6 +33,18 @@ fn config_without_sas(d: &Scratch) -> std::path::PathBuf {
     cfg
 }
 
+/// `rotorsim batch STUDY --out OUT EXTRA…`.
+fn batch(study: &Path, out: &Path, extra: &[&str]) -> (bool, String, String) {
+    let mut args = vec![
+        "batch",
+        study.to_str().expect("path"),
+        "--out",
+        out.to_str().expect("path"),
+    ];
+    args.extend_from_slice(extra);
+    rotorsim(&args)
+}
+
 fn column<'a>(header: &'a str, row: &'a str, name: &str) -> &'a str {
     let i = header
         .split(',')
@@ -47,14 +61,7 @@ fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_sc
     let mut summaries = Vec::new();
     for jobs in ["1", "2"] {
         let out = d.join(format!("jobs{jobs}"));
-        let (ok, stdout, stderr) = rotorsim(&[
-            "batch",
-            study.to_str().expect("path"),
-            "--out",
-            out.to_str().expect("path"),
-            "--jobs",
-            jobs,
-        ]);
+        let (ok, stdout, stderr) = batch(&study, &out, &["--jobs", jobs]);
         assert!(ok, "{stderr}");
         assert!(stdout.contains("3 runs of 'vertical-remask'"), "{stdout}");
         // Off a terminal: whole lines, never a carriage return.
@@ -67,14 +74,7 @@ fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_sc
     assert_eq!(summaries[0], summaries[1], "--jobs changed the results");
     // A run's draws are its own: the first two runs of a 2-run study are these two rows.
     let prefix = d.join("runs2");
-    let (ok, _, stderr) = rotorsim(&[
-        "batch",
-        study.to_str().expect("path"),
-        "--out",
-        prefix.to_str().expect("path"),
-        "--runs",
-        "2",
-    ]);
+    let (ok, _, stderr) = batch(&study, &prefix, &["--runs", "2"]);
     assert!(ok, "{stderr}");
     let two = std::fs::read_to_string(prefix.join("summary.csv")).expect("summary");
     assert!(summaries[0].starts_with(&two), "{two}");
@@ -138,12 +138,7 @@ fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_sc
     assert!(interior >= 4 * 3 * 5, "{interior} marker-interior pixels");
 
     // An earlier study is never replaced unasked.
-    let (ok, _, err) = rotorsim(&[
-        "batch",
-        study.to_str().expect("path"),
-        "--out",
-        d.join("jobs1").to_str().expect("path"),
-    ]);
+    let (ok, _, err) = batch(&study, &d.join("jobs1"), &[]);
     assert!(
         !ok && err.contains("(summary.csv and 3 run-NNN.csv recordings)")
             && err.contains("--force"),
@@ -167,13 +162,7 @@ fn a_run_that_cannot_fly_is_a_row_with_its_error() {
     let (ok, _, stderr) = rotorsim(&["batch", "--out", out.to_str().expect("path"), "--runs", "2"]);
     assert!(ok, "{stderr}");
     assert!(out.join("run-000.csv").exists() && out.join("run-001.csv").exists());
-    let (ok, stdout, stderr) = rotorsim(&[
-        "batch",
-        study.to_str().expect("path"),
-        "--out",
-        out.to_str().expect("path"),
-        "--force",
-    ]);
+    let (ok, stdout, stderr) = batch(&study, &out, &["--force"]);
     assert!(ok, "a failing run does not abort the study: {stderr}");
     assert!(stdout.contains("failed 2"), "{stdout}");
     assert!(!out.join("run-000.csv").exists() && !out.join("run-001.csv").exists());
@@ -233,12 +222,7 @@ fn bad_study_files_name_the_file_and_field() {
     ] {
         let f = d.join("bad.toml");
         std::fs::write(&f, text).expect("write");
-        let (ok, _, err) = rotorsim(&[
-            "batch",
-            f.to_str().expect("path"),
-            "--out",
-            d.join("out").to_str().expect("path"),
-        ]);
+        let (ok, _, err) = batch(&f, &d.join("out"), &[]);
         assert!(!ok, "accepted: {text}");
         assert!(
             err.contains("bad.toml") && err.contains(expect),
@@ -263,16 +247,8 @@ fn a_study_flies_with_the_sas_its_file_or_the_command_sets() {
     let mut rows = Vec::new();
     for (extra, expect) in [(None, "on"), (Some("off"), "off")] {
         let out = d.join(format!("out-{expect}"));
-        let mut args = vec![
-            "batch",
-            study.to_str().expect("path"),
-            "--out",
-            out.to_str().expect("path"),
-        ];
-        if let Some(s) = extra {
-            args.extend(["--sas", s]);
-        }
-        let (ok, _, stderr) = rotorsim(&args);
+        let sas: Vec<&str> = extra.map(|s| ["--sas", s]).into_iter().flatten().collect();
+        let (ok, _, stderr) = batch(&study, &out, &sas);
         assert!(ok, "{stderr}");
         let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
         let lines: Vec<&str> = summary.lines().collect();
@@ -316,18 +292,9 @@ fn a_study_flies_with_the_sas_its_file_or_the_command_sets() {
         (&plain, Some("on"), "--sas on"),
     ] {
         let out = d.join("out-none");
-        let mut args = vec![
-            "batch",
-            file.to_str().expect("path"),
-            "--config",
-            cfg.to_str().expect("path"),
-            "--out",
-            out.to_str().expect("path"),
-        ];
-        if let Some(s) = extra {
-            args.extend(["--sas", s]);
-        }
-        let (ok, _, stderr) = rotorsim(&args);
+        let mut args = vec!["--config", cfg.to_str().expect("path")];
+        args.extend(extra.map(|s| ["--sas", s]).into_iter().flatten());
+        let (ok, _, stderr) = batch(file, &out, &args);
         assert!(!ok, "a SAS study without [sas] flew");
         assert!(
             stderr.contains("no-sas.toml")
@@ -340,16 +307,11 @@ fn a_study_flies_with_the_sas_its_file_or_the_command_sets() {
     }
     // --sas off flies it.
     let out = d.join("out-off-nosas");
-    let (ok, _, stderr) = rotorsim(&[
-        "batch",
-        study.to_str().expect("path"),
-        "--config",
-        cfg.to_str().expect("path"),
-        "--out",
-        out.to_str().expect("path"),
-        "--sas",
-        "off",
-    ]);
+    let (ok, _, stderr) = batch(
+        &study,
+        &out,
+        &["--config", cfg.to_str().expect("path"), "--sas", "off"],
+    );
     assert!(ok, "{stderr}");
 }
 
@@ -368,18 +330,9 @@ fn a_study_can_draw_the_sas_per_run() {
     let mut summaries = Vec::new();
     for (jobs, extra) in [("1", None), ("2", None), ("2", Some("off"))] {
         let out = d.join(format!("out-{jobs}-{}", extra.unwrap_or("drawn")));
-        let mut args = vec![
-            "batch",
-            study.to_str().expect("path"),
-            "--out",
-            out.to_str().expect("path"),
-            "--jobs",
-            jobs,
-        ];
-        if let Some(s) = extra {
-            args.extend(["--sas", s]);
-        }
-        let (ok, _, stderr) = rotorsim(&args);
+        let mut args = vec!["--jobs", jobs];
+        args.extend(extra.map(|s| ["--sas", s]).into_iter().flatten());
+        let (ok, _, stderr) = batch(&study, &out, &args);
         assert!(ok, "{stderr}");
         let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
         let lines: Vec<&str> = summary.lines().collect();
@@ -417,12 +370,7 @@ fn a_study_can_draw_the_sas_per_run() {
     let mut drawn = Vec::new();
     for (f, name) in [(&plain, "plain"), (&study, "ab")] {
         let out = d.join(format!("draws-{name}"));
-        let (ok, _, stderr) = rotorsim(&[
-            "batch",
-            f.to_str().expect("path"),
-            "--out",
-            out.to_str().expect("path"),
-        ]);
+        let (ok, _, stderr) = batch(f, &out, &[]);
         assert!(ok, "{stderr}");
         let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
         let header = summary.lines().next().expect("header").to_string();
@@ -438,14 +386,7 @@ fn a_study_can_draw_the_sas_per_run() {
     // A drawn "on" with a parameter file without [sas]: refused before any run, naming the key.
     let cfg = config_without_sas(&d);
     let out = d.join("out-nosas");
-    let (ok, _, stderr) = rotorsim(&[
-        "batch",
-        study.to_str().expect("path"),
-        "--config",
-        cfg.to_str().expect("path"),
-        "--out",
-        out.to_str().expect("path"),
-    ]);
+    let (ok, _, stderr) = batch(&study, &out, &["--config", cfg.to_str().expect("path")]);
     assert!(!ok, "an A/B study without [sas] flew");
     assert!(
         stderr.contains("no-sas.toml") && stderr.contains("[vary] sas") && stderr.contains("[sas]"),
