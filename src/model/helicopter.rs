@@ -15,7 +15,7 @@ use super::gear::{ContactEvents, GearOutput, LandingGear};
 use super::loads::Loads;
 use super::main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 use super::params::{FlapModel, HelicopterParams, InflowModel, RotorSpeedModel, ServoModel};
-use super::sas::SasSensors;
+use super::sas::{SAS_STATE_LEN, SasSensors};
 use super::state::{
     ROTOR_STATE_LEN, ROTOR_STATE_OFFSET, RotorStates, STATE_LEN, SasStates, State, StateVector,
 };
@@ -908,62 +908,59 @@ impl Helicopter {
             events: ContactEvents::default(),
         };
         // A stage at the start's altitude (to the bit) reuses its air: the ISA is a pure
-        // function of the altitude, so these are the same numbers. `sas_state`: the stage's
-        // SAS states (only with the SAS engaged; otherwise the start's stand).
-        // The stages' states are written into the output's state (a copy of the start's), which
-        // the end of the step overwrites: no copy of a state per stage.
-        let s = &mut out.state;
-        let mut eval_stage = |k: &StateVector, sas_state: Option<&SasStates>, h: f64| -> Stage {
-            let mut x = x0;
-            for i in 0..n {
-                x[i] += h * k[i];
-            }
-            s.set_vector(&x);
-            s.time = state.time + h;
-            if let Some(z) = sas_state {
-                s.sas = *z;
-            }
-            let a = air_altitude(s, env);
-            let air = if a == altitude {
-                air
-            } else {
-                atmosphere::isa(a)
+        // function of the altitude, so these are the same numbers. The stages' states are
+        // written into the output's state `s` (a copy of the start's), which the end of the
+        // step overwrites: no copy of a state per stage. With the SAS engaged, a stage's SAS
+        // states are the start's plus h times the rates `ks`, written there too; without it
+        // the start's stand.
+        let eval_stage =
+            |s: &mut State, k: &StateVector, ks: Option<&SasStates>, h: f64| -> Stage {
+                let mut x = x0;
+                for i in 0..n {
+                    x[i] += h * k[i];
+                }
+                s.set_vector(&x);
+                s.time = state.time + h;
+                if let Some(ks) = ks {
+                    for ((z, z0), k) in s.sas.0.iter_mut().zip(&state.sas.0).zip(&ks.0) {
+                        *z = z0 + h * k;
+                    }
+                }
+                let a = air_altitude(s, env);
+                let air = if a == altitude {
+                    air
+                } else {
+                    atmosphere::isa(a)
+                };
+                self.stage_in(s, &u, env, air)
             };
-            self.stage_in(s, &u, env, air)
-        };
         let k1 = &out.at_start.derivative;
-        let (e2, e3, e4, sas_next) = match sas {
+        let s = &mut out.state;
+        let (e2, e3, e4) = match sas {
             None => {
-                let e2 = eval_stage(k1, None, 0.5 * dt);
-                let e3 = eval_stage(&e2.derivative, None, 0.5 * dt);
-                let e4 = eval_stage(&e3.derivative, None, dt);
-                (e2, e3, e4, None)
+                let e2 = eval_stage(s, k1, None, 0.5 * dt);
+                let e3 = eval_stage(s, &e2.derivative, None, 0.5 * dt);
+                let e4 = eval_stage(s, &e3.derivative, None, dt);
+                (e2, e3, e4)
             }
             Some(p) => {
-                // The SAS states by RK4 beside the vector, from each stage's sensors.
-                let at = |k: &SasStates, h: f64| {
-                    let mut z = state.sas;
-                    for (z, k) in z.0.iter_mut().zip(&k.0) {
-                        *z += h * k;
-                    }
-                    z
-                };
-                let ks1 = p.derivative(&state.sas, &out.at_start.sas_sensors);
-                let z2 = at(&ks1, 0.5 * dt);
-                let e2 = eval_stage(k1, Some(&z2), 0.5 * dt);
-                let ks2 = p.derivative(&z2, &e2.sas_sensors);
-                let z3 = at(&ks2, 0.5 * dt);
-                let e3 = eval_stage(&e2.derivative, Some(&z3), 0.5 * dt);
-                let ks3 = p.derivative(&z3, &e3.sas_sensors);
-                let z4 = at(&ks3, dt);
-                let e4 = eval_stage(&e3.derivative, Some(&z4), dt);
-                let ks4 = p.derivative(&z4, &e4.sas_sensors);
-                let mut next = state.sas;
-                for i in 0..next.0.len() {
-                    next.0[i] += dt / 6.0 * (ks1.0[i] + 2.0 * ks2.0[i] + 2.0 * ks3.0[i] + ks4.0[i]);
+                // The SAS states by RK4 beside the vector, from each stage's sensors; each
+                // stage's rates are taken at the SAS states the stage wrote into `s`.
+                let mut ks1 = SasStates::default();
+                let (mut ks2, mut ks3, mut ks4) = (ks1, ks1, ks1);
+                p.derivative_into(&state.sas, &out.at_start.sas_sensors, &mut ks1);
+                let e2 = eval_stage(s, k1, Some(&ks1), 0.5 * dt);
+                p.derivative_into(&s.sas, &e2.sas_sensors, &mut ks2);
+                let e3 = eval_stage(s, &e2.derivative, Some(&ks2), 0.5 * dt);
+                p.derivative_into(&s.sas, &e3.sas_sensors, &mut ks3);
+                let e4 = eval_stage(s, &e3.derivative, Some(&ks3), dt);
+                p.derivative_into(&s.sas, &e4.sas_sensors, &mut ks4);
+                for i in 0..SAS_STATE_LEN {
+                    s.sas.0[i] = state.sas.0[i]
+                        + dt / 6.0 * (ks1.0[i] + 2.0 * ks2.0[i] + 2.0 * ks3.0[i] + ks4.0[i]);
                 }
-                next.end_of_step();
-                (e2, e3, e4, Some(next))
+                s.sas.end_of_step();
+                (e2, e3, e4)
             }
         };
         let (k2, k3, k4) = (&e2.derivative, &e3.derivative, &e4.derivative);
@@ -972,10 +969,9 @@ impl Helicopter {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
         let next = &mut out.state;
-        next.set_vector(&x); // renormalises the quaternion
-        if let Some(z) = sas_next {
-            next.sas = z; // without the SAS, the start's (no stage wrote them)
-        }
+        // Renormalises the quaternion. The SAS states are the step's end already (without
+        // the SAS, the start's: no stage wrote them).
+        next.set_vector(&x);
         next.time = state.time + dt;
         next.lambda0_main = e4.lambda0_main;
         next.lambda0_tail = e4.lambda0_tail;

@@ -313,7 +313,7 @@ pub struct StickOffsets {
 /// (1/a2, a1/a2): the pass multiplies.
 struct Pass<'a, const STEADY: bool> {
     x: &'a [f64; SAS_STATE_LEN],
-    out: [f64; SAS_STATE_LEN],
+    out: &'a mut [f64; SAS_STATE_LEN],
 }
 
 impl<const STEADY: bool> Pass<'_, STEADY> {
@@ -419,23 +419,31 @@ impl SasParams {
 
     /// The state derivatives at `x` for what the SAS senses.
     pub fn derivative(&self, x: &SasStates, s: &SasSensors) -> SasStates {
+        let mut out = SasStates::default();
+        self.derivative_into(x, s, &mut out);
+        out
+    }
+
+    /// [`SasParams::derivative`] written into `out` (every element: the pass sets each state's
+    /// rate), where a step's stages keep it without a copy.
+    pub fn derivative_into(&self, x: &SasStates, s: &SasSensors, out: &mut SasStates) {
         let mut pass = Pass::<false> {
             x: &x.0,
-            out: [0.0; SAS_STATE_LEN],
+            out: &mut out.0,
         };
         self.run(&mut pass, s);
-        SasStates(pass.out)
     }
 
     /// The states at which every derivative vanishes for constant sensor readings `s` (a trim).
     pub fn steady(&self, s: &SasSensors) -> SasStates {
         let zero = [0.0; SAS_STATE_LEN];
+        let mut out = SasStates::default();
         let mut pass = Pass::<true> {
             x: &zero,
-            out: [0.0; SAS_STATE_LEN],
+            out: &mut out.0,
         };
         self.run(&mut pass, s);
-        SasStates(pass.out)
+        out
     }
 
     /// What the SAS actuators at `x` add to the pilot's controls.
@@ -548,6 +556,20 @@ mod tests {
                 assert!(v.abs() < 1e-9, "{}: {v} at {s:?}", SAS_STATE_NAMES[i]);
             }
         }
+    }
+
+    #[test]
+    fn derivative_into_writes_every_state_and_equals_derivative() {
+        // A step keeps each stage's rates in a reused buffer: a state the pass did not write
+        // would keep the buffer's old value (NaN here) instead of its rate.
+        let sas = bundled();
+        let s = sensors(1.0, -2.0, 3.0, 5.0, 0.7, 80.0);
+        let mut x = sas.steady(&sensors(0.5, 0.0, -1.0, 2.0, 0.1, 70.0));
+        x.0[FADE] = 0.5;
+        let mut out = SasStates([f64::NAN; SAS_STATE_LEN]);
+        sas.derivative_into(&x, &s, &mut out);
+        assert_eq!(out, sas.derivative(&x, &s));
+        assert!(out.0.iter().all(|v| v.is_finite()), "{out:?}");
     }
 
     #[test]
