@@ -946,18 +946,21 @@ impl Helicopter {
             Some(p) => {
                 // The SAS states by RK4 beside the vector, from each stage's sensors; each
                 // stage's rates are taken at the SAS states the stage wrote into `s`.
-                let mut ks1 = SasStates::default();
-                let (mut ks2, mut ks3, mut ks4) = (ks1, ks1, ks1);
-                p.derivative_into(&state.sas, &out.at_start.sas_sensors, &mut ks1);
-                let e2 = eval_stage(s, k1, Some(&ks1), 0.5 * dt);
-                p.derivative_into(&s.sas, &e2.sas_sensors, &mut ks2);
-                let e3 = eval_stage(s, &e2.derivative, Some(&ks2), 0.5 * dt);
-                p.derivative_into(&s.sas, &e3.sas_sensors, &mut ks3);
-                let e4 = eval_stage(s, &e3.derivative, Some(&ks3), dt);
-                p.derivative_into(&s.sas, &e4.sas_sensors, &mut ks4);
+                // `sum` accumulates k1 + 2 k2 + 2 k3 + k4 in that order (the same roundings
+                // as the sum written out), so one buffer `ks` serves every stage.
+                let mut ks = SasStates::default();
+                p.derivative_into(&state.sas, &out.at_start.sas_sensors, &mut ks);
+                let mut sum = ks;
+                let e2 = eval_stage(s, k1, Some(&ks), 0.5 * dt);
+                p.derivative_into(&s.sas, &e2.sas_sensors, &mut ks);
+                sum.0.iter_mut().zip(&ks.0).for_each(|(a, k)| *a += 2.0 * k);
+                let e3 = eval_stage(s, &e2.derivative, Some(&ks), 0.5 * dt);
+                p.derivative_into(&s.sas, &e3.sas_sensors, &mut ks);
+                sum.0.iter_mut().zip(&ks.0).for_each(|(a, k)| *a += 2.0 * k);
+                let e4 = eval_stage(s, &e3.derivative, Some(&ks), dt);
+                p.derivative_into(&s.sas, &e4.sas_sensors, &mut ks);
                 for i in 0..SAS_STATE_LEN {
-                    s.sas.0[i] = state.sas.0[i]
-                        + dt / 6.0 * (ks1.0[i] + 2.0 * ks2.0[i] + 2.0 * ks3.0[i] + ks4.0[i]);
+                    s.sas.0[i] = state.sas.0[i] + dt / 6.0 * (sum.0[i] + ks.0[i]);
                 }
                 s.sas.end_of_step();
                 (e2, e3, e4)
