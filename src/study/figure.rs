@@ -1,5 +1,7 @@
 //! The study's summary figure (pure): for each criterion, every run's worst value on a strip
-//! shaded by the criterion's desired and adequate regions, coloured by the run's rating.
+//! shaded by the criterion's desired and adequate regions, coloured by the run's rating. An
+//! A/B study (runs flown with the SAS on and off, `[vary] sas`) splits each strip in two bands,
+//! one per setting, each with its runs' median, and tallies each setting on its own.
 
 use plotters::prelude::*;
 
@@ -8,6 +10,7 @@ use crate::viz::figure::{Figure, fmt_tick, heading_font, label_font, palette, te
 use crate::world::course::Bound;
 
 use super::{RunResult, Study, tally};
+use crate::io::config::SasSwitch;
 
 const STRIP_H: u32 = 116;
 const TOP: u32 = 76;
@@ -15,7 +18,10 @@ const TOP: u32 = 76;
 /// The summary figure of `results`.
 pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<'a> {
     let tols = &study.course.tolerances;
-    let height = TOP + tols.len() as u32 * STRIP_H + 20;
+    let groups = sas_groups(results);
+    let split = groups.len() > 1;
+    let top = TOP + if split { 17 * groups.len() as u32 } else { 0 };
+    let height = top + tols.len() as u32 * STRIP_H + 20;
     Figure::new((960, height), move |root| {
         let [d, a, n, f] = tally(results);
         let title = format!(
@@ -25,27 +31,62 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
             study.course.name
         );
         text(root, &title, (20, 8), &heading_font())?;
-        let lines = [
-            format!(
-                "overall: desired {d}, adequate {a}, not adequate {n}, failed {f}. One marker per run at its worst value, coloured by that criterion's result."
-            ),
-            format!("limits: {}", study.course.provenance),
-        ];
+        let mut lines = vec![format!(
+            "overall: desired {d}, adequate {a}, not adequate {n}, failed {f}. One marker per run at its worst value, coloured by that criterion's result."
+        )];
+        if split {
+            for (b, g) in groups.iter().enumerate() {
+                let mine: Vec<RunResult> = results
+                    .iter()
+                    .filter(|r| r.spec.conditions.sas == *g)
+                    .cloned()
+                    .collect();
+                let [d, a, n, f] = tally(&mine);
+                lines.push(format!(
+                    "{} (band {} from the top): {} run{}, desired {d}, adequate {a}, not adequate {n}, failed {f}{}",
+                    group_name(*g),
+                    b + 1,
+                    mine.len(),
+                    if mine.len() == 1 { "" } else { "s" },
+                    if b == 0 {
+                        ". A black line marks each band's median."
+                    } else {
+                        ""
+                    }
+                ));
+            }
+        }
+        lines.push(format!("limits: {}", study.course.provenance));
         for (i, l) in lines.iter().enumerate() {
             text(root, l, (20, 36 + 17 * i as i32), &tick_font())?;
         }
-        let body = root.margin(TOP, 20, 10, 20);
+        let body = root.margin(top, 20, 10, 20);
         let strips = body.split_evenly((tols.len().max(1), 1));
         for (t, area) in tols.iter().zip(strips.iter()) {
-            let runs: Vec<(usize, f64, Rating, f64, f64)> = results
+            // (run, worst, result, desired limit, adequate limit, band).
+            let runs: Vec<(usize, f64, Rating, f64, f64, usize)> = results
                 .iter()
-                .filter_map(|r| r.outcome.as_ref().ok().map(|o| (r.spec.index, o)))
-                .filter_map(|(i, o)| {
+                .filter_map(|r| r.outcome.as_ref().ok().map(|o| (r, o)))
+                .filter_map(|(r, o)| {
+                    let band = groups
+                        .iter()
+                        .position(|g| *g == r.spec.conditions.sas)
+                        .unwrap_or(0);
                     o.score
                         .criteria
                         .iter()
                         .find(|x| x.name == t.quantity)
-                        .map(|x| (i, x.worst, x.result, x.limit_desired, x.limit_adequate))
+                        .map(|x| {
+                            let i = r.spec.index;
+                            (
+                                i,
+                                x.worst,
+                                x.result,
+                                x.limit_desired,
+                                x.limit_adequate,
+                                band,
+                            )
+                        })
                 })
                 .filter(|r| r.1.is_finite())
                 .collect();
@@ -74,7 +115,7 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
                 .caption(caption, label_font())
                 .margin(4)
                 .x_label_area_size(26)
-                .y_label_area_size(10)
+                .y_label_area_size(if split { 62 } else { 10 })
                 .build_cartesian_2d(lo..hi, 0.0..1.0)?;
             // Regions: for "smaller is better" bounds desired is below the desired limit; for
             // "larger is better" above it.
@@ -113,20 +154,111 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
             for (v, col) in [(des, palette::GREEN), (ade, palette::RED)] {
                 chart.draw_series(LineSeries::new([(v, 0.0), (v, 1.0)], col.stroke_width(2)))?;
             }
-            let total = results.len().max(1) as f64;
-            chart.draw_series(runs.iter().map(|&(i, v, rating, _, _)| {
-                // Spread the runs over the strip's height by run number, so none hides another.
-                let y = 0.1 + 0.8 * (i as f64 + 0.5) / total;
-                let col = match rating {
-                    Rating::Desired => palette::GREEN,
-                    Rating::Adequate => palette::ORANGE,
-                    Rating::NotAdequate => palette::RED,
-                };
-                EmptyElement::at((v, y))
-                    + Rectangle::new([(-4, -4), (4, 4)], col.filled())
-                    + Rectangle::new([(-4, -4), (4, 4)], BLACK)
-            }))?;
+            // Bands from the top: the first setting (on) above the second (off).
+            let nb = groups.len().max(1) as f64;
+            let band_lo = |b: usize| 1.0 - (b as f64 + 1.0) / nb;
+            if split {
+                for (b, g) in groups.iter().enumerate() {
+                    let (y0, y1) = (band_lo(b), band_lo(b) + 1.0 / nb);
+                    if b > 0 {
+                        chart.draw_series(LineSeries::new(
+                            [(lo, y1), (hi, y1)],
+                            BLACK.mix(0.6).stroke_width(1),
+                        ))?;
+                    }
+                    // The band's name left of the plot, in the label area.
+                    let (_, py) = chart.backend_coord(&(lo, 0.5 * (y0 + y1)));
+                    let (_, base) = area.get_base_pixel();
+                    area.draw(&Text::new(short_name(*g), (2, py - base - 7), tick_font()))?;
+                    let mut mine: Vec<f64> =
+                        runs.iter().filter(|r| r.5 == b).map(|r| r.1).collect();
+                    if let Some(m) = median(&mut mine) {
+                        chart.draw_series(LineSeries::new(
+                            [(m, y0), (m, y1)],
+                            BLACK.stroke_width(2),
+                        ))?;
+                    }
+                }
+            }
+            // Spread the runs over their band's height in run order, so none hides another.
+            let mut count = vec![0usize; groups.len().max(1)];
+            let mut rank = Vec::with_capacity(runs.len());
+            for r in &runs {
+                rank.push(count[r.5]);
+                count[r.5] += 1;
+            }
+            let in_band = results.iter().fold(vec![0usize; count.len()], |mut c, r| {
+                let b = groups
+                    .iter()
+                    .position(|g| *g == r.spec.conditions.sas)
+                    .unwrap_or(0);
+                c[b] += 1;
+                c
+            });
+            chart.draw_series(
+                runs.iter()
+                    .zip(&rank)
+                    .map(|(&(i, v, rating, _, _, b), &k)| {
+                        let y = if split {
+                            let total = in_band[b].max(1) as f64;
+                            band_lo(b) + (0.15 + 0.7 * (k as f64 + 0.5) / total) / nb
+                        } else {
+                            0.1 + 0.8 * (i as f64 + 0.5) / results.len().max(1) as f64
+                        };
+                        let col = match rating {
+                            Rating::Desired => palette::GREEN,
+                            Rating::Adequate => palette::ORANGE,
+                            Rating::NotAdequate => palette::RED,
+                        };
+                        EmptyElement::at((v, y))
+                            + Rectangle::new([(-4, -4), (4, 4)], col.filled())
+                            + Rectangle::new([(-4, -4), (4, 4)], BLACK)
+                    }),
+            )?;
         }
         Ok(())
+    })
+}
+
+/// The SAS settings the runs flew, in the figure's order (on, off, then the file's own): one
+/// entry unless the study drew the SAS per run.
+fn sas_groups(results: &[RunResult]) -> Vec<Option<SasSwitch>> {
+    let mut groups = Vec::new();
+    for g in [Some(SasSwitch::On), Some(SasSwitch::Off), None] {
+        if results.iter().any(|r| r.spec.conditions.sas == g) {
+            groups.push(g);
+        }
+    }
+    groups
+}
+
+/// A band's label beside its strip.
+fn short_name(g: Option<SasSwitch>) -> &'static str {
+    match g {
+        Some(SasSwitch::On) => "SAS on",
+        Some(SasSwitch::Off) => "SAS off",
+        None => "file's",
+    }
+}
+
+fn group_name(g: Option<SasSwitch>) -> &'static str {
+    match g {
+        Some(SasSwitch::On) => "SAS on",
+        Some(SasSwitch::Off) => "SAS off",
+        None => "SAS as the file sets it",
+    }
+}
+
+/// The median of `v` (sorted in place); `None` when it is empty.
+fn median(v: &mut [f64]) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
     })
 }

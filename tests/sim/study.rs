@@ -354,6 +354,23 @@ fn a_study_can_draw_the_sas_per_run() {
         summaries.push(summary);
     }
     assert_eq!(summaries[0], summaries[1], "--jobs changed the draws");
+    // The figure splits an A/B study's strips in a band per setting, each tallied on its own
+    // (seed 11: on, on, off, on); a study flown with one setting has no bands.
+    for (extra, bands) in [(None, true), (Some("off"), false)] {
+        let out = d.join(format!("svg-{}", extra.unwrap_or("drawn")));
+        let mut args = vec!["--figure-format", "svg"];
+        args.extend(extra.map(|s| ["--sas", s]).into_iter().flatten());
+        let (ok, _, stderr) = batch(&study, &out, &args);
+        assert!(ok, "{stderr}");
+        let svg = std::fs::read_to_string(out.join("summary.svg")).expect("summary.svg");
+        for text in [
+            "SAS on (band 1 from the top): 3 runs, ",
+            "SAS off (band 2 from the top): 1 run, ",
+            "each band&apos;s median",
+        ] {
+            assert_eq!(svg.contains(text), bands, "{text:?} in {extra:?}'s figure");
+        }
+    }
     // The same study without the key draws the same conditions, turbulence seeds and pilots
     // (every column before `sas`): the SAS's draw comes after them.
     let plain = d.join("plain.toml");
