@@ -155,11 +155,10 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
                 chart.draw_series(LineSeries::new([(v, 0.0), (v, 1.0)], col.stroke_width(2)))?;
             }
             // Bands from the top: the first setting (on) above the second (off).
-            let nb = groups.len().max(1) as f64;
-            let band_lo = |b: usize| 1.0 - (b as f64 + 1.0) / nb;
+            let nb = groups.len().max(1);
             if split {
                 for (b, g) in groups.iter().enumerate() {
-                    let (y0, y1) = (band_lo(b), band_lo(b) + 1.0 / nb);
+                    let (y0, y1) = band(b, nb);
                     if b > 0 {
                         chart.draw_series(LineSeries::new(
                             [(lo, y1), (hi, y1)],
@@ -187,21 +186,12 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
                 rank.push(count[r.5]);
                 count[r.5] += 1;
             }
-            let in_band = results.iter().fold(vec![0usize; count.len()], |mut c, r| {
-                let b = groups
-                    .iter()
-                    .position(|g| *g == r.spec.conditions.sas)
-                    .unwrap_or(0);
-                c[b] += 1;
-                c
-            });
             chart.draw_series(
                 runs.iter()
                     .zip(&rank)
                     .map(|(&(i, v, rating, _, _, b), &k)| {
                         let y = if split {
-                            let total = in_band[b].max(1) as f64;
-                            band_lo(b) + (0.15 + 0.7 * (k as f64 + 0.5) / total) / nb
+                            banded_marker_y(b, nb, k, count[b])
                         } else {
                             0.1 + 0.8 * (i as f64 + 0.5) / results.len().max(1) as f64
                         };
@@ -249,6 +239,20 @@ fn group_name(g: Option<SasSwitch>) -> &'static str {
     }
 }
 
+/// Band `b` of `n` in the strip's 0…1 height, from the top: (bottom, top).
+fn band(b: usize, n: usize) -> (f64, f64) {
+    let n = n.max(1) as f64;
+    let lo = 1.0 - (b as f64 + 1.0) / n;
+    (lo, lo + 1.0 / n)
+}
+
+/// The height of the `k`-th of `drawn` markers in band `b` of `n`: spread over the band's
+/// middle 70 % in run order, so none hides another.
+fn banded_marker_y(b: usize, n: usize, k: usize, drawn: usize) -> f64 {
+    let (lo, hi) = band(b, n);
+    lo + (hi - lo) * (0.15 + 0.7 * (k as f64 + 0.5) / drawn.max(1) as f64)
+}
+
 /// The median of `v` (sorted in place); `None` when it is empty.
 fn median(v: &mut [f64]) -> Option<f64> {
     if v.is_empty() {
@@ -261,4 +265,43 @@ fn median(v: &mut [f64]) -> Option<f64> {
     } else {
         0.5 * (v[n / 2 - 1] + v[n / 2])
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_median_of_odd_even_and_no_values() {
+        assert_eq!(median(&mut [3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(&mut [4.0, 1.0, 3.0, 2.0]), Some(2.5));
+        assert_eq!(median(&mut [7.0]), Some(7.0));
+        assert_eq!(median(&mut []), None);
+    }
+
+    #[test]
+    fn bands_tile_the_strip_from_the_top_and_hold_their_markers() {
+        for n in 1..=3 {
+            // Contiguous, top first, covering 0…1.
+            assert_eq!(band(0, n).1, 1.0);
+            assert!(band(n - 1, n).0.abs() < 1e-12);
+            for b in 1..n {
+                assert!((band(b, n).1 - band(b - 1, n).0).abs() < 1e-12);
+            }
+            for b in 0..n {
+                let (lo, hi) = band(b, n);
+                for drawn in 1..=9 {
+                    let ys: Vec<f64> = (0..drawn)
+                        .map(|k| banded_marker_y(b, n, k, drawn))
+                        .collect();
+                    // Inside the band, clear of its edges, in run order, none on another.
+                    assert!(
+                        ys.iter()
+                            .all(|&y| y > lo + 0.1 * (hi - lo) && y < hi - 0.1 * (hi - lo))
+                    );
+                    assert!(ys.windows(2).all(|w| w[1] > w[0]));
+                }
+            }
+        }
+    }
 }
