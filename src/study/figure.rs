@@ -20,7 +20,12 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
     let tols = &study.course.tolerances;
     let groups = sas_groups(results);
     let split = groups.len() > 1;
-    let top = TOP + if split { 17 * groups.len() as u32 } else { 0 };
+    let unfinished = results
+        .iter()
+        .filter(|r| r.outcome.as_ref().is_ok_and(|o| o.score.end_s.is_none()))
+        .count();
+    let extra_lines = if split { groups.len() } else { 0 } + usize::from(unfinished > 0);
+    let top = TOP + 17 * extra_lines as u32;
     let height = top + tols.len() as u32 * STRIP_H + 20;
     Figure::new((960, height), move |root| {
         let [d, a, n, f] = tally(results);
@@ -56,6 +61,12 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
                 ));
             }
         }
+        if unfinished > 0 {
+            lines.push(
+                "Hollow markers: runs that never reached the end hover (not adequate whatever the value: the scorer's final-hover criteria need it)."
+                    .into(),
+            );
+        }
         lines.push(format!("limits: {}", study.course.provenance));
         for (i, l) in lines.iter().enumerate() {
             text(root, l, (20, 36 + 17 * i as i32), &tick_font())?;
@@ -63,8 +74,8 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
         let body = root.margin(top, 20, 10, 20);
         let strips = body.split_evenly((tols.len().max(1), 1));
         for (t, area) in tols.iter().zip(strips.iter()) {
-            // (run, worst, result, desired limit, adequate limit, band).
-            let runs: Vec<(usize, f64, Rating, f64, f64, usize)> = results
+            // (run, worst, result, desired limit, adequate limit, band, end hover reached).
+            let runs: Vec<(usize, f64, Rating, f64, f64, usize, bool)> = results
                 .iter()
                 .filter_map(|r| r.outcome.as_ref().ok().map(|o| (r, o)))
                 .filter_map(|(r, o)| {
@@ -85,6 +96,7 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
                                 x.limit_desired,
                                 x.limit_adequate,
                                 band,
+                                o.score.end_s.is_some(),
                             )
                         })
                 })
@@ -186,25 +198,30 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
                 rank.push(count[r.5]);
                 count[r.5] += 1;
             }
-            chart.draw_series(
-                runs.iter()
-                    .zip(&rank)
-                    .map(|(&(i, v, rating, _, _, b), &k)| {
-                        let y = if split {
-                            banded_marker_y(b, nb, k, count[b])
-                        } else {
-                            0.1 + 0.8 * (i as f64 + 0.5) / results.len().max(1) as f64
-                        };
-                        let col = match rating {
-                            Rating::Desired => palette::GREEN,
-                            Rating::Adequate => palette::ORANGE,
-                            Rating::NotAdequate => palette::RED,
-                        };
-                        EmptyElement::at((v, y))
-                            + Rectangle::new([(-4, -4), (4, 4)], col.filled())
-                            + Rectangle::new([(-4, -4), (4, 4)], BLACK)
-                    }),
-            )?;
+            chart.draw_series(runs.iter().zip(&rank).map(
+                |(&(i, v, rating, _, _, b, done), &k)| {
+                    let y = if split {
+                        banded_marker_y(b, nb, k, count[b])
+                    } else {
+                        0.1 + 0.8 * (i as f64 + 0.5) / results.len().max(1) as f64
+                    };
+                    let col = match rating {
+                        Rating::Desired => palette::GREEN,
+                        Rating::Adequate => palette::ORANGE,
+                        Rating::NotAdequate => palette::RED,
+                    };
+                    // A run that never reached the end hover: hollow, in its colour.
+                    let fill = if done { col.filled() } else { WHITE.filled() };
+                    let edge = if done {
+                        BLACK.into()
+                    } else {
+                        col.stroke_width(2)
+                    };
+                    EmptyElement::at((v, y))
+                        + Rectangle::new([(-4, -4), (4, 4)], fill)
+                        + Rectangle::new([(-4, -4), (4, 4)], edge)
+                },
+            ))?;
         }
         Ok(())
     })

@@ -370,7 +370,29 @@ fn a_study_can_draw_the_sas_per_run() {
         ] {
             assert_eq!(svg.contains(text), bands, "{text:?} in {extra:?}'s figure");
         }
+        // Every run here reaches the end hover: no hollow markers.
+        assert!(!svg.contains("Hollow markers"), "{extra:?}");
     }
+    // In moderate turbulence with the SAS on, run 3 of this study never reaches the end hover
+    // (measured: its completion time is infinite): its markers are hollow and the header says why.
+    let rough = d.join("rough.toml");
+    std::fs::write(
+        &rough,
+        "[study]\nname = \"rough\"\ncourse = \"vertical-remask\"\nruns = 4\nseed = 5\n[vary]\nturbulence = [\"light\", \"moderate\"]\nweight_kg = { min = 7000.0, max = 7600.0 }\nsas = [\"on\", \"off\"]\n",
+    )
+    .expect("write study");
+    let out = d.join("svg-rough");
+    let (ok, _, stderr) = batch(&rough, &out, &["--figure-format", "svg"]);
+    assert!(ok, "{stderr}");
+    let summary = std::fs::read_to_string(out.join("summary.csv")).expect("summary");
+    let lines: Vec<&str> = summary.lines().collect();
+    assert_eq!(
+        column(lines[0], lines[4], "completion_time_worst"),
+        "inf",
+        "{summary}"
+    );
+    let svg = std::fs::read_to_string(out.join("summary.svg")).expect("summary.svg");
+    assert!(svg.contains("Hollow markers: runs that never reached the end hover"));
     // The same study without the key draws the same conditions, turbulence seeds and pilots
     // (every column before `sas`): the SAS's draw comes after them.
     let plain = d.join("plain.toml");
