@@ -76,12 +76,19 @@ pub struct ModelArgs {
     /// Weight, CG and density altitude.
     #[command(flatten)]
     pub conditions: Conditions,
+    /// The parameter text a recording carries ([`ModelArgs::or_recorded`]), used when no
+    /// `--config` is given.
+    #[arg(skip)]
+    pub recorded_config: Option<ConfigSource>,
 }
 
 impl ModelArgs {
     /// The parameter file (the bundled UH-60A when none is given).
     pub fn config_source(&self) -> anyhow::Result<ConfigSource> {
-        Ok(ConfigSource::load(self.config.as_deref())?)
+        match (&self.config, &self.recorded_config) {
+            (None, Some(recorded)) => Ok(recorded.clone()),
+            _ => Ok(ConfigSource::load(self.config.as_deref())?),
+        }
     }
 
     /// Builds the model at the condition's weight and CG.
@@ -103,15 +110,24 @@ impl ModelArgs {
         Ok(meta)
     }
 
-    /// Fills the options not given from a recording's metadata (replay rebuilds the run).
+    /// Fills the options not given from a recording's metadata (replay rebuilds the run):
+    /// the condition, and without `--config` the parameter text the recording carries (a
+    /// recording from before rotorsim kept it falls back to the bundled file, or the one
+    /// `--config` names).
     pub fn or_recorded(&self, meta: &Meta) -> Self {
         let recorded = Conditions::from_meta(meta);
         for d in self.conditions.differences(&recorded) {
             eprintln!("note: {d}: the replay re-simulates another flight and will diverge");
         }
+        let recorded_config =
+            (self.config.is_none() && !meta.model_config_toml.is_empty()).then(|| ConfigSource {
+                name: format!("{} (as recorded)", meta.model_config),
+                text: meta.model_config_toml.clone(),
+            });
         Self {
             config: self.config.clone(),
             conditions: self.conditions.or(&recorded),
+            recorded_config,
         }
     }
 }

@@ -155,6 +155,10 @@ pub struct Meta {
     pub model_config_hash: String,
     /// Which parameter file.
     pub model_config: String,
+    /// The parameter file's text as flown (empty in recordings written before rotorsim kept
+    /// it): `replay` and `cue` rebuild the model from it when no `--config` is given, so a
+    /// run stays replayable after its file is edited or lost.
+    pub model_config_toml: String,
     /// Integration step (s).
     pub dt_s: f64,
     /// Course name, or `none`.
@@ -196,6 +200,7 @@ impl Meta {
             rotorsim_version: env!("CARGO_PKG_VERSION").into(),
             model_config_hash: config_hash(&config.text),
             model_config: config.name.clone(),
+            model_config_toml: config.text.clone(),
             dt_s,
             course: course.into(),
             course_toml: String::new(),
@@ -403,6 +408,10 @@ impl<W: Write> Recorder<W> {
         writeln!(out, "# rotorsim_version = {}", meta.rotorsim_version)?;
         writeln!(out, "# model_config_hash = {}", meta.model_config_hash)?;
         writeln!(out, "# model_config = {}", meta.model_config)?;
+        if !meta.model_config_toml.is_empty() {
+            let text = escape(&meta.model_config_toml);
+            writeln!(out, "# model_config_toml = \"{text}\"")?;
+        }
         writeln!(out, "# dt_s = {}", meta.dt_s)?;
         writeln!(out, "# course = {}", meta.course)?;
         if !meta.course_toml.is_empty() {
@@ -688,6 +697,18 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             "rotorsim_version" => meta.rotorsim_version = v.into(),
             "model_config_hash" => meta.model_config_hash = v.into(),
             "model_config" => meta.model_config = v.into(),
+            "model_config_toml" => {
+                meta.model_config_toml = v
+                    .strip_prefix('"')
+                    .and_then(|v| v.strip_suffix('"'))
+                    .and_then(unescape)
+                    .ok_or_else(|| {
+                        err(
+                            line_no,
+                            "model_config_toml is not a quoted, escaped text".into(),
+                        )
+                    })?
+            }
             "dt_s" => {
                 meta.dt_s = v
                     .parse()
@@ -988,6 +1009,14 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
         return Err(RecordError::File {
             file: file.into(),
             reason: "the recorded course text does not match its course_hash: the header was edited or damaged".into(),
+        });
+    }
+    if !meta.model_config_toml.is_empty()
+        && config_hash(&meta.model_config_toml) != meta.model_config_hash
+    {
+        return Err(RecordError::File {
+            file: file.into(),
+            reason: "the recorded parameter text does not match its model_config_hash: the header was edited or damaged".into(),
         });
     }
     Ok(Recording {

@@ -357,3 +357,61 @@ fn the_hud_is_burned_in_and_can_be_left_out() {
         "green MTE status text: {green} vs {green_off}"
     );
 }
+
+#[test]
+fn a_recording_replays_after_its_parameter_file_is_gone() {
+    let dir = Scratch::new("replay-a_recording_replays_after_its_parameter_file_is_gone");
+    // A parameter file of its own (200 kg heavier than the bundled one), flown, then deleted.
+    let custom = dir.join("heavier.toml");
+    let text = rotorsim::model::UH60A_TOML.replacen("mass_kg = 7438.9", "mass_kg = 7638.9", 1);
+    assert_ne!(text, rotorsim::model::UH60A_TOML);
+    std::fs::write(&custom, &text).expect("write config");
+    let run = dir.join("run.csv");
+    let run_s = run.to_str().expect("utf8");
+    let (ok, out, err) = rotorsim(&[
+        "simulate",
+        "--config",
+        custom.to_str().expect("utf8"),
+        "--duration",
+        "1",
+        "--out",
+        run_s,
+    ]);
+    assert!(ok, "{out}{err}");
+    std::fs::remove_file(&custom).expect("delete config");
+    let replay = |run: &str, frames: &str, extra: &[&str]| {
+        let mut args = vec![
+            "replay", run, "--out", frames, "--fps", "2", "--width", "160", "--height", "120",
+        ];
+        args.extend_from_slice(extra);
+        rotorsim(&args)
+    };
+    // The recording carries the text: it re-simulates bit for bit without the file.
+    let f1 = dir.join("f1");
+    let (ok, out, err) = replay(run_s, f1.to_str().expect("utf8"), &[]);
+    assert!(ok && err.contains("verified"), "{out}{err}");
+    // --config still names the model: the bundled file is another model, refused as before.
+    let bundled = dir.join("bundled.toml");
+    std::fs::write(&bundled, rotorsim::model::UH60A_TOML).expect("write");
+    let f2 = dir.join("f2");
+    let (ok, _, err) = replay(
+        run_s,
+        f2.to_str().expect("utf8"),
+        &["--config", bundled.to_str().expect("utf8")],
+    );
+    assert!(!ok && err.contains("--from-states"), "{err}");
+    // A recording from before rotorsim kept the text (its line removed) falls back to the
+    // bundled file, which is not the model that flew: refused, naming the way out.
+    let old = dir.join("old.csv");
+    let recorded = std::fs::read_to_string(&run).expect("read");
+    let without: String = recorded
+        .lines()
+        .filter(|l| !l.starts_with("# model_config_toml = "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(without.len() < recorded.len());
+    std::fs::write(&old, without).expect("write");
+    let f3 = dir.join("f3");
+    let (ok, _, err) = replay(old.to_str().expect("utf8"), f3.to_str().expect("utf8"), &[]);
+    assert!(!ok && err.contains("pass the same --config"), "{err}");
+}

@@ -560,3 +560,53 @@ fn a_file_cut_inside_a_multibyte_character_reads_up_to_it() {
         "{e}"
     );
 }
+
+/// A run records its parameter file's text (what `replay` rebuilds the model from when the
+/// file is gone: `tests/render/replay.rs`); an edited or malformed text is refused, naming it.
+#[test]
+fn a_recording_carries_its_parameter_text_and_refuses_an_edited_one() {
+    let d = crate::common::Scratch::new("record-parameter-text");
+    let custom = d.join("custom.toml");
+    let text = rotorsim::model::UH60A_TOML.replacen("mass_kg = 7438.9", "mass_kg = 7500.0", 1);
+    std::fs::write(&custom, &text).expect("write");
+    let run = d.join("run.csv");
+    let (ok, _, err) = crate::common::rotorsim(&[
+        "simulate",
+        "--config",
+        custom.to_str().expect("utf8"),
+        "--duration",
+        "0.1",
+        "--out",
+        run.to_str().expect("utf8"),
+    ]);
+    assert!(ok, "{err}");
+    let recorded = std::fs::read_to_string(&run).expect("read");
+    let r = parse(&recorded, "run.csv").expect("parse");
+    assert_eq!(r.meta.model_config_toml, text);
+    assert_eq!(r.meta.model_config_hash, config_hash(&text));
+    // Written again from what was read: the same header, line for line.
+    let line = recorded
+        .lines()
+        .find(|l| l.starts_with("# model_config_toml = \""))
+        .expect("the text's line");
+    assert!(!line.contains('\n'));
+    // One digit changed inside the text: it no longer matches its hash.
+    let edited = recorded.replacen("mass_kg = 7500.0", "mass_kg = 7600.0", 1);
+    assert_ne!(edited, recorded);
+    let e = parse(&edited, "edited.csv")
+        .expect_err("edited")
+        .to_string();
+    assert!(
+        e.contains("edited.csv") && e.contains("model_config_hash"),
+        "{e}"
+    );
+    // Not a quoted text: refused, naming the key.
+    let broken = recorded.replacen(line, "# model_config_toml = [mass]", 1);
+    let e = parse(&broken, "broken.csv")
+        .expect_err("broken")
+        .to_string();
+    assert!(
+        e.contains("broken.csv") && e.contains("model_config_toml"),
+        "{e}"
+    );
+}
