@@ -627,6 +627,13 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
         line: line as usize,
         reason: excerpt(&reason, 300),
     };
+    // A whole text on one header line (the course's, the parameter file's).
+    let quoted_text = |key: &str, v: &str, line: u64| {
+        v.strip_prefix('"')
+            .and_then(|v| v.strip_suffix('"'))
+            .and_then(unescape)
+            .ok_or_else(|| err(line, format!("{key} is not a quoted, escaped text")))
+    };
     let mut meta = Meta::default();
     let mut truncated = false;
     let mut course_hash = None;
@@ -697,18 +704,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             "rotorsim_version" => meta.rotorsim_version = v.into(),
             "model_config_hash" => meta.model_config_hash = v.into(),
             "model_config" => meta.model_config = v.into(),
-            "model_config_toml" => {
-                meta.model_config_toml = v
-                    .strip_prefix('"')
-                    .and_then(|v| v.strip_suffix('"'))
-                    .and_then(unescape)
-                    .ok_or_else(|| {
-                        err(
-                            line_no,
-                            "model_config_toml is not a quoted, escaped text".into(),
-                        )
-                    })?
-            }
+            "model_config_toml" => meta.model_config_toml = quoted_text(k, v, line_no)?,
             "dt_s" => {
                 meta.dt_s = v
                     .parse()
@@ -718,15 +714,7 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             }
             "course" => meta.course = v.into(),
             "course_hash" => course_hash = Some(v.to_string()),
-            "course_toml" => {
-                meta.course_toml = v
-                    .strip_prefix('"')
-                    .and_then(|v| v.strip_suffix('"'))
-                    .and_then(unescape)
-                    .ok_or_else(|| {
-                        err(line_no, "course_toml is not a quoted, escaped text".into())
-                    })?
-            }
+            "course_toml" => meta.course_toml = quoted_text(k, v, line_no)?,
             // The host reset the run (fly's R): the last attempt is the recording; the
             // earlier ones stay in the file.
             "reset" if header_line.is_some() => reset_lines.push(line_no),
