@@ -48,7 +48,19 @@ pub fn run(a: &CueArgs) -> anyhow::Result<()> {
         }
     }
     let rec = read_recording(&a.run)?;
-    let heli = a.model.or_recorded(&rec.meta).helicopter()?;
+    let model = a.model.or_recorded(&rec.meta);
+    let heli = model.helicopter()?;
+    // The cues re-evaluate the model at each recorded state (its loads give the specific
+    // force): another model gives other cues. Allowed (a what-if), but said.
+    let hash = rotorsim::record::config_hash(&model.config_source()?.text);
+    if !rec.meta.model_config_hash.is_empty() && rec.meta.model_config_hash != hash {
+        eprintln!(
+            "note: {} was recorded with model config {} ({}); the cues use {hash}",
+            a.run.display(),
+            rec.meta.model_config,
+            rec.meta.model_config_hash
+        );
+    }
     let platform = Platform::by_name_or_file(&a.platform)?;
     let (rows, report) = wash_recording(&rec, &heli, &platform)?;
     if let Some(k) = rows.iter().position(|r| !r.is_finite()) {

@@ -343,7 +343,9 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         }
         None => InputMapping::builtin(),
     };
-    let heli = a.model.helicopter()?;
+    // One reading of the parameter file for the model and the recording's text.
+    let model = a.model.loaded()?;
+    let heli = model.helicopter()?;
     let course = match a.course.as_str() {
         "none" => None,
         name => Some(Course::builtin(name)?),
@@ -375,9 +377,7 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     if let Some(p) = &a.record {
         let start = format!("fly --start {}", a.start);
         let field = session.scenario().field_elevation_m;
-        let mut meta = a
-            .model
-            .recording_meta(DEFAULT_DT, "none", &start, "fly", field)?;
+        let mut meta = model.recording_meta(DEFAULT_DT, "none", &start, "fly", field)?;
         a.turbulence.record(&mut meta);
         target = Some(RecordingFile::attach(p, a.force, meta, &mut session)?);
     }

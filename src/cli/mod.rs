@@ -76,19 +76,30 @@ pub struct ModelArgs {
     /// Weight, CG and density altitude.
     #[command(flatten)]
     pub conditions: Conditions,
-    /// The parameter text a recording carries ([`ModelArgs::or_recorded`]), used when no
-    /// `--config` is given.
+    /// The parameter text already in hand, used instead of reading `--config` (again): a
+    /// recording's ([`ModelArgs::or_recorded`], only without `--config`), or the file read
+    /// once for a run ([`ModelArgs::loaded`]) so that the model flown and the text recorded
+    /// are the same even if the file changes meanwhile.
     #[arg(skip)]
-    pub recorded_config: Option<ConfigSource>,
+    pub loaded_config: Option<ConfigSource>,
 }
 
 impl ModelArgs {
     /// The parameter file (the bundled UH-60A when none is given).
     pub fn config_source(&self) -> anyhow::Result<ConfigSource> {
-        match (&self.config, &self.recorded_config) {
-            (None, Some(recorded)) => Ok(recorded.clone()),
-            _ => Ok(ConfigSource::load(self.config.as_deref())?),
+        match &self.loaded_config {
+            Some(c) => Ok(c.clone()),
+            None => Ok(ConfigSource::load(self.config.as_deref())?),
         }
+    }
+
+    /// The same options with the parameter file read now, once: the run's model and its
+    /// recording's text then come from one reading.
+    pub fn loaded(&self) -> anyhow::Result<Self> {
+        Ok(Self {
+            loaded_config: Some(self.config_source()?),
+            ..self.clone()
+        })
     }
 
     /// Builds the model at the condition's weight and CG.
@@ -119,7 +130,7 @@ impl ModelArgs {
         for d in self.conditions.differences(&recorded) {
             eprintln!("note: {d}: the replay re-simulates another flight and will diverge");
         }
-        let recorded_config =
+        let loaded_config =
             (self.config.is_none() && !meta.model_config_toml.is_empty()).then(|| ConfigSource {
                 name: format!("{} (as recorded)", meta.model_config),
                 text: meta.model_config_toml.clone(),
@@ -127,7 +138,7 @@ impl ModelArgs {
         Self {
             config: self.config.clone(),
             conditions: self.conditions.or(&recorded),
-            recorded_config,
+            loaded_config,
         }
     }
 }

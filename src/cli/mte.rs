@@ -65,7 +65,9 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     ] {
         range(name, v, (0.1, 3.0), false, "").map_err(anyhow::Error::msg)?;
     }
-    let heli = a.model.helicopter()?;
+    // One reading of the parameter file for the model and the recording's text.
+    let model = a.model.loaded()?;
+    let heli = model.helicopter()?;
     let field = a
         .model
         .conditions
@@ -74,9 +76,7 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
         "trimmed hover over the course start, {} m wheel height",
         course.start.wheel_height_m
     );
-    let mut meta = a
-        .model
-        .recording_meta(DEFAULT_DT, "none", &start, "autopilot", field)?;
+    let mut meta = model.recording_meta(DEFAULT_DT, "none", &start, "autopilot", field)?;
     a.turbulence.record(&mut meta);
     for (k, v) in [
         ("pilot_speed_scale", a.pilot_speed_scale),

@@ -91,7 +91,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         .map_err(anyhow::Error::msg)?;
     check_range("--input-start-s", a.input_start_s, (0.0, 1e5), false, "s")
         .map_err(anyhow::Error::msg)?;
-    let heli = a.model.helicopter()?;
+    // One reading of the parameter file for the model and the recording's text.
+    let model = a.model.loaded()?;
+    let heli = model.helicopter()?;
     let cg = heli.params().gear.cg_above_wheels;
     anyhow::ensure!(
         a.altitude_m.is_finite() && a.altitude_m > cg + 0.5,
@@ -101,7 +103,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let mut req = TrimRequest::level(a.speed * MPS_PER_KT);
     req.altitude = a.altitude_m;
     let field = a.model.conditions.field_elevation_m(a.altitude_m)?;
-    let mut meta = a.model.recording_meta(
+    let mut meta = model.recording_meta(
         a.dt,
         "none",
         &format!(

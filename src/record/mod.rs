@@ -187,7 +187,7 @@ impl Meta {
     }
 
     /// The metadata of a run of the model in `config`: format and program versions, the
-    /// config's hash, the step, course, start condition and writing program.
+    /// config's name, text and hash, the step, course, start condition and writing program.
     pub fn for_run(
         config: &ConfigSource,
         dt_s: f64,
@@ -406,7 +406,14 @@ impl<W: Write> Recorder<W> {
         };
         writeln!(out, "# format_version = {version}")?;
         writeln!(out, "# rotorsim_version = {}", meta.rotorsim_version)?;
-        writeln!(out, "# model_config_hash = {}", meta.model_config_hash)?;
+        // With the parameter text, its hash is the text's (as the course's is): a caller's
+        // stale hash must not make a file every reader refuses.
+        let hash = if meta.model_config_toml.is_empty() {
+            meta.model_config_hash.clone()
+        } else {
+            config_hash(&meta.model_config_toml)
+        };
+        writeln!(out, "# model_config_hash = {hash}")?;
         writeln!(out, "# model_config = {}", meta.model_config)?;
         if !meta.model_config_toml.is_empty() {
             let text = escape(&meta.model_config_toml);
@@ -1152,8 +1159,9 @@ impl<W: Write> Sink for Recorder<W> {
 }
 
 /// Most data-row bytes a recording is given: the read limit less room for the header (a
-/// course text of up to 4 MiB), the end marker and ratings, so what is written reads back.
-pub const WRITE_LIMIT: u64 = RECORDING_LIMIT - (16 << 20);
+/// course text and a parameter text of up to 4 MiB each, at most doubled by escaping), the end
+/// marker and ratings, so what is written reads back.
+pub const WRITE_LIMIT: u64 = RECORDING_LIMIT - (24 << 20);
 
 /// Bytes a recording row takes at most, for the up-front size check: 97 columns of at most 24
 /// characters and a separator. (The bundled remask averages 1,576 bytes per row: 24,175,764

@@ -584,12 +584,50 @@ fn a_recording_carries_its_parameter_text_and_refuses_an_edited_one() {
     let r = parse(&recorded, "run.csv").expect("parse");
     assert_eq!(r.meta.model_config_toml, text);
     assert_eq!(r.meta.model_config_hash, config_hash(&text));
-    // Written again from what was read: the same header, line for line.
     let line = recorded
         .lines()
         .find(|l| l.starts_with("# model_config_toml = \""))
         .expect("the text's line");
-    assert!(!line.contains('\n'));
+    // Written again from what was read: the same header, line for line.
+    let rewritten = Recorder::new(Vec::new(), &r.meta, &heli())
+        .expect("header")
+        .finish()
+        .expect("finish");
+    let rewritten = String::from_utf8(rewritten).expect("utf8");
+    let header = |t: &str| {
+        t.lines()
+            .take_while(|l| l.starts_with('#'))
+            .filter(|l| !l.starts_with("# end ="))
+            .map(str::to_string)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(header(&rewritten), header(&recorded));
+    // `cue` re-evaluates the model at the recorded states: without --config it uses the
+    // recorded text, so its cues after the file is gone are those of the model that flew
+    // (the same bytes), and with another model it says so.
+    let cue = |dir: &str, extra: &[&str]| {
+        let out = d.join(dir);
+        let mut args = vec![
+            "cue",
+            run.to_str().expect("utf8"),
+            "--out",
+            out.to_str().expect("utf8"),
+        ];
+        args.extend_from_slice(extra);
+        let (ok, _, err) = crate::common::rotorsim(&args);
+        assert!(ok, "{err}");
+        (std::fs::read(out.join("cues.csv")).expect("cues.csv"), err)
+    };
+    let (flown, _) = cue("cue-flown", &["--config", custom.to_str().expect("utf8")]);
+    std::fs::remove_file(&custom).expect("delete config");
+    let (recorded_text, err) = cue("cue-recorded", &[]);
+    assert_eq!(flown, recorded_text);
+    assert!(!err.contains("note: "), "{err}");
+    let bundled = d.join("bundled.toml");
+    std::fs::write(&bundled, rotorsim::model::UH60A_TOML).expect("write");
+    let (other, err) = cue("cue-other", &["--config", bundled.to_str().expect("utf8")]);
+    assert_ne!(flown, other);
+    assert!(err.contains("was recorded with model config"), "{err}");
     // One digit changed inside the text: it no longer matches its hash.
     let edited = recorded.replacen("mass_kg = 7500.0", "mass_kg = 7600.0", 1);
     assert_ne!(edited, recorded);
@@ -609,4 +647,30 @@ fn a_recording_carries_its_parameter_text_and_refuses_an_edited_one() {
         e.contains("broken.csv") && e.contains("model_config_toml"),
         "{e}"
     );
+}
+
+/// Any parameter text survives the one-line header: backslashes, CR LF, tabs, quotes, a line
+/// that starts with `#`, non-ASCII; and the hash written is the text's, whatever the caller's.
+#[test]
+fn any_parameter_text_round_trips_and_carries_its_own_hash() {
+    let h = heli();
+    let env = Environment::default();
+    let t = trim_at(&h, 0.0);
+    let text = "a = \"x\\y\" # q\"\r\n\tb = 'c'\n# a comment line\n\\n not a newline \\\\ ü\n\"";
+    let meta = Meta {
+        model_config_hash: "fnv1a64:0000000000000000".into(),
+        model_config_toml: text.into(),
+        dt_s: DT,
+        course: "none".into(),
+        ..Default::default()
+    };
+    let mut rec = Recorder::new(Vec::new(), &meta, &h).expect("header");
+    let out = h.step(&t.state, &t.inputs, &env, DT).expect("step");
+    rec.write(&t.state, &t.inputs, &out.at_start, &env, "", &Events::NONE)
+        .expect("row");
+    let written = String::from_utf8(rec.finish().expect("finish")).expect("utf8");
+    let r = parse(&written, "odd.csv").expect("parse");
+    assert_eq!(r.meta.model_config_toml, text);
+    assert_eq!(r.meta.model_config_hash, config_hash(text));
+    assert_eq!(r.rows.len(), 1);
 }
