@@ -190,6 +190,9 @@ pub struct ContactWorld {
     grid_origin: [f64; 2],
     grid_size: [usize; 2],
     cells: Vec<Vec<u32>>,
+    /// The highest obstacle box top, NED z (m; +∞ without obstacles): a query wholly above
+    /// it can touch no obstacle.
+    obstacle_top_z: f64,
 }
 
 /// Side of a broad-phase grid cell (m).
@@ -198,9 +201,13 @@ pub const GRID_CELL_M: f64 = 40.0;
 impl ContactWorld {
     /// Terrain at `terrain_elevation` (m, + up) with `obstacles`.
     pub fn new(terrain_elevation: f64, obstacles: Vec<Obstacle>) -> Self {
+        let obstacle_top_z = obstacles
+            .iter()
+            .fold(f64::INFINITY, |z, o| z.min(o.aabb.0.z));
         let mut w = Self {
             terrain_elevation,
             obstacles,
+            obstacle_top_z,
             ..Self::default()
         };
         if w.obstacles.is_empty() {
@@ -226,6 +233,14 @@ impl ContactWorld {
             }
         }
         w
+    }
+
+    /// Whether a ball of `radius` at `p` lies wholly above every obstacle's box: then
+    /// [`Obstacle::near`] is false for each of them (its test `p.z >= top - radius` fails for
+    /// the highest top, and rounding keeps the order for the others), so a query may skip
+    /// them. One comparison instead of a grid visit: about 900 instructions a step in the air.
+    fn above_every_obstacle(&self, p: &Vector3<f64>, radius: f64) -> bool {
+        p.z < self.obstacle_top_z - radius
     }
 
     /// Terrain elevation (m, + up).
@@ -369,6 +384,9 @@ impl Ground for ContactWorld {
         if -centre_ned.z - self.terrain_elevation <= radius {
             return true;
         }
+        if self.above_every_obstacle(centre_ned, radius) {
+            return false;
+        }
         let mut near = false;
         self.visit_cells(centre_ned, radius, |o| {
             near = o.near(centre_ned, radius);
@@ -383,6 +401,9 @@ impl Ground for ContactWorld {
         } else {
             None
         };
+        if self.above_every_obstacle(centre_ned, radius) {
+            return best;
+        }
         let ball = Ball::new(radius as f32);
         self.visit_cells(centre_ned, radius, |o| {
             if !o.near(centre_ned, radius) {
@@ -437,6 +458,9 @@ impl Ground for ContactWorld {
         if disc_hits_plane(self.terrain_elevation, centre_ned, axis_ned, radius) {
             return true;
         }
+        if self.above_every_obstacle(centre_ned, radius) {
+            return false;
+        }
         let disc = Cylinder::new(0.05, radius as f32);
         // The disc's local +Y along its axis.
         let rot = UnitQuaternion::rotation_between(&Vector3::y(), axis_ned).unwrap_or_else(|| {
@@ -471,6 +495,57 @@ mod tests {
     /// step in the airfield): the same cells as the floor-based formula for points before the
     /// grid's origin, on a cell's edge and just below it, inside, past its end, and for NaN and
     /// the infinities.
+    #[test]
+    fn a_query_above_every_obstacle_is_near_none_of_them() {
+        // Boxes 2, 7 and 12 m tall; queries around the highest top minus the radius, to the
+        // last bit either side, over and beside the boxes: the early out agrees with the
+        // obstacles' own test wherever it is taken, and the queries agree with it.
+        let w = ContactWorld::new(
+            0.0,
+            vec![
+                Obstacle::box_on_ground("low", [0.0, 0.0], 0.0, [4.0, 4.0, 1.0], 0.3),
+                Obstacle::box_on_ground("mid", [30.0, 0.0], 0.0, [4.0, 4.0, 3.5], 0.0),
+                Obstacle::box_on_ground("tall", [60.0, 20.0], 0.0, [6.0, 6.0, 6.0], 0.0),
+            ],
+        );
+        let top = w.obstacle_top_z;
+        assert!((top + 12.0).abs() < 1e-9, "{top}");
+        let mut taken = 0;
+        for r in [0.0, 0.5, 8.18] {
+            let edge = top - r;
+            for z in [
+                edge.next_down(),
+                edge,
+                edge.next_up(),
+                edge - 1.0,
+                edge + 1.0,
+                f64::NAN,
+            ] {
+                for (n, e) in [
+                    (0.0, 0.0),
+                    (30.0, 0.0),
+                    (60.0, 20.0),
+                    (61.0, 22.0),
+                    (500.0, 0.0),
+                ] {
+                    let p = Vector3::new(n, e, z);
+                    if w.above_every_obstacle(&p, r) {
+                        taken += 1;
+                        assert!(w.obstacles.iter().all(|o| !o.near(&p, r)), "{p:?} {r}");
+                        assert!(!w.may_touch(&p, r));
+                        assert!(w.sphere_contact(&p, r).is_none());
+                        assert!(!w.disc_strikes(&p, &Vector3::z(), r));
+                    }
+                }
+            }
+            // Just below the edge over the tall box: not taken, and the box is near.
+            let p = Vector3::new(60.0, 20.0, edge.next_up());
+            assert!(!w.above_every_obstacle(&p, r));
+            assert!(w.obstacles[2].near(&p, r));
+        }
+        assert!(taken >= 3 * 2 * 5, "{taken}");
+    }
+
     #[test]
     fn cell_range_finds_the_cells_the_floor_did() {
         let w = ContactWorld::new(
