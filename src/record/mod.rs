@@ -8,7 +8,8 @@
 //! kill loses at most the last second; a recording file is formatted and written on a thread
 //! of its own ([`BackgroundRecorder`], same bytes), which holds up to four more batches of
 //! [`BATCH_ROWS`] in memory (a panic still writes them; a kill loses them). The reader accepts a file cut off mid-line and keeps
-//! every complete line. The header carries the course flown (its whole text and hash); the
+//! every complete line. The header carries the parameter file and the course flown (each
+//! one's whole text and hash, so a run replays without the files); the
 //! last line is an end marker (`# end = complete rows=N` or `# end = stopped rows=N: why`),
 //! so a run cut short is always reported as such; a host's reset is a `# reset` line.
 
