@@ -41,18 +41,14 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
         )];
         if split {
             for (b, g) in groups.iter().enumerate() {
-                let mine: Vec<RunResult> = results
-                    .iter()
-                    .filter(|r| r.spec.conditions.sas == *g)
-                    .cloned()
-                    .collect();
-                let [d, a, n, f] = tally(&mine);
+                let mine = || results.iter().filter(|r| r.spec.conditions.sas == *g);
+                let [d, a, n, f] = tally(mine());
+                let count = mine().count();
                 lines.push(format!(
-                    "{} (band {} from the top): {} run{}, desired {d}, adequate {a}, not adequate {n}, failed {f}{}",
+                    "{} (band {} from the top): {count} run{}, desired {d}, adequate {a}, not adequate {n}, failed {f}{}",
                     group_name(*g),
                     b + 1,
-                    mine.len(),
-                    if mine.len() == 1 { "" } else { "s" },
+                    if count == 1 { "" } else { "s" },
                     if b == 0 {
                         ". A black line marks each band's median."
                     } else {
@@ -74,8 +70,7 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
         let body = root.margin(top, 20, 10, 20);
         let strips = body.split_evenly((tols.len().max(1), 1));
         for (t, area) in tols.iter().zip(strips.iter()) {
-            // (run, worst, result, desired limit, adequate limit, band, end hover reached).
-            let runs: Vec<(usize, f64, Rating, f64, f64, usize, bool)> = results
+            let runs: Vec<Marker> = results
                 .iter()
                 .filter_map(|r| r.outcome.as_ref().ok().map(|o| (r, o)))
                 .filter_map(|(r, o)| {
@@ -87,24 +82,23 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
                         .criteria
                         .iter()
                         .find(|x| x.name == t.quantity)
-                        .map(|x| {
-                            let i = r.spec.index;
-                            (
-                                i,
-                                x.worst,
-                                x.result,
-                                x.limit_desired,
-                                x.limit_adequate,
-                                band,
-                                o.score.end_s.is_some(),
-                            )
+                        .map(|x| Marker {
+                            run: r.spec.index,
+                            worst: x.worst,
+                            result: x.result,
+                            desired: x.limit_desired,
+                            adequate: x.limit_adequate,
+                            band,
+                            finished: o.score.end_s.is_some(),
                         })
                 })
-                .filter(|r| r.1.is_finite())
+                .filter(|m| m.worst.is_finite())
                 .collect();
-            let (des, ade) = runs.first().map_or((t.desired, t.adequate), |r| (r.3, r.4));
-            let mut lo = runs.iter().map(|r| r.1).fold(des.min(ade), f64::min);
-            let mut hi = runs.iter().map(|r| r.1).fold(des.max(ade), f64::max);
+            let (des, ade) = runs
+                .first()
+                .map_or((t.desired, t.adequate), |m| (m.desired, m.adequate));
+            let mut lo = runs.iter().map(|m| m.worst).fold(des.min(ade), f64::min);
+            let mut hi = runs.iter().map(|m| m.worst).fold(des.max(ade), f64::max);
             let pad = 0.15 * (hi - lo).max(des.abs().max(ade.abs()) * 0.2).max(1e-6);
             lo = if lo >= 0.0 && matches!(t.bound, Bound::PlusMinus | Bound::Max) {
                 0.0
@@ -180,9 +174,12 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
                     // The band's name left of the plot, in the label area.
                     let (_, py) = chart.backend_coord(&(lo, 0.5 * (y0 + y1)));
                     let (_, base) = area.get_base_pixel();
-                    area.draw(&Text::new(short_name(*g), (2, py - base - 7), tick_font()))?;
-                    let mut mine: Vec<f64> =
-                        runs.iter().filter(|r| r.5 == b).map(|r| r.1).collect();
+                    area.draw(&Text::new(group_name(*g), (2, py - base - 7), tick_font()))?;
+                    let mut mine: Vec<f64> = runs
+                        .iter()
+                        .filter(|m| m.band == b)
+                        .map(|m| m.worst)
+                        .collect();
                     if let Some(m) = median(&mut mine) {
                         chart.draw_series(LineSeries::new(
                             [(m, y0), (m, y1)],
@@ -194,34 +191,36 @@ pub fn summary_figure<'a>(study: &'a Study, results: &'a [RunResult]) -> Figure<
             // Spread the runs over their band's height in run order, so none hides another.
             let mut count = vec![0usize; groups.len().max(1)];
             let mut rank = Vec::with_capacity(runs.len());
-            for r in &runs {
-                rank.push(count[r.5]);
-                count[r.5] += 1;
+            for m in &runs {
+                rank.push(count[m.band]);
+                count[m.band] += 1;
             }
-            chart.draw_series(runs.iter().zip(&rank).map(
-                |(&(i, v, rating, _, _, b, done), &k)| {
-                    let y = if split {
-                        banded_marker_y(b, nb, k, count[b])
-                    } else {
-                        0.1 + 0.8 * (i as f64 + 0.5) / results.len().max(1) as f64
-                    };
-                    let col = match rating {
-                        Rating::Desired => palette::GREEN,
-                        Rating::Adequate => palette::ORANGE,
-                        Rating::NotAdequate => palette::RED,
-                    };
-                    // A run that never reached the end hover: hollow, in its colour.
-                    let fill = if done { col.filled() } else { WHITE.filled() };
-                    let edge = if done {
-                        BLACK.into()
-                    } else {
-                        col.stroke_width(2)
-                    };
-                    EmptyElement::at((v, y))
-                        + Rectangle::new([(-4, -4), (4, 4)], fill)
-                        + Rectangle::new([(-4, -4), (4, 4)], edge)
-                },
-            ))?;
+            chart.draw_series(runs.iter().zip(&rank).map(|(m, &k)| {
+                let y = if split {
+                    banded_marker_y(m.band, nb, k, count[m.band])
+                } else {
+                    0.1 + 0.8 * (m.run as f64 + 0.5) / results.len().max(1) as f64
+                };
+                let col = match m.result {
+                    Rating::Desired => palette::GREEN,
+                    Rating::Adequate => palette::ORANGE,
+                    Rating::NotAdequate => palette::RED,
+                };
+                // A run that never reached the end hover: hollow, in its colour.
+                let fill = if m.finished {
+                    col.filled()
+                } else {
+                    WHITE.filled()
+                };
+                let edge = if m.finished {
+                    BLACK.into()
+                } else {
+                    col.stroke_width(2)
+                };
+                EmptyElement::at((m.worst, y))
+                    + Rectangle::new([(-4, -4), (4, 4)], fill)
+                    + Rectangle::new([(-4, -4), (4, 4)], edge)
+            }))?;
         }
         Ok(())
     })
@@ -239,21 +238,28 @@ fn sas_groups(results: &[RunResult]) -> Vec<Option<SasSwitch>> {
     groups
 }
 
-/// A band's label beside its strip.
-fn short_name(g: Option<SasSwitch>) -> &'static str {
-    match g {
-        Some(SasSwitch::On) => "SAS on",
-        Some(SasSwitch::Off) => "SAS off",
-        None => "file's",
-    }
+/// A setting's name in the header and beside its band. Only a study that draws the SAS is
+/// split, and all its runs have a setting, so the file's own (`None`) is never printed.
+fn group_name(g: Option<SasSwitch>) -> String {
+    g.map_or_else(
+        || "SAS as the file sets it".into(),
+        |s| format!("SAS {}", s.name()),
+    )
 }
 
-fn group_name(g: Option<SasSwitch>) -> &'static str {
-    match g {
-        Some(SasSwitch::On) => "SAS on",
-        Some(SasSwitch::Off) => "SAS off",
-        None => "SAS as the file sets it",
-    }
+/// One run's worst value of one criterion, as drawn.
+struct Marker {
+    /// Run number.
+    run: usize,
+    worst: f64,
+    result: Rating,
+    /// The criterion's desired and adequate limits.
+    desired: f64,
+    adequate: f64,
+    /// Its band (its SAS setting's place in the figure).
+    band: usize,
+    /// Whether the run reached the end hover (else the marker is hollow).
+    finished: bool,
 }
 
 /// Band `b` of `n` in the strip's 0…1 height, from the top: (bottom, top).

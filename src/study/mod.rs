@@ -650,7 +650,7 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
 }
 
 /// Counts of desired / adequate / not adequate / failed runs.
-pub fn tally(results: &[RunResult]) -> [usize; 4] {
+pub fn tally<'a>(results: impl IntoIterator<Item = &'a RunResult>) -> [usize; 4] {
     let mut n = [0; 4];
     for r in results {
         let k = match &r.outcome {

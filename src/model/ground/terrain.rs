@@ -238,7 +238,8 @@ impl ContactWorld {
     /// Whether a ball of `radius` at `p` lies wholly above every obstacle's box: then
     /// [`Obstacle::near`] is false for each of them (its test `p.z >= top - radius` fails for
     /// the highest top, and rounding keeps the order for the others), so a query may skip
-    /// them. One comparison instead of a grid visit: about 900 instructions a step in the air.
+    /// them. One comparison instead of a grid visit: `simulate` at hover took 20,046
+    /// instructions a step with the visit, 18,951 without (callgrind, README Benchmarks).
     fn above_every_obstacle(&self, p: &Vector3<f64>, radius: f64) -> bool {
         p.z < self.obstacle_top_z - radius
     }
@@ -491,10 +492,6 @@ impl Ground for ContactWorld {
 mod tests {
     use super::*;
 
-    /// `cell_range` casts where it took `floor` (the libm call was about 1,300 instructions a
-    /// step in the airfield): the same cells as the floor-based formula for points before the
-    /// grid's origin, on a cell's edge and just below it, inside, past its end, and for NaN and
-    /// the infinities.
     #[test]
     fn a_query_above_every_obstacle_is_near_none_of_them() {
         // Boxes 2, 7 and 12 m tall; queries around the highest top minus the radius, to the
@@ -546,6 +543,10 @@ mod tests {
         assert!(taken >= 3 * 2 * 5, "{taken}");
     }
 
+    /// `cell_range` casts where it took `floor` (the libm call was about 1,300 instructions a
+    /// step in the airfield): the same cells as the floor-based formula for points before the
+    /// grid's origin, on a cell's edge and just below it, inside, past its end, and for NaN and
+    /// the infinities.
     #[test]
     fn cell_range_finds_the_cells_the_floor_did() {
         let w = ContactWorld::new(
