@@ -52,14 +52,8 @@ pub fn run(a: &CueArgs) -> anyhow::Result<()> {
     let heli = model.helicopter()?;
     // The cues re-evaluate the model at each recorded state (its loads give the specific
     // force): another model gives other cues. Allowed (a what-if), but said.
-    let hash = rotorsim::record::config_hash(&model.config_source()?.text);
-    if !rec.meta.model_config_hash.is_empty() && rec.meta.model_config_hash != hash {
-        eprintln!(
-            "note: {} was recorded with model config {} ({}); the cues use {hash}",
-            a.run.display(),
-            rec.meta.model_config,
-            rec.meta.model_config_hash
-        );
+    if let Some(other) = model.other_than_recorded(&a.run, &rec.meta)? {
+        eprintln!("note: {other}: the cues use this model");
     }
     let platform = Platform::by_name_or_file(&a.platform)?;
     let (rows, report) = wash_recording(&rec, &heli, &platform)?;

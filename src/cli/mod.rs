@@ -121,6 +121,26 @@ impl ModelArgs {
         Ok(meta)
     }
 
+    /// What differs when this model's parameter text is not the one the recording `run` (with
+    /// `meta`) was flown with, by hash; `None` when it is (or the recording names none).
+    pub fn other_than_recorded(
+        &self,
+        run: &std::path::Path,
+        meta: &Meta,
+    ) -> anyhow::Result<Option<String>> {
+        let hash = rotorsim::record::config_hash(&self.config_source()?.text);
+        Ok(
+            (!meta.model_config_hash.is_empty() && meta.model_config_hash != hash).then(|| {
+                format!(
+                    "{} was recorded with model config {} ({}), this model is {hash}",
+                    run.display(),
+                    meta.model_config_hash,
+                    meta.model_config
+                )
+            }),
+        )
+    }
+
     /// Fills the options not given from a recording's metadata (replay rebuilds the run):
     /// the condition, and without `--config` the parameter text the recording carries (a
     /// recording from before rotorsim kept it falls back to the bundled file, or the one

@@ -2,7 +2,6 @@
 
 use std::path::PathBuf;
 
-use rotorsim::record::config_hash;
 use rotorsim::render::offscreen::Msaa;
 use rotorsim::render::sequence::{FrameWriter, Overlay};
 use rotorsim::render::{AdapterChoice, CameraKind, Gpu, Offscreen, scene_of};
@@ -73,14 +72,9 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
     let states = if a.from_states {
         rec.rows.iter().map(|r| r.state).collect()
     } else {
-        let hash = config_hash(&model.config_source()?.text);
-        anyhow::ensure!(
-            rec.meta.model_config_hash.is_empty() || rec.meta.model_config_hash == hash,
-            "{} was recorded with model config {} ({}), this model is {hash}: pass the same --config, or --from-states",
-            a.run.display(),
-            rec.meta.model_config_hash,
-            rec.meta.model_config
-        );
+        if let Some(other) = model.other_than_recorded(&a.run, &rec.meta)? {
+            anyhow::bail!("{other}: pass the same --config, or --from-states");
+        }
         let v = rec.verify(&heli)?;
         eprintln!(
             "verified: {} steps re-simulate bit for bit",
