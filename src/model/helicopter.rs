@@ -881,6 +881,58 @@ impl Helicopter {
         env: &Environment<'_>,
         dt: f64,
     ) -> Result<StepOutput, StepError> {
+        let (u, x0) = Self::step_inputs(state, inputs, dt)?;
+        let air = atmosphere::isa(air_altitude(state, env));
+        let mut out = StepOutput {
+            state: *state,
+            at_start: self.evaluate_in(state, &u, env, false, air),
+            events: ContactEvents::default(),
+        };
+        self.integrate(state, &u, x0, env, dt, air, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Helicopter::step`] into `out`, which a host keeps from step to step: the same
+    /// numbers, to the bit, without moving the 2.4 kB [`StepOutput`] out of a `Result` (and
+    /// on through the caller's bindings) every step. After an error `out` holds no step's
+    /// result (whatever was written before the error was found).
+    ///
+    /// ```
+    /// use rotorsim::model::{Environment, Helicopter, TrimRequest, trim};
+    /// let heli = Helicopter::uh60a();
+    /// let env = Environment::default();
+    /// let t = trim(&heli, &TrimRequest::level(0.0), &env).unwrap();
+    /// let dt = rotorsim::session::DEFAULT_DT;
+    /// let mut out = heli.step(&t.state, &t.inputs, &env, dt).unwrap();
+    /// let second = heli.step(&out.state, &t.inputs, &env, dt).unwrap();
+    /// let first = out.state;
+    /// heli.step_into(&first, &t.inputs, &env, dt, &mut out).unwrap();
+    /// assert_eq!(out.state, second.state);
+    /// ```
+    pub fn step_into(
+        &self,
+        state: &State,
+        inputs: &PilotInputs,
+        env: &Environment<'_>,
+        dt: f64,
+        out: &mut StepOutput,
+    ) -> Result<(), StepError> {
+        let (u, x0) = Self::step_inputs(state, inputs, dt)?;
+        let air = atmosphere::isa(air_altitude(state, env));
+        out.state = *state;
+        out.at_start = self.evaluate_in(state, &u, env, false, air);
+        out.events = ContactEvents::default();
+        self.integrate(state, &u, x0, env, dt, air, out)
+    }
+
+    /// What a step checks before it evaluates: the step, the clamped inputs, and the state's
+    /// vector, finite.
+    #[inline(always)]
+    fn step_inputs(
+        state: &State,
+        inputs: &PilotInputs,
+        dt: f64,
+    ) -> Result<(PilotInputs, StateVector), StepError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(StepError::BadStep(dt));
         }
@@ -889,6 +941,26 @@ impl Helicopter {
         if !(all_finite(&x0) && state.extras_finite()) {
             return Err(StepError::NonFinite { time: state.time });
         }
+        Ok((u, x0))
+    }
+
+    /// RK4 from `state` (vector `x0`), whose evaluation in `air` is `out.at_start`, into
+    /// `out` (whose state starts as a copy of `state`).
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the step's pieces, passed apart so that `step` and `step_into` share them"
+    )]
+    #[inline(always)]
+    fn integrate(
+        &self,
+        state: &State,
+        u: &PilotInputs,
+        x0: StateVector,
+        env: &Environment<'_>,
+        dt: f64,
+        air: atmosphere::Air,
+        out: &mut StepOutput,
+    ) -> Result<(), StepError> {
         // The thesis preset integrates no rotor states (their derivatives are zero): skip them.
         let n = if self.params.dynamics.is_thesis() {
             ROTOR_STATE_OFFSET
@@ -897,16 +969,10 @@ impl Helicopter {
         };
         // The SAS's states, beside the vector, only when it is engaged.
         let sas = self.params.engaged_sas();
-        // The start's evaluation goes straight into the output, and the stages' derivatives
+        // The start's evaluation went straight into the output, and the stages' derivatives
         // are read where they are: an evaluation is about 1.5 kB, and the copies this saves
         // were 3 % of the step's instructions.
-        let altitude = air_altitude(state, env);
-        let air = atmosphere::isa(altitude);
-        let mut out = StepOutput {
-            state: *state,
-            at_start: self.evaluate_in(state, &u, env, false, air),
-            events: ContactEvents::default(),
-        };
+        let altitude = air_altitude(state, env); // the altitude `air` is the ISA's at
         // A stage at the start's altitude (to the bit) reuses its air: the ISA is a pure
         // function of the altitude, so these are the same numbers. The stages' states are
         // written into the output's state `s` (a copy of the start's), which the end of the
@@ -932,7 +998,7 @@ impl Helicopter {
                 } else {
                     atmosphere::isa(a)
                 };
-                self.stage_in(s, &u, env, air)
+                self.stage_in(s, u, env, air)
             };
         let k1 = &out.at_start.derivative;
         let s = &mut out.state;
@@ -999,7 +1065,7 @@ impl Helicopter {
         );
         next.gear = gear;
         out.events = events;
-        Ok(out)
+        Ok(())
     }
 }
 

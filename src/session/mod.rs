@@ -27,7 +27,8 @@ pub use start::{
 use nalgebra::Vector3;
 
 use crate::model::{
-    ContactWorld, Environment, Evaluation, Helicopter, PilotInputs, State, StepError, TrimError,
+    ContactEvents, ContactWorld, Environment, Evaluation, Helicopter, PilotInputs, State,
+    StepError, StepOutput, TrimError,
 };
 use crate::pilot::autopilot::{Autopilot, AutopilotGains, Targets};
 use crate::pilot::guidance::RoutePilot;
@@ -241,6 +242,9 @@ pub struct Session {
     events: Events,
     sinks: Vec<Box<dyn Sink>>,
     failed: Option<StepError>,
+    /// Where each step is written ([`Helicopter::step_into`]): kept, so that no step moves
+    /// its 2.4 kB result; between steps it holds the last one's.
+    scratch: Box<StepOutput>,
 }
 
 impl std::fmt::Debug for Session {
@@ -286,6 +290,11 @@ impl Session {
     ) -> Result<Self, SessionError> {
         let env = scenario.environment(Vector3::zeros(), true, [false; 2]);
         let s = start.resolve(&heli, scenario.course(), &env)?;
+        let scratch = Box::new(StepOutput {
+            state: s.state,
+            at_start: heli.evaluate(&s.state, &s.inputs, &env),
+            events: ContactEvents::default(),
+        });
         Ok(Self {
             heli,
             scenario,
@@ -306,6 +315,7 @@ impl Session {
             events: Events::NONE,
             sinks: Vec::new(),
             failed: None,
+            scratch,
         })
     }
 
@@ -540,13 +550,20 @@ impl Session {
         let env = self
             .scenario
             .environment(wind, self.wheel_brake, self.engines_failed);
-        let out = match self.heli.step(&self.state, &u, &env, dt).and_then(|o| {
-            match self.heli.envelope_exit(&o.state, &o.at_start) {
-                Some(exit) => Err(StepError::Envelope(exit)),
-                None => Ok(o),
-            }
-        }) {
-            Ok(o) => o,
+        let stepped = self
+            .heli
+            .step_into(&self.state, &u, &env, dt, &mut self.scratch)
+            .and_then(|()| {
+                match self
+                    .heli
+                    .envelope_exit(&self.scratch.state, &self.scratch.at_start)
+                {
+                    Some(exit) => Err(StepError::Envelope(exit)),
+                    None => Ok(()),
+                }
+            });
+        let out = match stepped {
+            Ok(()) => &*self.scratch,
             Err(e) => {
                 for s in &mut self.sinks {
                     s.stopped(&e.to_string());

@@ -34,3 +34,56 @@ fn same_inputs_give_identical_bits_and_restarts_continue_identically() {
     assert!((a[2560].position_ned - a[0].position_ned).norm() > 10.0);
     let _ = DT;
 }
+
+/// `Helicopter::step_into` (what `Session` steps with, into a kept output) gives `step`'s
+/// numbers to the bit: the state, the start's evaluation and the events, over 2 s of varied
+/// inputs from 40 kt, with the SAS off and engaged (its states ride beside the vector), and
+/// the same errors for a bad step and non-finite inputs.
+#[test]
+fn step_into_gives_step_s_bits() {
+    for sas in [false, true] {
+        let mut p = rotorsim::model::HelicopterParams::uh60a();
+        p.sas.as_mut().expect("uh60a.toml has [sas]").enabled = sas;
+        let h = rotorsim::model::Helicopter::new(p);
+        let env = Environment::default();
+        let t = trim_at(&h, 40.0);
+        let mut kept = h.step(&t.state, &t.inputs, &env, DT).expect("step");
+        let mut s = t.state;
+        for _ in 0..512 {
+            let u = inputs_at(s.time, t.inputs);
+            let out = h.step(&s, &u, &env, DT).expect("step");
+            h.step_into(&s, &u, &env, DT, &mut kept).expect("step_into");
+            assert_eq!(bits(&kept.state), bits(&out.state), "sas {sas}");
+            assert_eq!(kept.state, out.state);
+            assert_eq!(
+                kept.state.sas.0.map(f64::to_bits),
+                out.state.sas.0.map(f64::to_bits)
+            );
+            assert_eq!(
+                kept.at_start.derivative.map(f64::to_bits),
+                out.at_start.derivative.map(f64::to_bits)
+            );
+            assert_eq!(
+                kept.at_start.main_rotor.thrust.to_bits(),
+                out.at_start.main_rotor.thrust.to_bits()
+            );
+            assert_eq!(kept.events, out.events);
+            s = out.state;
+        }
+        assert!((s.position_ned - t.state.position_ned).norm() > 10.0);
+        let mut nan = t.inputs;
+        nan.pedal_pct = f64::NAN;
+        for (u, dt) in [(t.inputs, 0.0), (t.inputs, f64::NAN), (nan, DT)] {
+            let a = h
+                .step(&s, &u, &env, dt)
+                .map(|_| ())
+                .unwrap_err()
+                .to_string();
+            let b = h
+                .step_into(&s, &u, &env, dt, &mut kept)
+                .unwrap_err()
+                .to_string();
+            assert_eq!(a, b);
+        }
+    }
+}
