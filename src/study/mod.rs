@@ -554,8 +554,8 @@ pub fn run_study(
     }))
 }
 
-/// `summary.csv`: one row per run (conditions, result, each criterion's worst value and
-/// result, the recording, the error). Numbers in shortest round-trip form; no timings, so the
+/// `summary.csv`: one row per run (conditions, result, the scorer's manoeuvre start and end,
+/// each criterion's worst value and result, the recording, the error). Numbers in shortest round-trip form; no timings, so the
 /// file does not depend on how many jobs flew it.
 pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::Error> {
     use crate::io::csvfile::Table;
@@ -580,6 +580,8 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
         "overall",
         "route_finished_s",
         "duration_s",
+        "maneuver_start_s",
+        "maneuver_end_s",
     ]
     .map(String::from)
     .into();
@@ -621,6 +623,10 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
                     o.score.overall.to_string(),
                     Table::num(o.route_finished_s),
                     Table::num(o.duration_s),
+                    Table::num(o.score.start_s),
+                    // Empty: the end hover was never reached, and the final-hover criteria
+                    // are rated not adequate whatever their worst value reads.
+                    Table::num(o.score.end_s),
                 ]);
                 for name in &criteria {
                     match o.score.criteria.iter().find(|x| x.name == *name) {
@@ -631,12 +637,9 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
                 row.extend([file, String::new()]);
             }
             Err(e) => {
-                row.extend([
-                    "error".to_string(),
-                    String::new(),
-                    String::new(),
-                    String::new(),
-                ]);
+                // overall, the two times and the manoeuvre's start and end: empty.
+                row.push("error".to_string());
+                row.extend(std::iter::repeat_n(String::new(), 5));
                 for _ in &criteria {
                     row.extend([String::new(), String::new()]);
                 }

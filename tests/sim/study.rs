@@ -87,6 +87,16 @@ fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_sc
         let (ok, score, err) =
             rotorsim(&["score", file.to_str().expect("path"), "--format", "csv"]);
         assert!(ok, "{err}");
+        // The manoeuvre's start and end are the scorer's, to the bit.
+        let (ok, json, err) =
+            rotorsim(&["score", file.to_str().expect("path"), "--format", "json"]);
+        assert!(ok, "{err}");
+        let json: serde_json::Value = serde_json::from_str(&json).expect("score json");
+        for (col, key) in [("maneuver_start_s", "start_s"), ("maneuver_end_s", "end_s")] {
+            let scored = json[key].as_f64().expect("every run here completes");
+            let summary: f64 = column(header, row, col).parse().expect("a number");
+            assert_eq!(summary.to_bits(), scored.to_bits(), "{col}: {row}");
+        }
         for line in score.lines().skip(1) {
             let f: Vec<&str> = line.split(',').collect();
             if f[0] == "overall" {
@@ -391,6 +401,18 @@ fn a_study_can_draw_the_sas_per_run() {
         "inf",
         "{summary}"
     );
+    // summary.csv says so too: that run alone has no manoeuvre end, and every run a start.
+    for (i, row) in lines[1..].iter().enumerate() {
+        let end = column(lines[0], row, "maneuver_end_s");
+        assert_eq!(end.is_empty(), i == 3, "run {i}: {row}");
+        let start: f64 = column(lines[0], row, "maneuver_start_s")
+            .parse()
+            .expect("a start");
+        assert!(
+            start > 0.0 && end.parse::<f64>().map_or(true, |e| e > start),
+            "{row}"
+        );
+    }
     let svg = std::fs::read_to_string(out.join("summary.svg")).expect("summary.svg");
     assert!(svg.contains("Hollow markers: runs that never reached the end hover"));
     // The same study without the key draws the same conditions, turbulence seeds and pilots
