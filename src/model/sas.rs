@@ -57,43 +57,6 @@ impl SasStates {
     }
 }
 
-// State indices.
-const P_GYRO: usize = 0; // + 1: its rate
-const P_AD: usize = 2;
-const P_DWO: usize = 3;
-const P_DR: usize = 4;
-const P_DL: usize = 5;
-const P_DZOH: usize = 6;
-const P_AQ: usize = 7;
-const P_AWO: usize = 8;
-const P_AR: usize = 9;
-const P_AL: usize = 10;
-const P_ACT: usize = 11; // + 1: its rate
-const R_GYRO: usize = 13;
-const R_AD: usize = 15;
-const R_DL: usize = 16;
-const R_DZOH: usize = 17;
-const R_F1: usize = 18;
-const R_F2: usize = 19; // + 1: its rate
-const R_DER: usize = 21;
-const R_AR: usize = 22;
-const R_AL: usize = 23;
-const R_ACT: usize = 24;
-const Y_GYRO: usize = 26;
-const Y_ACC: usize = 28; // + 1: its rate
-const Y_AD: usize = 30;
-const Y_DR: usize = 31;
-const Y_DL: usize = 32;
-const Y_DWO: usize = 33;
-const Y_DAY: usize = 34;
-const Y_DZOH: usize = 35;
-const Y_AW: usize = 36;
-const Y_AWO: usize = 37;
-const Y_AR: usize = 38;
-const Y_AL: usize = 39;
-const Y_ACT: usize = 40;
-const FADE: usize = 42;
-
 /// Names with units of the SAS states (the recording's column names), in state order.
 pub const SAS_STATE_NAMES: [&str; SAS_STATE_LEN] = [
     "sas_pitch_gyro_deg_s",
@@ -140,6 +103,98 @@ pub const SAS_STATE_NAMES: [&str; SAS_STATE_LEN] = [
     "sas_yaw_actuator_rate_pct_s",
     "sas_fade",
 ];
+
+// State indices, each looked up by its name in `SAS_STATE_NAMES` when compiling (a name
+// that is not there, or a rate that does not follow its state, does not compile): the list
+// of names is the only list.
+const P_GYRO: usize = with_rate("sas_pitch_gyro_deg_s", "sas_pitch_gyro_rate_deg_s2");
+const P_AD: usize = state("sas_pitch_ad_deg_s");
+const P_DWO: usize = state("sas_pitch_digital_washout_deg_s");
+const P_DR: usize = state("sas_pitch_digital_rate_lag_deg_s");
+const P_DL: usize = state("sas_pitch_digital_long_lag_deg_s");
+const P_DZOH: usize = state("sas_pitch_digital_out_pct");
+const P_AQ: usize = state("sas_pitch_analog_lag_deg_s");
+const P_AWO: usize = state("sas_pitch_analog_washout_deg_s");
+const P_AR: usize = state("sas_pitch_analog_rate_lag_deg_s");
+const P_AL: usize = state("sas_pitch_analog_long_lag_deg_s");
+const P_ACT: usize = with_rate("sas_pitch_actuator_pct", "sas_pitch_actuator_rate_pct_s");
+const R_GYRO: usize = with_rate("sas_roll_gyro_deg_s", "sas_roll_gyro_rate_deg_s2");
+const R_AD: usize = state("sas_roll_ad_deg_s");
+const R_DL: usize = state("sas_roll_digital_long_lag_deg_s");
+const R_DZOH: usize = state("sas_roll_digital_out_pct");
+const R_F1: usize = state("sas_roll_attitude_lag_deg");
+const R_F2: usize = with_rate(
+    "sas_roll_attitude_filter_deg",
+    "sas_roll_attitude_filter_rate_deg_s",
+);
+const R_DER: usize = state("sas_roll_derived_rate_lag_deg");
+const R_AR: usize = state("sas_roll_analog_rate_lag_deg_s");
+const R_AL: usize = state("sas_roll_analog_long_lag_deg_s");
+const R_ACT: usize = with_rate("sas_roll_actuator_pct", "sas_roll_actuator_rate_pct_s");
+const Y_GYRO: usize = with_rate("sas_yaw_gyro_deg_s", "sas_yaw_gyro_rate_deg_s2");
+const Y_ACC: usize = with_rate("sas_yaw_accel_ft_s2", "sas_yaw_accel_rate_ft_s3");
+const Y_AD: usize = state("sas_yaw_ad_deg_s");
+const Y_DR: usize = state("sas_yaw_digital_rate_lag_deg_s");
+const Y_DL: usize = state("sas_yaw_digital_long_lag_deg_s");
+const Y_DWO: usize = state("sas_yaw_digital_washout_pct");
+const Y_DAY: usize = state("sas_yaw_digital_accel_lag_ft_s2");
+const Y_DZOH: usize = state("sas_yaw_digital_out_pct");
+const Y_AW: usize = state("sas_yaw_analog_lag_deg_s");
+const Y_AWO: usize = state("sas_yaw_analog_washout_deg_s");
+const Y_AR: usize = state("sas_yaw_analog_rate_lag_deg_s");
+const Y_AL: usize = state("sas_yaw_analog_long_lag");
+const Y_ACT: usize = with_rate("sas_yaw_actuator_pct", "sas_yaw_actuator_rate_pct_s");
+const FADE: usize = state("sas_fade");
+
+/// Whether two names are the same (`==` on `str` is not `const`).
+const fn same(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+// Every name once: a recording's columns are told apart by them, and `state` finds the first.
+const _: () = {
+    let mut i = 0;
+    while i < SAS_STATE_LEN {
+        assert!(
+            state(SAS_STATE_NAMES[i]) == i,
+            "a SAS state name is listed twice"
+        );
+        i += 1;
+    }
+};
+
+/// The index of the state `name` in [`SAS_STATE_NAMES`].
+const fn state(name: &str) -> usize {
+    let mut i = 0;
+    while i < SAS_STATE_LEN {
+        if same(SAS_STATE_NAMES[i], name) {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("not a SAS state name");
+}
+
+/// The index of the state `name` of a second-order block, whose rate `rate` is the next state.
+const fn with_rate(name: &str, rate: &str) -> usize {
+    let i = state(name);
+    assert!(
+        i + 1 == state(rate),
+        "a second-order block's rate must follow its state"
+    );
+    i
+}
 
 macro_rules! sas_constants {
     ($($id:ident = $key:literal, $kind:ident;)*) => {
