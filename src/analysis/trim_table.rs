@@ -4,7 +4,8 @@
 use crate::io::units::W_PER_KW;
 use crate::model::TrimPoint;
 
-/// One trim as a table row, in the units people read (kt, %, deg, kW).
+/// One trim as a table row, in the units people read (kt, %, deg, kW): the controls, blade
+/// pitch, attitude, power, the main rotor's flapping and the stabilator.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct TrimRow {
     /// True airspeed (kt).
@@ -33,6 +34,14 @@ pub struct TrimRow {
     pub main_rotor_power_kw: f64,
     /// Tail-rotor power (kW).
     pub tail_rotor_power_kw: f64,
+    /// Main-rotor coning β0 (deg).
+    pub beta0_deg: f64,
+    /// Main-rotor longitudinal flapping β1c (deg, hub axes, + disc tilted forward).
+    pub beta1c_deg: f64,
+    /// Main-rotor lateral flapping β1s (deg, hub axes, + disc tilted to port).
+    pub beta1s_deg: f64,
+    /// Stabilator incidence (deg, + trailing edge down): scheduled, or the file's fixed one.
+    pub stabilator_deg: f64,
     /// Newton iterations.
     pub iterations: u32,
     /// Whether it converged.
@@ -40,7 +49,7 @@ pub struct TrimRow {
 }
 
 /// The columns of [`TrimRow::cells`], in order.
-pub const COLUMNS: [&str; 15] = [
+pub const COLUMNS: [&str; 19] = [
     "airspeed_kt",
     "collective_pct",
     "lon_cyclic_pct",
@@ -54,6 +63,10 @@ pub const COLUMNS: [&str; 15] = [
     "roll_deg",
     "main_rotor_power_kw",
     "tail_rotor_power_kw",
+    "beta0_deg",
+    "beta1c_deg",
+    "beta1s_deg",
+    "stabilator_deg",
     "iterations",
     "converged",
 ];
@@ -77,6 +90,10 @@ impl TrimRow {
             roll_deg: roll.to_degrees(),
             main_rotor_power_kw: t.evaluation.main_rotor.power / W_PER_KW,
             tail_rotor_power_kw: t.evaluation.tail_rotor.power / W_PER_KW,
+            beta0_deg: t.evaluation.main_rotor.beta0.to_degrees(),
+            beta1c_deg: t.evaluation.main_rotor.beta1c.to_degrees(),
+            beta1s_deg: t.evaluation.main_rotor.beta1s.to_degrees(),
+            stabilator_deg: t.evaluation.empennage.stabilator_incidence.to_degrees(),
             iterations: t.iterations,
             converged: true,
         }
@@ -102,6 +119,10 @@ impl TrimRow {
             f(r.roll_deg),
             format!("{:.1}", r.main_rotor_power_kw),
             format!("{:.1}", r.tail_rotor_power_kw),
+            f(r.beta0_deg),
+            f(r.beta1c_deg),
+            f(r.beta1s_deg),
+            f(r.stabilator_deg),
             r.iterations.to_string(),
             r.converged.to_string(),
         ]

@@ -23,12 +23,71 @@ fn trim_json_has_every_column_and_converges() {
         "roll_deg",
         "main_rotor_power_kw",
         "tail_rotor_power_kw",
+        "beta0_deg",
+        "beta1c_deg",
+        "beta1s_deg",
+        "stabilator_deg",
         "iterations",
         "converged",
     ] {
         assert!(rows[0].get(key).is_some(), "missing {key}");
     }
     assert_eq!(rows[1]["converged"], serde_json::Value::Bool(true));
+}
+
+/// The trim table's flapping is the trimmed rotor's: `simulate` starts from the same trim and
+/// records the same angles in radians at t = 0 (two paths through the program, so a swapped or
+/// mis-scaled column shows). The stabilator is the bundled schedule's: at its trailing-edge-down
+/// limit (39°, TM-85890 Fig. 10) in hover and well below it at 100 kt.
+#[test]
+fn trim_flapping_is_the_recorded_trims() {
+    let d = Scratch::new("trim-flapping");
+    for kt in ["0", "100"] {
+        let (ok, stdout, stderr) = rotorsim(&["trim", "--speeds", kt, "--format", "json"]);
+        assert!(ok, "{stderr}");
+        let rows: serde_json::Value = serde_json::from_str(&stdout).expect("json");
+        let row = &rows[0];
+        let out = d.join(format!("{kt}.csv"));
+        let (ok, _, stderr) = rotorsim(&[
+            "simulate",
+            "--speed",
+            kt,
+            "--duration",
+            "0.01",
+            "--out",
+            out.to_str().expect("path"),
+        ]);
+        assert!(ok, "{stderr}");
+        let text = std::fs::read_to_string(&out).expect("recording");
+        let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+        let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+        let first: Vec<&str> = lines.next().expect("first row").split(',').collect();
+        let at = |name: &str| -> f64 {
+            let i = header.iter().position(|h| *h == name).expect(name);
+            first[i].parse().expect("number")
+        };
+        for (deg, rad) in [
+            ("beta0_deg", "beta0_rad"),
+            ("beta1c_deg", "beta1c_rad"),
+            ("beta1s_deg", "beta1s_rad"),
+        ] {
+            let t = row[deg].as_f64().expect(deg);
+            let r = at(rad).to_degrees();
+            assert!(
+                (t - r).abs() < 1e-9,
+                "{kt} kt {deg}: trim {t}, recorded {r}"
+            );
+        }
+        // Coning is a few degrees up at 1 g; the flapping is a few degrees at most.
+        let b0 = row["beta0_deg"].as_f64().expect("beta0");
+        assert!((1.0..6.0).contains(&b0), "{kt} kt coning {b0}");
+        let stab = row["stabilator_deg"].as_f64().expect("stabilator");
+        if kt == "0" {
+            assert!((stab - 39.0).abs() < 1e-9, "hover stabilator {stab}");
+        } else {
+            assert!((-8.0..15.0).contains(&stab), "100 kt stabilator {stab}");
+        }
+    }
 }
 
 #[test]
