@@ -1,4 +1,4 @@
-//! Dynamics benchmarks: one RK4 step (flat ground; in the airfield; on the wheels), one trim, a 300 s batch simulation (criterion).
+//! Dynamics benchmarks: one RK4 step (flat ground, returned or into a kept output; in the airfield; on the wheels), one trim, a 300 s batch simulation (criterion).
 //! Run with `cargo bench --bench step`; README quotes the medians.
 
 use criterion::Criterion;
@@ -46,6 +46,23 @@ fn benches(c: &mut Criterion) {
             });
         }
     }
+    // `step_into`, as `Session` steps: the same hover step written into a kept output
+    // instead of returned (the difference to rk4_step_0kt is the 2.4 kB move).
+    let t = trim(&heli, &TrimRequest::level(0.0), &env).expect("trim");
+    let mut kept = heli.step(&t.state, &t.inputs, &env, DT).expect("step");
+    c.bench_function("rk4_step_into_0kt", |b| {
+        b.iter(|| {
+            heli.step_into(
+                black_box(&t.state),
+                black_box(&t.inputs),
+                &env,
+                DT,
+                &mut kept,
+            )
+            .expect("step");
+            black_box(&kept);
+        })
+    });
     // The same steps in the solid airfield of a course (160 reference shapes + the markers),
     // and on the ground (wheels in contact), as `fly` and `autopilot` run them.
     let course = rotorsim::world::course::Course::builtin("vertical-remask").expect("course");
