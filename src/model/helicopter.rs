@@ -894,8 +894,9 @@ impl Helicopter {
 
     /// [`Helicopter::step`] into `out`, which a host keeps from step to step: the same
     /// numbers, to the bit, without moving the 2.4 kB [`StepOutput`] out of a `Result` (and
-    /// on through the caller's bindings) every step. After an error `out` holds no step's
-    /// result (whatever was written before the error was found).
+    /// on through the caller's bindings) every step. After an error `out` means nothing: it is
+    /// unchanged where the step, the inputs or the start state were refused, and partly
+    /// overwritten where the step diverged on the way.
     ///
     /// ```
     /// use rotorsim::model::{Environment, Helicopter, TrimRequest, trim};

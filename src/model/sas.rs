@@ -108,43 +108,43 @@ pub const SAS_STATE_NAMES: [&str; SAS_STATE_LEN] = [
 // that is not there, or a rate that does not follow its state, does not compile): the list
 // of names is the only list.
 const P_GYRO: usize = with_rate("sas_pitch_gyro_deg_s", "sas_pitch_gyro_rate_deg_s2");
-const P_AD: usize = state("sas_pitch_ad_deg_s");
-const P_DWO: usize = state("sas_pitch_digital_washout_deg_s");
-const P_DR: usize = state("sas_pitch_digital_rate_lag_deg_s");
-const P_DL: usize = state("sas_pitch_digital_long_lag_deg_s");
-const P_DZOH: usize = state("sas_pitch_digital_out_pct");
-const P_AQ: usize = state("sas_pitch_analog_lag_deg_s");
-const P_AWO: usize = state("sas_pitch_analog_washout_deg_s");
-const P_AR: usize = state("sas_pitch_analog_rate_lag_deg_s");
-const P_AL: usize = state("sas_pitch_analog_long_lag_deg_s");
+const P_AD: usize = index_of("sas_pitch_ad_deg_s");
+const P_DWO: usize = index_of("sas_pitch_digital_washout_deg_s");
+const P_DR: usize = index_of("sas_pitch_digital_rate_lag_deg_s");
+const P_DL: usize = index_of("sas_pitch_digital_long_lag_deg_s");
+const P_DZOH: usize = index_of("sas_pitch_digital_out_pct");
+const P_AQ: usize = index_of("sas_pitch_analog_lag_deg_s");
+const P_AWO: usize = index_of("sas_pitch_analog_washout_deg_s");
+const P_AR: usize = index_of("sas_pitch_analog_rate_lag_deg_s");
+const P_AL: usize = index_of("sas_pitch_analog_long_lag_deg_s");
 const P_ACT: usize = with_rate("sas_pitch_actuator_pct", "sas_pitch_actuator_rate_pct_s");
 const R_GYRO: usize = with_rate("sas_roll_gyro_deg_s", "sas_roll_gyro_rate_deg_s2");
-const R_AD: usize = state("sas_roll_ad_deg_s");
-const R_DL: usize = state("sas_roll_digital_long_lag_deg_s");
-const R_DZOH: usize = state("sas_roll_digital_out_pct");
-const R_F1: usize = state("sas_roll_attitude_lag_deg");
+const R_AD: usize = index_of("sas_roll_ad_deg_s");
+const R_DL: usize = index_of("sas_roll_digital_long_lag_deg_s");
+const R_DZOH: usize = index_of("sas_roll_digital_out_pct");
+const R_F1: usize = index_of("sas_roll_attitude_lag_deg");
 const R_F2: usize = with_rate(
     "sas_roll_attitude_filter_deg",
     "sas_roll_attitude_filter_rate_deg_s",
 );
-const R_DER: usize = state("sas_roll_derived_rate_lag_deg");
-const R_AR: usize = state("sas_roll_analog_rate_lag_deg_s");
-const R_AL: usize = state("sas_roll_analog_long_lag_deg_s");
+const R_DER: usize = index_of("sas_roll_derived_rate_lag_deg");
+const R_AR: usize = index_of("sas_roll_analog_rate_lag_deg_s");
+const R_AL: usize = index_of("sas_roll_analog_long_lag_deg_s");
 const R_ACT: usize = with_rate("sas_roll_actuator_pct", "sas_roll_actuator_rate_pct_s");
 const Y_GYRO: usize = with_rate("sas_yaw_gyro_deg_s", "sas_yaw_gyro_rate_deg_s2");
 const Y_ACC: usize = with_rate("sas_yaw_accel_ft_s2", "sas_yaw_accel_rate_ft_s3");
-const Y_AD: usize = state("sas_yaw_ad_deg_s");
-const Y_DR: usize = state("sas_yaw_digital_rate_lag_deg_s");
-const Y_DL: usize = state("sas_yaw_digital_long_lag_deg_s");
-const Y_DWO: usize = state("sas_yaw_digital_washout_pct");
-const Y_DAY: usize = state("sas_yaw_digital_accel_lag_ft_s2");
-const Y_DZOH: usize = state("sas_yaw_digital_out_pct");
-const Y_AW: usize = state("sas_yaw_analog_lag_deg_s");
-const Y_AWO: usize = state("sas_yaw_analog_washout_deg_s");
-const Y_AR: usize = state("sas_yaw_analog_rate_lag_deg_s");
-const Y_AL: usize = state("sas_yaw_analog_long_lag");
+const Y_AD: usize = index_of("sas_yaw_ad_deg_s");
+const Y_DR: usize = index_of("sas_yaw_digital_rate_lag_deg_s");
+const Y_DL: usize = index_of("sas_yaw_digital_long_lag_deg_s");
+const Y_DWO: usize = index_of("sas_yaw_digital_washout_pct");
+const Y_DAY: usize = index_of("sas_yaw_digital_accel_lag_ft_s2");
+const Y_DZOH: usize = index_of("sas_yaw_digital_out_pct");
+const Y_AW: usize = index_of("sas_yaw_analog_lag_deg_s");
+const Y_AWO: usize = index_of("sas_yaw_analog_washout_deg_s");
+const Y_AR: usize = index_of("sas_yaw_analog_rate_lag_deg_s");
+const Y_AL: usize = index_of("sas_yaw_analog_long_lag");
 const Y_ACT: usize = with_rate("sas_yaw_actuator_pct", "sas_yaw_actuator_rate_pct_s");
-const FADE: usize = state("sas_fade");
+const FADE: usize = index_of("sas_fade");
 
 /// Whether two names are the same (`==` on `str` is not `const`).
 const fn same(a: &str, b: &str) -> bool {
@@ -162,12 +162,12 @@ const fn same(a: &str, b: &str) -> bool {
     true
 }
 
-// Every name once: a recording's columns are told apart by them, and `state` finds the first.
+// Every name once: a recording's columns are told apart by them, and `index_of` finds the first.
 const _: () = {
     let mut i = 0;
     while i < SAS_STATE_LEN {
         assert!(
-            state(SAS_STATE_NAMES[i]) == i,
+            index_of(SAS_STATE_NAMES[i]) == i,
             "a SAS state name is listed twice"
         );
         i += 1;
@@ -175,7 +175,7 @@ const _: () = {
 };
 
 /// The index of the state `name` in [`SAS_STATE_NAMES`].
-const fn state(name: &str) -> usize {
+const fn index_of(name: &str) -> usize {
     let mut i = 0;
     while i < SAS_STATE_LEN {
         if same(SAS_STATE_NAMES[i], name) {
@@ -188,9 +188,9 @@ const fn state(name: &str) -> usize {
 
 /// The index of the state `name` of a second-order block, whose rate `rate` is the next state.
 const fn with_rate(name: &str, rate: &str) -> usize {
-    let i = state(name);
+    let i = index_of(name);
     assert!(
-        i + 1 == state(rate),
+        i + 1 == index_of(rate),
         "a second-order block's rate must follow its state"
     );
     i

@@ -243,7 +243,9 @@ pub struct Session {
     sinks: Vec<Box<dyn Sink>>,
     failed: Option<StepError>,
     /// Where each step is written ([`Helicopter::step_into`]): kept, so that no step moves
-    /// its 2.4 kB result; between steps it holds the last one's.
+    /// its 2.4 kB result. Read only right after a step into it succeeded; between steps its
+    /// contents mean nothing. Boxed, so that the session stays small where it is moved (the
+    /// builder methods take and return it).
     scratch: Box<StepOutput>,
 }
 
@@ -290,9 +292,11 @@ impl Session {
     ) -> Result<Self, SessionError> {
         let env = scenario.environment(Vector3::zeros(), true, [false; 2]);
         let s = start.resolve(&heli, scenario.course(), &env)?;
+        // A placeholder (never read: every step overwrites it before it is read), filled as
+        // `outputs` evaluates, with the inputs clamped; `Evaluation` has no default.
         let scratch = Box::new(StepOutput {
             state: s.state,
-            at_start: heli.evaluate(&s.state, &s.inputs, &env),
+            at_start: heli.evaluate(&s.state, &s.inputs.clamped().unwrap_or(s.inputs), &env),
             events: ContactEvents::default(),
         });
         Ok(Self {

@@ -554,8 +554,9 @@ pub fn run_study(
     }))
 }
 
-/// `summary.csv`: one row per run (conditions, result, the scorer's manoeuvre start and end,
-/// each criterion's worst value and result, the recording, the error). Numbers in shortest round-trip form; no timings, so the
+/// `summary.csv`: one row per run (conditions, result, the route and run times, the
+/// scorer's manoeuvre start and end, each criterion's worst value and result, the
+/// recording, the error). Numbers in shortest round-trip form; no timings, so the
 /// file does not depend on how many jobs flew it.
 pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::Error> {
     use crate::io::csvfile::Table;
@@ -624,8 +625,8 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
                     Table::num(o.route_finished_s),
                     Table::num(o.duration_s),
                     Table::num(o.score.start_s),
-                    // Empty: the end hover was never reached, and the final-hover criteria
-                    // are rated not adequate whatever their worst value reads.
+                    // Empty where the end hover was never reached: there the final-hover
+                    // criteria are rated not adequate whatever their worst value reads.
                     Table::num(o.score.end_s),
                 ]);
                 for name in &criteria {

@@ -37,10 +37,11 @@ fn same_inputs_give_identical_bits_and_restarts_continue_identically() {
 
 /// `Helicopter::step_into` (what `Session` steps with, into a kept output) gives `step`'s
 /// numbers to the bit: the state, the start's evaluation and the events, over 2 s of varied
-/// inputs from 40 kt, with the SAS off and engaged (its states ride beside the vector), and
-/// the same errors for a bad step and non-finite inputs.
+/// inputs from 40 kt, with the SAS off and engaged (its states ride beside the vector), in a
+/// touchdown on flat ground (the contact events), and the same errors for a bad step,
+/// non-finite inputs and a step that diverges.
 #[test]
-fn step_into_gives_step_s_bits() {
+fn step_into_gives_the_same_bits_as_step() {
     for sas in [false, true] {
         let mut p = rotorsim::model::HelicopterParams::uh60a();
         p.sas.as_mut().expect("uh60a.toml has [sas]").enabled = sas;
@@ -85,5 +86,42 @@ fn step_into_gives_step_s_bits() {
                 .to_string();
             assert_eq!(a, b);
         }
+        // A step that diverges inside the integration (not refused up front): the same error.
+        let mut wild = s;
+        wild.angular_velocity_body.x = 1e300;
+        let a = h.step(&wild, &t.inputs, &env, DT).map(|_| ()).unwrap_err();
+        let b = h
+            .step_into(&wild, &t.inputs, &env, DT, &mut kept)
+            .unwrap_err();
+        assert!(
+            matches!(a, rotorsim::model::StepError::NonFinite { .. }),
+            "{a}"
+        );
+        assert_eq!(a.to_string(), b.to_string());
     }
+    // On the ground: a hover 2.6 m up (wheels clear) with the collective lowered settles onto
+    // flat ground, so the contact events and the gear's memory are compared too.
+    let h = heli();
+    let ground = rotorsim::model::FlatGround;
+    let env = Environment {
+        ground: &ground,
+        ..Environment::default()
+    };
+    let mut req = rotorsim::model::TrimRequest::level(0.0);
+    req.altitude = 2.6;
+    let t = rotorsim::model::trim(&h, &req, &env).expect("hover trim 2.6 m up");
+    let mut u = t.inputs;
+    u.collective_pct -= 15.0;
+    let mut kept = h.step(&t.state, &u, &env, DT).expect("step");
+    let (mut s, mut touched) = (t.state, 0);
+    for _ in 0..768 {
+        let out = h.step(&s, &u, &env, DT).expect("step");
+        h.step_into(&s, &u, &env, DT, &mut kept).expect("step_into");
+        assert_eq!(bits(&kept.state), bits(&out.state));
+        assert_eq!(kept.state, out.state);
+        assert_eq!(kept.events, out.events);
+        touched += usize::from(out.events.touchdown_sink_rate.is_some());
+        s = out.state;
+    }
+    assert!(touched > 0, "the aircraft never touched down");
 }

@@ -409,7 +409,7 @@ fn a_study_can_draw_the_sas_per_run() {
             .parse()
             .expect("a start");
         assert!(
-            start > 0.0 && end.parse::<f64>().map_or(true, |e| e > start),
+            start > 0.0 && (end.is_empty() || end.parse::<f64>().expect("a number") > start),
             "{row}"
         );
     }
