@@ -59,20 +59,13 @@ fn trim_flapping_is_the_recorded_trims() {
         ]);
         assert!(ok, "{stderr}");
         let text = std::fs::read_to_string(&out).expect("recording");
-        let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-        let header: Vec<&str> = lines.next().expect("header").split(',').collect();
-        let first: Vec<&str> = lines.next().expect("first row").split(',').collect();
-        let at = |name: &str| -> f64 {
-            let i = header.iter().position(|h| *h == name).expect(name);
-            first[i].parse().expect("number")
-        };
-        for (deg, rad) in [
-            ("beta0_deg", "beta0_rad"),
-            ("beta1c_deg", "beta1c_rad"),
-            ("beta1s_deg", "beta1s_rad"),
-        ] {
-            let t = row[deg].as_f64().expect(deg);
-            let r = at(rad).to_degrees();
+        let recorded = rotorsim::record::parse(&text, "trim recording").expect("parse");
+        let flapping = recorded.rows[0].flapping;
+        for (deg, rad) in ["beta0_deg", "beta1c_deg", "beta1s_deg"]
+            .iter()
+            .zip(flapping)
+        {
+            let (t, r) = (row[deg].as_f64().expect(deg), rad.to_degrees());
             assert!(
                 (t - r).abs() < 1e-9,
                 "{kt} kt {deg}: trim {t}, recorded {r}"
