@@ -590,6 +590,8 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
         header.extend([format!("{c}_worst"), format!("{c}_result")]);
     }
     header.extend(["recording".into(), "error".into()]);
+    // A failed run's row is empty from its status to the last two columns (recording, error).
+    let before_recording = header.len() - 2;
     let mut t = Table::new(header);
     for r in results {
         let s = &r.spec;
@@ -638,12 +640,8 @@ pub fn summary_csv(study: &Study, results: &[RunResult]) -> Result<String, csv::
                 row.extend([file, String::new()]);
             }
             Err(e) => {
-                // overall, the two times and the manoeuvre's start and end: empty.
                 row.push("error".to_string());
-                row.extend(std::iter::repeat_n(String::new(), 5));
-                for _ in &criteria {
-                    row.extend([String::new(), String::new()]);
-                }
+                row.resize(before_recording, String::new());
                 // The error in full (quoted by the writer: it may hold commas).
                 row.extend([file, e.replace(['\n', '\r'], " ")]);
             }
