@@ -7,7 +7,9 @@
 //! quadrature (exact for these polynomials) must agree to round-off (1e-9 relative). The
 //! flapping harmonics are a first-harmonic balance: in hover they are exact; in forward flight
 //! the neglected 2/rev harmonics feed back at O(µ²), so the tolerance there is 3 % of the
-//! flapping magnitude at µ = 0.15.
+//! flapping magnitude, at µ = 0.15 and at µ = 0.32 (the 140 kt trim of the flight-test
+//! condition, the fastest point `rotorsim validate` flies). Each case prints its error
+//! (`--nocapture`).
 
 use nalgebra::Vector3;
 use rotorsim::model::{HelicopterParams, MainRotor, MainRotorInputs};
@@ -133,6 +135,16 @@ fn run(case: Case) {
     } else {
         0.03 * mag
     };
+    let err = (out.beta0 - h0).abs() + (out.beta1c - hc).abs() + (out.beta1s - hs).abs();
+    println!(
+        "µ = {}: flapping (β0, β1c, β1s) quasi-steady ({:.6}, {:.6}, {:.6}), integrated \
+         ({h0:.6}, {hc:.6}, {hs:.6}) rad; sum of the errors {:.2} % of the magnitude",
+        case.mu,
+        out.beta0,
+        out.beta1c,
+        out.beta1s,
+        100.0 * err / mag
+    );
     for (name, qs, num) in [
         ("β0", out.beta0, h0),
         ("β1c", out.beta1c, hc),
@@ -205,6 +217,26 @@ fn forward_flight_matches_the_numerical_solution() {
         theta1c: 0.03,
         p: 0.002,
         q: 0.003,
+    });
+}
+
+/// The 140 kt trim of `uh60a-ballin.toml` at Ballin's condition (16,000 lb, 5,250 ft, CG FS
+/// 351.0 / WL 231.5): the first row of `rotorsim simulate --config
+/// assets/helicopters/uh60a-ballin.toml --speed 140 --weight-kg 7257.5 --density-altitude-ft
+/// 5250 --cg-fs-in 351 --cg-wl-in 231.5`, its body velocity taken into the 3° shaft's axes
+/// (µ 0.324, µ_z −0.040) and its blade angles rounded. There the model's longitudinal stick is
+/// 8.6 % of travel forward of the flight test; this checks that the first-harmonic flapping is
+/// not the cause (here at sea level, with this rotor's uniform inflow).
+#[test]
+fn the_140_kt_trim_matches_the_numerical_solution() {
+    run(Case {
+        mu: 0.324,
+        mu_z: -0.040,
+        theta0: 0.437,
+        theta1s: -0.164,
+        theta1c: 0.053,
+        p: 0.0,
+        q: 0.0,
     });
 }
 
