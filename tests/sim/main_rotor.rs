@@ -223,7 +223,8 @@ fn forward_flight_matches_the_numerical_solution() {
 /// The 140 kt trim of `uh60a-ballin.toml` at Ballin's condition (16,000 lb, 5,250 ft, CG FS
 /// 351.0 / WL 231.5): the first row of `rotorsim simulate --config
 /// assets/helicopters/uh60a-ballin.toml --speed 140 --weight-kg 7257.5 --density-altitude-ft
-/// 5250 --cg-fs-in 351 --cg-wl-in 231.5`, its body velocity taken into the 3° shaft's axes
+/// 5250 --cg-fs-in 351 --cg-wl-in 231.5 --duration 0.02 --out F`, its body velocity taken into
+/// the 3° shaft's axes
 /// (µ 0.324, µ_z −0.040) and its blade angles rounded. There the model's longitudinal stick is
 /// 8.6 % of travel forward of the flight test; this checks that the first-harmonic flapping is
 /// not the cause (here at sea level, with this rotor's uniform inflow).
