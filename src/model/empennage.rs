@@ -72,6 +72,10 @@ pub struct Empennage {
     /// (sin, cos) of the fixed stabilator incidence and of the fin's zero-lift sideslip.
     tp_incidence_sc: (f64, f64),
     fin_sideslip_sc: (f64, f64),
+    /// (sin, cos) of the schedule's two limits: the scheduled incidence sits on one of them
+    /// in hover and at low speed (39° trailing edge down), and a stored pair is the same bits
+    /// as the `sin_cos` of the same angle.
+    tp_limits_sc: [(f64, f64); 2],
 }
 
 impl Empennage {
@@ -82,12 +86,14 @@ impl Empennage {
         let chi = ((l_tp - radius).atan2(h), l_tp.atan2(h));
         let tp_incidence_sc = tp.incidence.sin_cos();
         let fin_sideslip_sc = fin.zero_lift_sideslip.sin_cos();
+        let tp_limits_sc = [tp.incidence_min.sin_cos(), tp.incidence_max.sin_cos()];
         Self {
             tp,
             fin,
             chi,
             tp_incidence_sc,
             fin_sideslip_sc,
+            tp_limits_sc,
         }
     }
 
@@ -125,7 +131,14 @@ impl Empennage {
                 inp.angular_velocity_body.y,
                 inp.collective_pct,
             );
-            (i, i.sin_cos())
+            let sc = if i == self.tp.incidence_max {
+                self.tp_limits_sc[1]
+            } else if i == self.tp.incidence_min {
+                self.tp_limits_sc[0]
+            } else {
+                i.sin_cos()
+            };
+            (i, sc)
         } else {
             (self.tp.incidence, self.tp_incidence_sc)
         };
@@ -218,5 +231,56 @@ mod tests {
         // Without a table the file's factor and the window act as before.
         let plain = empennage(None, 1.8);
         assert_eq!(at(&plain, mid, 3.0), at(&window, mid, 1.8 * 3.0));
+    }
+
+    #[test]
+    fn the_schedule_at_its_limits_gives_the_fixed_incidence_to_the_bit() {
+        // The scheduled incidence at a limit takes a stored (sin, cos): the same loads as the
+        // same incidence fixed (whose pair `new` works out), at both limits.
+        let p = HelicopterParams::uh60a();
+        // Hover at 20 % collective sits at 39° trailing edge down; 80 m/s with the collective down
+        // at −8° (the schedule's 42 − 45 − 7.5°).
+        let cases = [
+            (0.0, 20.0, p.tailplane.incidence_max),
+            (80.0, 0.0, p.tailplane.incidence_min),
+        ];
+        for (veq, collective_pct, limit) in cases {
+            let scheduled = Empennage::new(
+                TailplaneParams {
+                    schedule: true,
+                    ..p.tailplane.clone()
+                },
+                p.fin.clone(),
+                p.main_rotor.hub_body,
+                p.main_rotor.radius,
+            );
+            let fixed = Empennage::new(
+                TailplaneParams {
+                    schedule: false,
+                    incidence: limit,
+                    ..p.tailplane.clone()
+                },
+                p.fin.clone(),
+                p.main_rotor.hub_body,
+                p.main_rotor.radius,
+            );
+            let inp = EmpennageInputs {
+                velocity_body: Vector3::new(veq, 0.3, 2.0),
+                angular_velocity_body: Vector3::new(0.01, -0.02, 0.0),
+                density: 1.1,
+                main_rotor_downwash: 10.0,
+                wake_skew: 0.1,
+                equivalent_airspeed: veq,
+                collective_pct,
+            };
+            let (a, b) = (scheduled.evaluate(&inp), fixed.evaluate(&inp));
+            assert_eq!(a.stabilator_incidence, limit, "at {veq} m/s");
+            assert_eq!(
+                a.tailplane_sin_alpha.to_bits(),
+                b.tailplane_sin_alpha.to_bits()
+            );
+            assert_eq!(a.tailplane.force, b.tailplane.force);
+            assert_eq!(a.tailplane.moment, b.tailplane.moment);
+        }
     }
 }

@@ -552,6 +552,19 @@ impl Helicopter {
         self.evaluate_body(state, inputs, env, quasi_steady_flap, air, Full)
     }
 
+    /// [`Helicopter::evaluate_in`] written into `into`: the evaluation is built where it is
+    /// kept, not returned and then copied (1.5 kB) into a [`StepOutput`].
+    fn evaluate_into(
+        &self,
+        state: &State,
+        inputs: &PilotInputs,
+        env: &Environment<'_>,
+        air: atmosphere::Air,
+        into: &mut Evaluation,
+    ) {
+        self.evaluate_body(state, inputs, env, false, air, Into(into))
+    }
+
     /// An RK4 stage: [`Helicopter::evaluate_in`]'s derivative and inflow, the same numbers,
     /// without building the rest of the [`Evaluation`] (about 1.5 kB that the stages throw
     /// away).
@@ -921,7 +934,7 @@ impl Helicopter {
         let (u, x0) = Self::step_inputs(state, inputs, dt)?;
         let air = atmosphere::isa(air_altitude(state, env));
         out.state = *state;
-        out.at_start = self.evaluate_in(state, &u, env, false, air);
+        self.evaluate_into(state, &u, env, air, &mut out.at_start);
         out.events = ContactEvents::default();
         self.integrate(state, &u, x0, env, dt, air, out)
     }
@@ -1107,6 +1120,23 @@ impl Finish for Full {
         whole: impl FnOnce() -> Evaluation,
     ) -> Evaluation {
         whole()
+    }
+}
+
+/// Finish by writing the whole [`Evaluation`] where it is kept.
+struct Into<'a>(&'a mut Evaluation);
+
+impl Finish for Into<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn finish(
+        self,
+        _: StateVector,
+        _: (f64, f64),
+        _: SasSensors,
+        whole: impl FnOnce() -> Evaluation,
+    ) {
+        *self.0 = whole();
     }
 }
 

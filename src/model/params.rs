@@ -393,22 +393,24 @@ pub struct Table1 {
 impl Table1 {
     /// Linear interpolation, holding the end values outside the range.
     pub fn eval(&self, x: f64) -> f64 {
-        if x.is_nan() {
-            return f64::NAN;
+        let (xs, ys) = (self.x.as_slice(), self.y.as_slice());
+        let n = xs.len().min(ys.len());
+        if x <= xs[0] {
+            return ys[0];
         }
-        let n = self.x.len();
-        if x <= self.x[0] {
-            return self.y[0];
+        if x >= xs[n - 1] {
+            return ys[n - 1];
         }
-        if x >= self.x[n - 1] {
-            return self.y[n - 1];
+        // The first breakpoint > x (1 <= i <= n-1 here, as xs[n-1] > x): a forward scan, which
+        // beats a binary search on the model's tables of at most a dozen points. A NaN fails
+        // every comparison, stops at i = 1 and comes out as NaN through `t`.
+        let mut i = 1;
+        while xs[i] <= x {
+            i += 1;
         }
-        // The first breakpoint > x (1 <= i <= n-1 here): a forward scan, which beats a binary
-        // search on the model's tables of at most a dozen points.
-        let i = 1 + self.x[1..].iter().take_while(|&&b| b <= x).count();
-        let (x0, x1) = (self.x[i - 1], self.x[i]);
+        let (x0, x1) = (xs[i - 1], xs[i]);
         let t = (x - x0) / (x1 - x0);
-        self.y[i - 1] + t * (self.y[i] - self.y[i - 1])
+        ys[i - 1] + t * (ys[i] - ys[i - 1])
     }
 }
 
@@ -1653,5 +1655,54 @@ impl Validator<'_> {
                 .collect(),
             y: y.to_vec(),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Table1;
+
+    /// The lookup before the scan was rewritten (a `take_while` count after a NaN test): the
+    /// reference the rewrite must match to the bit.
+    fn reference(t: &Table1, x: f64) -> f64 {
+        if x.is_nan() {
+            return f64::NAN;
+        }
+        let n = t.x.len();
+        if x <= t.x[0] {
+            return t.y[0];
+        }
+        if x >= t.x[n - 1] {
+            return t.y[n - 1];
+        }
+        let i = 1 + t.x[1..].iter().take_while(|&&b| b <= x).count();
+        let s = (x - t.x[i - 1]) / (t.x[i] - t.x[i - 1]);
+        t.y[i - 1] + s * (t.y[i] - t.y[i - 1])
+    }
+
+    #[test]
+    fn table_lookup_holds_the_ends_interpolates_and_passes_nan() {
+        // uh60a.toml's fuselage cm(alpha) breakpoints (deg) and values.
+        let deg = [
+            -205.0, -160.0, -130.0, -60.0, -25.0, 25.0, 60.0, 130.0, 155.0, 200.0,
+        ];
+        let t = Table1 {
+            x: deg.iter().map(|d: &f64| d.to_radians()).collect(),
+            y: vec![0.02, -0.03, 0.1, 0.1, -0.04, 0.02, -0.1, -0.1, 0.02, -0.03],
+        };
+        assert_eq!(t.eval(-4.0), 0.02);
+        assert_eq!(t.eval(4.0), -0.03);
+        assert_eq!(t.eval(t.x[3]), 0.1);
+        assert_eq!(t.eval(f64::INFINITY), -0.03);
+        assert!(t.eval(f64::NAN).is_nan());
+        // Every breakpoint, its neighbours one ulp away, and 4,001 points across the range:
+        // the same bits as the reference.
+        let mut xs: Vec<f64> = (0..=4000).map(|k| -3.8 + 7.6 * k as f64 / 4000.0).collect();
+        for &b in &t.x {
+            xs.extend([b, b.next_down(), b.next_up()]);
+        }
+        for x in xs {
+            assert_eq!(t.eval(x).to_bits(), reference(&t, x).to_bits(), "at {x}");
+        }
     }
 }
