@@ -895,13 +895,14 @@ impl Helicopter {
         dt: f64,
     ) -> Result<StepOutput, StepError> {
         let (u, x0) = Self::step_inputs(state, inputs, dt)?;
-        let air = atmosphere::isa(air_altitude(state, env));
+        let altitude = air_altitude(state, env);
+        let air = atmosphere::isa(altitude);
         let mut out = StepOutput {
             state: *state,
             at_start: self.evaluate_in(state, &u, env, false, air),
             events: ContactEvents::default(),
         };
-        self.integrate(state, &u, x0, env, dt, air, &mut out)?;
+        self.integrate(state, &u, x0, env, dt, (altitude, air), &mut out)?;
         Ok(out)
     }
 
@@ -932,11 +933,12 @@ impl Helicopter {
         out: &mut StepOutput,
     ) -> Result<(), StepError> {
         let (u, x0) = Self::step_inputs(state, inputs, dt)?;
-        let air = atmosphere::isa(air_altitude(state, env));
+        let altitude = air_altitude(state, env);
+        let air = atmosphere::isa(altitude);
         out.state = *state;
         self.evaluate_into(state, &u, env, air, &mut out.at_start);
         out.events = ContactEvents::default();
-        self.integrate(state, &u, x0, env, dt, air, out)
+        self.integrate(state, &u, x0, env, dt, (altitude, air), out)
     }
 
     /// What a step checks before it evaluates: the step, the clamped inputs, and the state's
@@ -958,8 +960,9 @@ impl Helicopter {
         Ok((u, x0))
     }
 
-    /// RK4 from `state` (vector `x0`), whose evaluation in `air` is `out.at_start`, into
-    /// `out` (whose state starts as a copy of `state`).
+    /// RK4 from `state` (vector `x0`), whose evaluation in `air` (the ISA at `altitude`,
+    /// [`air_altitude`]'s of `state`) is `out.at_start`, into `out` (whose state starts as a
+    /// copy of `state`).
     #[expect(
         clippy::too_many_arguments,
         reason = "the step's pieces, passed apart so that `step` and `step_into` share them"
@@ -972,7 +975,7 @@ impl Helicopter {
         x0: StateVector,
         env: &Environment<'_>,
         dt: f64,
-        air: atmosphere::Air,
+        (altitude, air): (f64, atmosphere::Air),
         out: &mut StepOutput,
     ) -> Result<(), StepError> {
         // The thesis preset integrates no rotor states (their derivatives are zero): skip them.
@@ -986,7 +989,6 @@ impl Helicopter {
         // The start's evaluation went straight into the output, and the stages' derivatives
         // are read where they are: an evaluation is about 1.5 kB, and the copies this saves
         // were 3 % of the step's instructions.
-        let altitude = air_altitude(state, env); // the altitude `air` is the ISA's at
         // A stage at the start's altitude (to the bit) reuses its air: the ISA is a pure
         // function of the altitude, so these are the same numbers. The stages' states are
         // written into the output's state `s` (a copy of the start's), which the end of the
