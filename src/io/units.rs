@@ -10,6 +10,10 @@ pub const W_PER_KW: f64 = 1000.0;
 pub const N_PER_LBF: f64 = 4.448_221_615_260_5;
 /// Metres per second per (foot per minute).
 pub const MPS_PER_FPM: f64 = M_PER_FT / 60.0;
+/// Square metres per square foot.
+pub const M2_PER_FT2: f64 = M_PER_FT * M_PER_FT;
+/// Cubic metres per cubic foot.
+pub const M3_PER_FT3: f64 = M_PER_FT * M_PER_FT * M_PER_FT;
 
 /// The first command-line argument that is a non-finite number (`nan`, `inf`, `-inf`, also
 /// as `--flag=nan`), as an error message naming its option; `None` when there is none. No

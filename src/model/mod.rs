@@ -33,9 +33,9 @@ pub use helicopter::{
 pub use loads::Loads;
 pub use main_rotor::{MainRotor, MainRotorInputs, MainRotorOutput};
 pub use params::{
-    DriveTrainParams, DynamicTwist, DynamicsParams, EnvelopeParams, FlapModel, GearParams,
-    HelicopterParams, InflowModel, ModelPreset, ParamsError, ParamsFile, RotorSpeedModel, SasFile,
-    ServoModel, Table1, UH60A_BALLIN_TOML, UH60A_TOML, WheelParams,
+    DownwashCorrection, DriveTrainParams, DynamicTwist, DynamicsParams, EnvelopeParams, FlapModel,
+    GearParams, HelicopterParams, InflowModel, ModelPreset, ParamsError, ParamsFile,
+    RotorSpeedModel, SasFile, ServoModel, Table1, UH60A_BALLIN_TOML, UH60A_TOML, WheelParams,
 };
 pub use state::{
     ROTOR_STATE_LEN, ROTOR_STATE_NAMES, ROTOR_STATE_OFFSET, RotorStates, SAS_STATE_LEN,

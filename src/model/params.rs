@@ -81,6 +81,10 @@ file_section!(
         downwash_factor: f64, cx_alpha_deg: Vec<f64>, cx: Vec<f64>, cz_alpha_deg: Vec<f64>,
         cz: Vec<f64>, cm_alpha_deg: Vec<f64>, cm: Vec<f64>, cn_beta_deg: Vec<f64>, cn: Vec<f64>,
         #[serde(default)] hub_drag_area_m2: f64,
+        #[serde(default)] downwash_correction_beta_deg: Vec<f64>,
+        #[serde(default)] downwash_correction_side_ft2: Vec<f64>,
+        #[serde(default)] downwash_correction_roll_ft3: Vec<f64>,
+        #[serde(default)] downwash_correction_pitch_ft3: Vec<f64>,
     }
 );
 file_section!(
@@ -579,6 +583,23 @@ pub struct FuselageParams {
     pub hub_drag_area: f64,
     /// Main-rotor hub relative to the CG, body axes (m).
     pub hub_body: Vector3<f64>,
+    /// GenHel's main-rotor downwash correction terms, when the file gives them.
+    pub downwash_correction: Option<DownwashCorrection>,
+}
+
+/// GenHel's main-rotor downwash correction terms (CR-166309 §5.10.5, p. 5.10-19): Sikorsky's
+/// empirical side force, rolling and pitching moments from rotor-on wind-tunnel and flight
+/// data, for the main rotor's wake swirl on the empennage. Each is a coefficient against the
+/// fuselage sideslip βF times the free-stream dynamic pressure ½ρV², added at the CG in body
+/// axes; the tables hold their end values beyond their range (GenHel: beyond ±30°).
+#[derive(Debug, Clone)]
+pub struct DownwashCorrection {
+    /// Side force per unit dynamic pressure (m², + right) against βF (rad).
+    pub side: Table1,
+    /// Rolling moment per unit dynamic pressure (m³, + right wing down) against βF (rad).
+    pub roll: Table1,
+    /// Pitching moment per unit dynamic pressure (m³, + nose up) against βF (rad).
+    pub pitch: Table1,
 }
 
 /// Horizontal stabilator parameters (SI).
@@ -976,6 +997,7 @@ impl HelicopterParams {
             )?,
             hub_drag_area: fu.hub_drag_area_m2,
             hub_body: body(f.main_rotor.station_in, 0.0, f.main_rotor.waterline_in),
+            downwash_correction: v.downwash_correction(fu)?,
         };
 
         let tp = &f.tailplane;
@@ -1553,6 +1575,63 @@ impl Validator<'_> {
     ) -> Result<Table1, ParamsError> {
         self.table_in(x_key, x_deg, y_key, y, true)
     }
+    /// `[fuselage] downwash_correction_*`: all four keys or none, the three coefficient
+    /// tables on the one sideslip breakpoint list, turned into SI (m², m³ against rad).
+    fn downwash_correction(
+        &self,
+        fu: &FuselageFile,
+    ) -> Result<Option<DownwashCorrection>, ParamsError> {
+        let beta = (
+            "fuselage.downwash_correction_beta_deg",
+            &fu.downwash_correction_beta_deg,
+        );
+        let columns = [
+            (
+                "fuselage.downwash_correction_side_ft2",
+                &fu.downwash_correction_side_ft2,
+            ),
+            (
+                "fuselage.downwash_correction_roll_ft3",
+                &fu.downwash_correction_roll_ft3,
+            ),
+            (
+                "fuselage.downwash_correction_pitch_ft3",
+                &fu.downwash_correction_pitch_ft3,
+            ),
+        ];
+        let given = columns.iter().filter(|(_, c)| !c.is_empty()).count();
+        if beta.1.is_empty() && given == 0 {
+            return Ok(None);
+        }
+        if let Some((key, _)) = columns.iter().find(|(_, c)| c.is_empty()) {
+            return Err(self.invalid(
+                key,
+                "the downwash correction needs all four keys: the sideslip breakpoints \
+                 (downwash_correction_beta_deg) and the side, roll and pitch coefficients; \
+                 give this one too, or remove the others",
+            ));
+        }
+        for &b in beta.1 {
+            self.range(beta.0, b, -180.0, 180.0)?;
+        }
+        let (ft2, ft3) = (crate::io::units::M2_PER_FT2, crate::io::units::M3_PER_FT3);
+        let [side, roll, pitch] =
+            columns.map(|(key, c)| (key, c, if key.ends_with("ft2") { ft2 } else { ft3 }));
+        let table = |(key, c, k): (&str, &Vec<f64>, f64)| -> Result<Table1, ParamsError> {
+            for &value in c.iter() {
+                self.range(key, value, -1.0e4, 1.0e4)?;
+            }
+            let mut t = self.table_in(beta.0, beta.1, key, c, true)?;
+            t.y.iter_mut().for_each(|y| *y *= k);
+            Ok(t)
+        };
+        Ok(Some(DownwashCorrection {
+            side: table(side)?,
+            roll: table(roll)?,
+            pitch: table(pitch)?,
+        }))
+    }
+
     /// `[main_rotor] dynamic_twist_*`: all three keys or none.
     fn dynamic_twist(&self, r: &MainRotorFile) -> Result<Option<DynamicTwist>, ParamsError> {
         let gain = self.optional_table(
@@ -1704,5 +1783,44 @@ mod tests {
         for x in xs {
             assert_eq!(t.eval(x).to_bits(), reference(&t, x).to_bits(), "at {x}");
         }
+    }
+
+    #[test]
+    fn the_downwash_correction_needs_all_four_keys_and_finite_values() {
+        let file = crate::model::UH60A_BALLIN_TOML;
+        let p = super::HelicopterParams::from_toml_str(file, "ballin").expect("bundled file");
+        let c = p.fuselage.downwash_correction.expect("terms");
+        // -19.45 ft^2 and -70 ft^3 at zero sideslip, in SI.
+        assert!((c.side.eval(0.0) + 19.45 * 0.3048f64.powi(2)).abs() < 1e-12);
+        assert!((c.roll.eval(0.0) + 70.0 * 0.3048f64.powi(3)).abs() < 1e-12);
+        assert_eq!(c.pitch.eval(0.0), 0.0);
+        // One key left out: the error names it.
+        let line = file
+            .lines()
+            .find(|l| l.starts_with("downwash_correction_pitch_ft3"))
+            .expect("key in the file");
+        let err = super::HelicopterParams::from_toml_str(&file.replace(line, ""), "cut")
+            .expect_err("a missing key");
+        assert!(
+            err.to_string()
+                .contains("fuselage.downwash_correction_pitch_ft3"),
+            "{err}"
+        );
+        // A value of the wrong kind or a length that does not match: named too.
+        let short = file.replace(line, "downwash_correction_pitch_ft3 = [0.0, 1.0]");
+        let err = super::HelicopterParams::from_toml_str(&short, "short").expect_err("length");
+        assert!(
+            err.to_string().contains("downwash_correction_pitch_ft3"),
+            "{err}"
+        );
+        let nan = file.replace(
+            line,
+            "downwash_correction_pitch_ft3 = [nan, 0.0, 0.0, 0.0, 0.0]",
+        );
+        let err = super::HelicopterParams::from_toml_str(&nan, "nan").expect_err("nan");
+        assert!(
+            err.to_string().contains("downwash_correction_pitch_ft3"),
+            "{err}"
+        );
     }
 }

@@ -141,12 +141,19 @@ fn the_model_meets_the_flight_test_criteria_it_is_held_to() {
 
 /// The Ballin flight-test configuration (`uh60a-ballin.toml`: GenHel's collective rigging,
 /// the whole aircraft's 35 ft² of drag, GenHel's rotor wash and dynamic-pressure ratio at the
-/// stabilator and GenHel's compressibility drag rise) meets the same hover and climb criteria
-/// and, unlike uh60a.toml, two more bands of issue 10: the main-rotor power within 8 % of the
-/// flight test at every speed from 50 kt (7.5 % worst; uh60a.toml: 30 % low at 140 kt) and the
-/// pitch attitude within 1.5° (1.44° worst; uh60a.toml: 1.88°). Its pedal (6.8 % at 72 kt)
-/// and its longitudinal stick at 140 kt (8.6 % forward of the flight test) are outside their
-/// bands, so those are not asserted for it.
+/// stabilator, GenHel's compressibility drag rise and its main-rotor downwash correction
+/// terms) meets the same hover and climb criteria and, unlike uh60a.toml, two more bands of
+/// issue 10: the main-rotor power within 8 % of the flight test at every speed from 50 kt
+/// (7.5 % worst; uh60a.toml: 30 % low at 140 kt) and the pitch attitude within 1.5° (1.44°
+/// worst; uh60a.toml: 1.88°). Its pedal (6.8 % at 72 kt) and its longitudinal stick at 140 kt
+/// (8.0 % forward of the flight test) are outside their bands, so those are not asserted for
+/// it.
+///
+/// The roll attitude is held to 1° of Fig. B1(e)'s at every flight point from 50 kt (0.77°
+/// worst). The bound is a quarter of what GenHel's downwash correction side force alone tilts
+/// the trim at 140 kt (19.45 ft² of the free-stream dynamic pressure against the weight,
+/// 3.98°: without the terms the model banked 0.4–3.6° left of the flight test, growing with
+/// the dynamic pressure); the flight points themselves span −0.24 to +1.66° from 50 kt.
 #[test]
 fn the_ballin_configuration_meets_the_power_and_pitch_bands() {
     let rep = ValidationReport::run(
@@ -167,6 +174,7 @@ fn the_ballin_configuration_meets_the_power_and_pitch_bands() {
         "pitch {}",
         worst("pitch_attitude")
     );
+    assert!(worst("roll_angle") <= 1.0, "roll {}", worst("roll_angle"));
     // README's claim: the collective and longitudinal errors (worst and mean) are below the
     // TM-85890 file's.
     let base = ValidationReport::run(UH60A_TOML, "uh60a.toml", Default::default(), &mut |_| {})
@@ -199,11 +207,13 @@ fn the_ballin_configuration_meets_the_power_and_pitch_bands() {
         .as_ref()
         .expect("drag rise");
     assert!((rise.eval(0.85) - 0.5 * (0.0095 + 0.0425)).abs() < 1e-12);
+    assert!(p.fuselage.downwash_correction.is_some());
     let d =
         rotorsim::model::HelicopterParams::from_toml_str(UH60A_TOML, "default").expect("params");
     assert!(d.tailplane.downwash_table.is_none());
     assert_eq!(d.tailplane.dynamic_pressure_ratio, 0.4);
     assert!(d.main_rotor.compressibility_drag.is_none());
+    assert!(d.fuselage.downwash_correction.is_none());
 }
 
 /// Asserts the criteria both bundled files meet (hover responses and roll metrics, lateral
