@@ -562,7 +562,7 @@ impl Helicopter {
         air: atmosphere::Air,
         into: &mut Evaluation,
     ) {
-        self.evaluate_body(state, inputs, env, false, air, Into(into))
+        self.evaluate_body(state, inputs, env, false, air, WriteInto(into))
     }
 
     /// An RK4 stage: [`Helicopter::evaluate_in`]'s derivative and inflow, the same numbers,
@@ -1126,9 +1126,9 @@ impl Finish for Full {
 }
 
 /// Finish by writing the whole [`Evaluation`] where it is kept.
-struct Into<'a>(&'a mut Evaluation);
+struct WriteInto<'a>(&'a mut Evaluation);
 
-impl Finish for Into<'_> {
+impl Finish for WriteInto<'_> {
     type Output = ();
     #[inline(always)]
     fn finish(
