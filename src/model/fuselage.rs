@@ -156,7 +156,8 @@ mod tests {
         let (a, b) = (Fuselage::new(without), Fuselage::new(with));
         let (ft2, ft3) = (crate::io::units::M2_PER_FT2, crate::io::units::M3_PER_FT3);
         let rho = 1.0474;
-        // 140 kt at -4, 0, +3 and +12 deg of sideslip (no downwash: beta = atan2-free asin).
+        // 140 kt at -4, 0, +3 and +12 deg of sideslip, no downwash: the tables' beta is the
+        // velocity's own sideslip.
         for beta_deg in [-4.0_f64, 0.0, 3.0, 12.0] {
             let speed = 72.0;
             let bt = beta_deg.to_radians();

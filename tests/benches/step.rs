@@ -21,8 +21,8 @@ fn benches(c: &mut Criterion) {
             .with_preset(rotorsim::model::ModelPreset::Thesis),
     );
     // Every option on (issue 10's "≤ 3 µs"): uh60a-ballin.toml's hub drag, stabilator wash
-    // table and drag rise, GenHel's dynamic twist (keys as tests/sim/common.rs writes them)
-    // and the UH-60A SAS engaged.
+    // table, drag rise and downwash correction terms, GenHel's dynamic twist (keys as
+    // tests/sim/common.rs writes them) and the UH-60A SAS engaged.
     let twisted = rotorsim::model::UH60A_BALLIN_TOML.replacen(
         "[main_rotor]\n",
         "[main_rotor]\ndynamic_twist_speed_kt = [100.0, 150.0]\n\
