@@ -98,6 +98,8 @@ pub const SAS_STATE_NAMES: [&str; SAS_STATE_LEN] = [
     "sas_yaw_analog_lag_deg_s",
     "sas_yaw_analog_washout_deg_s",
     "sas_yaw_analog_rate_lag_deg_s",
+    // No unit: the lag's input is the yaw rate (deg/s) below 60 kt and the lateral
+    // accelerometer times KLAYF1 above it (VG60SW), so one suffix would be wrong half the time.
     "sas_yaw_analog_long_lag",
     "sas_yaw_actuator_pct",
     "sas_yaw_actuator_rate_pct_s",
