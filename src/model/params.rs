@@ -398,7 +398,7 @@ impl Table1 {
     /// Linear interpolation, holding the end values outside the range.
     pub fn eval(&self, x: f64) -> f64 {
         let (xs, ys) = (self.x.as_slice(), self.y.as_slice());
-        let n = xs.len().min(ys.len());
+        let n = xs.len();
         if x <= xs[0] {
             return ys[0];
         }
@@ -1585,25 +1585,28 @@ impl Validator<'_> {
             "fuselage.downwash_correction_beta_deg",
             &fu.downwash_correction_beta_deg,
         );
+        let (ft2, ft3) = (crate::io::units::M2_PER_FT2, crate::io::units::M3_PER_FT3);
         let columns = [
             (
                 "fuselage.downwash_correction_side_ft2",
                 &fu.downwash_correction_side_ft2,
+                ft2,
             ),
             (
                 "fuselage.downwash_correction_roll_ft3",
                 &fu.downwash_correction_roll_ft3,
+                ft3,
             ),
             (
                 "fuselage.downwash_correction_pitch_ft3",
                 &fu.downwash_correction_pitch_ft3,
+                ft3,
             ),
         ];
-        let given = columns.iter().filter(|(_, c)| !c.is_empty()).count();
-        if beta.1.is_empty() && given == 0 {
+        if beta.1.is_empty() && columns.iter().all(|(_, c, _)| c.is_empty()) {
             return Ok(None);
         }
-        if let Some((key, _)) = columns.iter().find(|(_, c)| c.is_empty()) {
+        if let Some((key, _, _)) = columns.iter().find(|(_, c, _)| c.is_empty()) {
             return Err(self.invalid(
                 key,
                 "the downwash correction needs all four keys: the sideslip breakpoints \
@@ -1614,9 +1617,6 @@ impl Validator<'_> {
         for &b in beta.1 {
             self.range(beta.0, b, -180.0, 180.0)?;
         }
-        let (ft2, ft3) = (crate::io::units::M2_PER_FT2, crate::io::units::M3_PER_FT3);
-        let [side, roll, pitch] =
-            columns.map(|(key, c)| (key, c, if key.ends_with("ft2") { ft2 } else { ft3 }));
         let table = |(key, c, k): (&str, &Vec<f64>, f64)| -> Result<Table1, ParamsError> {
             for &value in c.iter() {
                 self.range(key, value, -1.0e4, 1.0e4)?;
@@ -1625,6 +1625,7 @@ impl Validator<'_> {
             t.y.iter_mut().for_each(|y| *y *= k);
             Ok(t)
         };
+        let [side, roll, pitch] = columns;
         Ok(Some(DownwashCorrection {
             side: table(side)?,
             roll: table(roll)?,

@@ -152,7 +152,7 @@ fn the_model_meets_the_flight_test_criteria_it_is_held_to() {
 /// The roll attitude is held to 1° of Fig. B1(e)'s at every flight point from 50 kt (0.77°
 /// worst). The bound is a quarter of what GenHel's downwash correction side force alone tilts
 /// the trim at 140 kt (19.45 ft² of the free-stream dynamic pressure against the weight,
-/// 3.98°: without the terms the model banked 0.4–3.6° left of the flight test, growing with
+/// 3.96°: without the terms the model banked 0.4–3.6° left of the flight test, growing with
 /// the dynamic pressure); the flight points themselves span −0.24 to +1.66° from 50 kt.
 #[test]
 fn the_ballin_configuration_meets_the_power_and_pitch_bands() {
