@@ -389,8 +389,7 @@ impl HqReport {
         figures: crate::viz::figure::FigureFormat,
     ) -> anyhow::Result<String> {
         use crate::io::files::write_whole;
-        std::fs::create_dir_all(dir.join("records"))
-            .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+        crate::io::files::create_output_dir(&dir.join("records"))?;
         let records = self.sweeps.iter().map(|r| ("sweep", r));
         for (i, (kind, r)) in records
             .enumerate()

@@ -142,8 +142,7 @@ pub fn write_plot(
     use crate::analysis::validation::{BALLIN_B1_CSV, TM85890_TABLE4_CSV, parse_data};
     let mut refs = parse_data(TM85890_TABLE4_CSV, "tm85890_table4.csv")?;
     refs.extend(parse_data(BALLIN_B1_CSV, "ballin_b1.csv")?);
-    std::fs::create_dir_all(dir)
-        .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+    crate::io::files::create_output_dir(dir)?;
     let fig = crate::viz::figures::trim::trim_curves(rows, &refs, &condition);
     Ok(fig.save(dir, "trims", format)?)
 }

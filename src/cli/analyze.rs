@@ -5,7 +5,6 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use clap::ValueEnum;
 use rotorsim::analysis::boundaries::MteCategory;
 use rotorsim::analysis::history::TimeHistory;
 use rotorsim::analysis::hq::HqAxis;
@@ -13,16 +12,7 @@ use rotorsim::analysis::report::{HqReport, HqRequest, HqTests};
 use rotorsim::analysis::sweep::SweepConfig;
 use rotorsim::session::DEFAULT_DT;
 
-use super::{ModelArgs, Progress};
-
-/// Output format of the summary on stdout.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum OutFormat {
-    /// Text table.
-    Table,
-    /// JSON (the same as results.json).
-    Json,
-}
+use super::{ModelArgs, Progress, ReportFormat};
 
 /// Arguments of `rotorsim analyze`.
 #[derive(Debug, clap::Args)]
@@ -39,12 +29,13 @@ pub struct AnalyzeArgs {
     /// Analyse this recording (from `simulate`, `autopilot` or `fly`) instead of flying sweeps.
     #[arg(long)]
     pub input: Option<PathBuf>,
-    /// Output directory (created).
+    /// Output directory: report.md, results.json, figures and records/ (created; an earlier
+    /// run's files there are replaced).
     #[arg(long)]
     pub out: PathBuf,
-    /// Summary format on stdout.
-    #[arg(long, value_enum, default_value_t = OutFormat::Table)]
-    pub format: OutFormat,
+    /// Summary on stdout: the text table (table) or the JSON (json, the same as results.json).
+    #[arg(long, value_enum, default_value_t = ReportFormat::Table)]
+    pub format: ReportFormat,
     /// Lowest sweep / analysis frequency (rad/s).
     #[arg(long, default_value_t = 0.3)]
     pub w_min: f64,
@@ -83,6 +74,17 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         "--speed must be within 0..150 kt"
     );
     anyhow::ensure!(a.records >= 1 && a.records <= 10, "--records must be 1..10");
+    if let (Some(p), Ok(out)) = (&a.input, a.out.canonicalize()) {
+        // The report writes records/*.csv, report.md, results.json and figures into --out:
+        // a recording there could be one of them.
+        anyhow::ensure!(
+            !p.canonicalize().is_ok_and(|p| p.starts_with(&out)),
+            "{} is inside --out {}, where analyze writes its report and records: keep the \
+             recording elsewhere or choose another --out",
+            p.display(),
+            a.out.display()
+        );
+    }
     let input = match &a.input {
         Some(p) => Some(TimeHistory::from_flight(&super::mte::read_recording(p)?)),
         None => None,
@@ -110,8 +112,8 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
     let json = rep.write_to(&a.out, a.figures.figure_format)?;
     let mut so = std::io::stdout().lock();
     match a.format {
-        OutFormat::Json => writeln!(so, "{json}")?,
-        OutFormat::Table => {
+        ReportFormat::Json => writeln!(so, "{json}")?,
+        ReportFormat::Table => {
             write!(so, "{}", rep.to_table())?;
             writeln!(so, "report: {}", a.out.join("report.md").display())?;
         }

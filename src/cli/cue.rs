@@ -16,7 +16,8 @@ pub struct CueArgs {
     /// Platform: hexapod, cms (assets/motion/) or a platform file (TOML).
     #[arg(long, default_value = "hexapod")]
     pub platform: String,
-    /// Output directory: cues.csv, cue_force, cue_rate and workspace figures, summary.json.
+    /// Output directory: cues.csv, cue_force, cue_rate and workspace figures, summary.json
+    /// (created; an earlier run's files there are replaced).
     #[arg(long)]
     pub out: PathBuf,
     /// Summary on stdout: per-axis cue errors and false cues, workspace use, within_limits.
@@ -31,22 +32,13 @@ pub struct CueArgs {
 /// Runs `cue`.
 pub fn run(a: &CueArgs) -> anyhow::Result<()> {
     // The recording must not be one of the files written into --out.
-    if let Ok(input) = a.run.canonicalize() {
-        let figures = ["cue_force", "cue_rate", "workspace"]
-            .into_iter()
-            .flat_map(|f| [format!("{f}.png"), format!("{f}.svg")]);
-        for name in ["cues.csv".to_string(), "summary.json".to_string()]
-            .into_iter()
-            .chain(figures)
-        {
-            let o = a.out.join(&name);
-            anyhow::ensure!(
-                o.canonicalize().ok().as_ref() != Some(&input),
-                "{} is the recording and cue's output {name}: choose another --out",
-                a.run.display()
-            );
-        }
-    }
+    let figures = ["cue_force", "cue_rate", "workspace"]
+        .into_iter()
+        .flat_map(|f| [format!("{f}.png"), format!("{f}.svg")]);
+    let names = ["cues.csv".to_string(), "summary.json".to_string()]
+        .into_iter()
+        .chain(figures);
+    super::refuse_output_over_input(&a.run, names.map(|n| a.out.join(n)), "cue")?;
     let rec = read_recording(&a.run)?;
     let model = a.model.or_recorded(&rec.meta);
     let heli = model.helicopter()?;

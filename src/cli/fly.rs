@@ -27,7 +27,8 @@ use super::ModelArgs;
 pub const BINDINGS: &str = "\
 Keys: arrows cyclic (centre-returning) | Z/X pedals | W/S or PgUp/PgDn collective
       T (hold) force-trim release: fly the stick, let go = new neutral | I/K/J/L beep trim
-      B wheel brakes | E engine failure | P pause | R reset | C camera | F force arrows
+      B wheel brakes | E engine failure (engine 1, both, restored) | P pause
+      R reset to start (engines restored) | C camera | F force arrows
       [ / ] time scale slower / faster | H help | Esc quit";
 
 /// Arguments of `rotorsim fly`.
@@ -47,7 +48,7 @@ pub struct FlyArgs {
     /// Record every physics step to this CSV (recording format of `autopilot`/`simulate`).
     #[arg(long)]
     pub record: Option<PathBuf>,
-    /// Replace an existing recording.
+    /// Replace an existing recording (`--record`) or screenshot (`--screenshot`).
     #[arg(long)]
     pub force: bool,
     /// Window width (px).
@@ -335,6 +336,15 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         a.screenshot.is_none() || a.frames.is_some(),
         "--screenshot needs --frames N (the screenshot is the last of N scripted frames)"
     );
+    anyhow::ensure!(
+        a.time_scale.is_finite() && (1.0 / 16.0..=4.0).contains(&a.time_scale),
+        "--time-scale must be within 1/16..4 simulated seconds per wall second, got {}",
+        a.time_scale
+    );
+    anyhow::ensure!(
+        a.rate.is_none() || a.record.is_some(),
+        "--rate attaches the rating to the recording: it needs --record FILE"
+    );
     let mapping = match &a.input {
         Some(p) => {
             let m = InputMapping::load(p)?;
@@ -362,9 +372,18 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     }
     session = session.with_turbulence(a.turbulence.dryden());
     session.clock_mut().set_time_scale(a.time_scale);
-    // Refuse an existing recording before the window; open it only once the window can be.
+    // Refuse an existing recording or screenshot before the window (a screenshot over a
+    // recording would destroy it); open the recording only once the window can be.
     let check = |p: &PathBuf| rotorsim::io::files::Output::check(p, a.force);
     a.record.as_ref().map(check).transpose()?;
+    a.screenshot.as_ref().map(check).transpose()?;
+    if let (Some(r), Some(s)) = (&a.record, &a.screenshot) {
+        anyhow::ensure!(
+            r != s,
+            "--record and --screenshot are both {}: choose two files",
+            r.display()
+        );
+    }
     let event_loop = EventLoop::new().map_err(|e| {
         anyhow::anyhow!(
             "cannot open a window ({e}): no display? Run it under a virtual display \

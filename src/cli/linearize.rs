@@ -4,7 +4,7 @@ use rotorsim::analysis::linearize;
 use rotorsim::io::units::MPS_PER_KT;
 use rotorsim::model::{Environment, TrimRequest, trim};
 
-use super::{Format, ModelArgs};
+use super::{ModelArgs, ReportFormat};
 
 /// Arguments of `rotorsim linearize`.
 #[derive(Debug, clap::Args)]
@@ -12,9 +12,9 @@ pub struct LinearizeArgs {
     /// True airspeed of the level trim (kt).
     #[arg(long, default_value_t = 0.0)]
     pub speed: f64,
-    /// Output format (table or json).
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    pub format: Format,
+    /// Output format: the text tables (table) or JSON.
+    #[arg(long, value_enum, default_value_t = ReportFormat::Table)]
+    pub format: ReportFormat,
     #[command(flatten)]
     pub model: ModelArgs,
 }
@@ -35,10 +35,10 @@ pub fn run(a: &LinearizeArgs) -> anyhow::Result<()> {
     lin.check()
         .map_err(|e| anyhow::anyhow!("linear model at {} kt: {e}", a.speed))?;
     match a.format {
-        Format::Json => {
+        ReportFormat::Json => {
             rotorsim::outln!("{}", serde_json::to_string_pretty(&lin.to_json(a.speed))?)?
         }
-        Format::Table | Format::Csv => rotorsim::out!("{}", lin.to_table(a.speed))?,
+        ReportFormat::Table => rotorsim::out!("{}", lin.to_table(a.speed))?,
     }
     Ok(())
 }

@@ -17,7 +17,7 @@ mod trim;
 mod validate;
 
 use clap::{Parser, Subcommand};
-pub use rotorsim::io::table::{Format, Progress, print_table};
+pub use rotorsim::io::table::{Format, Progress, ReportFormat, print_table};
 use rotorsim::{io::config::Conditions, io::config::ConfigSource, model::Helicopter, record::Meta};
 use std::path::PathBuf;
 
@@ -185,4 +185,25 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         #[cfg(feature = "window")]
         Command::Input(a) => input_cmd::run(&a),
     }
+}
+
+/// Refuses a run whose input recording `input` is one of the files it would write
+/// (`outputs`): the report would replace the data it was made from.
+pub fn refuse_output_over_input(
+    input: &std::path::Path,
+    outputs: impl IntoIterator<Item = PathBuf>,
+    what: &str,
+) -> anyhow::Result<()> {
+    let Ok(canon) = input.canonicalize() else {
+        return Ok(());
+    };
+    for o in outputs {
+        anyhow::ensure!(
+            o.canonicalize().ok().as_ref() != Some(&canon),
+            "{} is the recording and {what}'s output {}: choose another output folder",
+            input.display(),
+            o.display()
+        );
+    }
+    Ok(())
 }

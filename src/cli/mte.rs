@@ -122,7 +122,14 @@ pub fn run_autopilot(a: &AutopilotArgs) -> anyhow::Result<()> {
     if finished_at.is_none() {
         rotorsim::outln!("the route was not completed within {} s", a.max_duration_s)?;
     }
-    if course.detection.is_some() {
+    // The score reads the recording back: a device or a pipe (`--out /dev/null`) has none.
+    let readable = std::fs::metadata(&a.out).is_ok_and(|m| m.is_file());
+    if course.detection.is_some() && !readable {
+        eprintln!(
+            "note: no score: {} cannot be read back (record to a file, then `rotorsim score FILE`)",
+            a.out.display()
+        );
+    } else if course.detection.is_some() {
         let r = read_recording(&a.out)?;
         print_score(&score(&course, &r.samples())?, &r, Format::Table)?;
     }
@@ -149,7 +156,8 @@ pub struct ScoreArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
-    /// Write `score.png` (ground track, height, heading and speed with the tolerance bands) here.
+    /// Write `score.png` (ground track, height, heading and speed with the tolerance bands) into
+    /// this folder (created; an earlier score figure there is replaced).
     #[arg(long)]
     pub plot: Option<PathBuf>,
     #[command(flatten)]
@@ -158,6 +166,10 @@ pub struct ScoreArgs {
 
 /// Runs `score`.
 pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
+    if let Some(dir) = &a.plot {
+        let names = ["score.png", "score.svg"].map(|n| dir.join(n));
+        super::refuse_output_over_input(&a.run, names, "score --plot")?;
+    }
     let r = read_recording(&a.run)?;
     let c = match (&a.course, r.course()?) {
         (Some(name), flown) => {
@@ -173,7 +185,7 @@ pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
     let samples = r.samples();
     let s = score(&c, &samples).with_context(|| format!("scoring {}", a.run.display()))?;
     if let Some(dir) = &a.plot {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        rotorsim::io::files::create_output_dir(dir)?;
         let fig = rotorsim::viz::figures::score_figure(&c, &samples, &s);
         let path = fig.save(dir, "score", a.figures.figure_format)?;
         eprintln!("plot -> {}", path.display());

@@ -49,7 +49,8 @@ pub struct ReplayArgs {
     /// Leave the HUD (flight data, controls, MTE timer and tolerance status) out of the frames.
     #[arg(long)]
     pub no_hud: bool,
-    /// Anti-aliasing.
+    /// Anti-aliasing. Off by default: with x4 the software rasteriser takes about 2.3× the
+    /// CPU time per frame, and only off reaches 30 frames/s on 2 cores.
     #[arg(long, value_enum, default_value_t = Msaa::Off)]
     pub msaa: Msaa,
     /// GPU adapter: auto, gpu or software (default: ROTORSIM_ADAPTER or auto).
@@ -75,7 +76,9 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         if let Some(other) = model.other_than_recorded(&a.run, &rec.meta)? {
             anyhow::bail!("{other}: pass the same --config, or --from-states");
         }
-        let v = rec.verify(&heli)?;
+        let v = rec
+            .verify(&heli)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", a.run.display()))?;
         eprintln!(
             "verified: {} steps re-simulate bit for bit",
             v.states.len() - 1
@@ -116,6 +119,13 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
         "the span {t0}..{t1} s holds no frame at {} fps",
         a.fps
     );
+    // The adapter and the frame size first: a run that cannot render must not have deleted
+    // the earlier frames (--force) on its way to the error.
+    let adapter = AdapterChoice::or_env(a.adapter)?;
+    let gpu = Gpu::new(adapter)?;
+    let msaa = a.msaa;
+    let mut renderer = Offscreen::renderer_with_msaa(&gpu, msaa);
+    let mut writer = FrameWriter::new(&gpu, a.width, a.height)?;
     match rotorsim::io::files::prepare_frame_dir(&a.out, a.force)? {
         0 => {}
         n => eprintln!(
@@ -123,11 +133,6 @@ pub fn run(a: &ReplayArgs) -> anyhow::Result<()> {
             a.out.display()
         ),
     }
-    let adapter = AdapterChoice::or_env(a.adapter)?;
-    let gpu = Gpu::new(adapter)?;
-    let msaa = a.msaa;
-    let mut renderer = Offscreen::renderer_with_msaa(&gpu, msaa);
-    let mut writer = FrameWriter::new(&gpu, a.width, a.height)?;
     let mut row = 0usize;
     let mut progress = Progress::new("replay");
     for k in 0..n {

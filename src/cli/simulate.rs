@@ -31,7 +31,7 @@ pub struct SimulateArgs {
     /// Simulated duration (s).
     #[arg(long, default_value_t = 10.0)]
     pub duration: f64,
-    /// Starting height of the CG above the ground (m).
+    /// Starting height of the CG above the ground (m, at most 6000).
     #[arg(long, default_value_t = 300.0)]
     pub altitude_m: f64,
     /// Integration step (s); default 1/256.
@@ -95,6 +95,11 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let model = a.model.loaded()?;
     let heli = model.helicopter()?;
     let cg = heli.params().gear.cg_above_wheels;
+    anyhow::ensure!(
+        a.altitude_m <= 6000.0,
+        "--altitude-m must be at most 6000 m above the ground (about the UH-60A's ceiling), got {}",
+        rotorsim::io::units::readable(a.altitude_m)
+    );
     anyhow::ensure!(
         a.altitude_m.is_finite() && a.altitude_m > cg + 0.5,
         "--altitude-m is the CG height of the trimmed start: it must be above {:.2} m (wheels 0.5 m off the ground); to start on the ground use `fly --start ground`",

@@ -24,7 +24,8 @@ pub struct TrimArgs {
     pub format: Format,
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Also draw the trims against GENHEL and flight test into this folder (trims.png).
+    /// Also draw the trims against GENHEL and flight test into this folder (trims.png; created,
+    /// an earlier trims figure there is replaced).
     #[arg(long)]
     pub plot: Option<std::path::PathBuf>,
     #[command(flatten)]

@@ -3,20 +3,20 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context;
 use rotorsim::analysis::validation::ValidationReport;
 
-use super::{Format, ModelArgs};
+use super::{ModelArgs, ReportFormat};
 
 /// Arguments of `rotorsim validate`.
 #[derive(Debug, clap::Args)]
 pub struct ValidateArgs {
-    /// Output directory: summary.md, results.json, bode_*.png|svg, trims.png|svg, climbs.png|svg (created).
+    /// Output directory: summary.md, results.json, bode_*.png|svg, trims.png|svg, climbs.png|svg
+    /// (created; an earlier run's files there are replaced).
     #[arg(long)]
     pub out: PathBuf,
     /// Summary on stdout: the Markdown table (table) or the JSON.
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    pub format: Format,
+    #[arg(long, value_enum, default_value_t = ReportFormat::Table)]
+    pub format: ReportFormat,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
@@ -54,8 +54,7 @@ pub fn run(a: &ValidateArgs) -> anyhow::Result<()> {
          assets/helicopters/uh60a.toml",
         src.name
     );
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("cannot create {}", a.out.display()))?;
+    rotorsim::io::files::create_output_dir(&a.out)?;
     // One step per stage: a bar, or a line per stage off a terminal.
     let (mut bar, mut done) = (rotorsim::io::table::Progress::new("validate"), 0.0);
     let stages = rotorsim::analysis::validation::STAGES as f64;
@@ -80,8 +79,8 @@ pub fn run(a: &ValidateArgs) -> anyhow::Result<()> {
     write("summary.md", md.as_bytes())?;
     write("results.json", json.as_bytes())?;
     match a.format {
-        Format::Json => rotorsim::outln!("{json}")?,
-        Format::Table | Format::Csv => rotorsim::out!("{md}")?,
+        ReportFormat::Json => rotorsim::outln!("{json}")?,
+        ReportFormat::Table => rotorsim::out!("{md}")?,
     }
     Ok(())
 }

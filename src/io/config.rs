@@ -191,6 +191,19 @@ const CONDITION_KEYS: [(&str, &str, f64, f64, &str); 6] = [
     ("temperature_c", "--temperature-c", -60.0, 55.0, "degC"),
 ];
 
+/// The range a recording's header may give a flight-condition key (`weight_kg`,
+/// `field_elevation_m`, ...): the option's range, and for the field elevation what a density
+/// altitude in range with a start height of a few km gives. `None`: not such a key.
+pub fn recorded_condition_range(key: &str) -> Option<(f64, f64, &'static str)> {
+    if key == "field_elevation_m" {
+        return Some((-7000.0, 7000.0, "m"));
+    }
+    CONDITION_KEYS
+        .iter()
+        .find(|c| c.0 == key)
+        .map(|c| (c.2, c.3, c.4))
+}
+
 impl Conditions {
     fn values(&self) -> [Option<f64>; 6] {
         [
@@ -356,7 +369,11 @@ impl Conditions {
     /// The options given here that differ from `recorded` (a run's [`Conditions::from_meta`]),
     /// in words: a replay with them re-simulates another flight.
     pub fn differences(&self, recorded: &Conditions) -> Vec<String> {
-        let f = |o: Option<f64>| o.map_or("the file's value".to_string(), |v| v.to_string());
+        let f = |o: Option<f64>| {
+            o.map_or("value (the parameter file's)".to_string(), |v| {
+                v.to_string()
+            })
+        };
         let mut out = Vec::new();
         for (name, given, was) in [
             ("--weight-kg", self.weight_kg, recorded.weight_kg),

@@ -66,30 +66,36 @@ fn io_error(path: &Path, what: &str, e: &std::io::Error) -> FileError {
 }
 
 /// Reads the text file at `path` (read as `what`, e.g. "a course file"), refusing more than
-/// `limit` bytes (it reads at most `limit + 1`, so `/dev/zero` is safe) and binary data.
+/// `limit` bytes (it reads at most `limit + 1`, so `/dev/zero` is safe) and binary data; a
+/// leading UTF-8 byte-order mark is dropped.
 pub fn read_text_limited(path: &Path, what: &str, limit: u64) -> Result<String, FileError> {
-    read_limited(path, what, limit, false).map(|(text, _)| text)
+    read_limited(path, what, limit, false).map(|t| t.text)
+}
+
+/// A text file as [`read_text_limited_cut`] read it: the text, and how many of the file's
+/// bytes before and after it were left out (so `bom + text.len()` is where the text ends in
+/// the file).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CutText {
+    /// The text.
+    pub text: String,
+    /// Bytes of a byte-order mark before it (0 or 3).
+    pub bom: usize,
+    /// Bytes after it: the part of a character the end cut short, or a run of NULs.
+    pub dropped_tail: usize,
 }
 
 /// [`read_text_limited`] for a file a writer may have been killed in the middle of (a
 /// recording): a file that ends inside a multi-byte character reads up to the character
 /// before it, as a file cut at that byte would, and the second value is how many bytes of
-/// the cut character were left out (0 when the file ends on a whole character). Invalid UTF-8
-/// anywhere else is still refused as binary.
-pub fn read_text_limited_cut(
-    path: &Path,
-    what: &str,
-    limit: u64,
-) -> Result<(String, usize), FileError> {
+/// the cut character were left out (0 when the file ends on a whole character); a file that
+/// ends in a run of NUL bytes (what a power cut leaves) reads up to the first of them.
+/// Invalid UTF-8 or a NUL anywhere else is still refused as binary.
+pub fn read_text_limited_cut(path: &Path, what: &str, limit: u64) -> Result<CutText, FileError> {
     read_limited(path, what, limit, true)
 }
 
-fn read_limited(
-    path: &Path,
-    what: &str,
-    limit: u64,
-    cut_ok: bool,
-) -> Result<(String, usize), FileError> {
+fn read_limited(path: &Path, what: &str, limit: u64, cut_ok: bool) -> Result<CutText, FileError> {
     let f = std::fs::File::open(path).map_err(|e| io_error(path, "cannot open it", &e))?;
     let too_large = || FileError::TooLarge {
         path: path.display().to_string(),
@@ -112,11 +118,33 @@ fn read_limited(
         what: what.into(),
         offset,
     };
+    let mut nul_tail = 0;
     if let Some(i) = bytes.iter().position(|&b| b == 0) {
-        return Err(binary(i));
+        // A file whose writer died with the power leaves its last blocks as zeros on ext4 and
+        // XFS: a run of NULs to the end, after the data. For such a file read the text before
+        // them, as a file cut there (its last line is then cut or its end marker missing,
+        // which the reader reports); NULs anywhere else are binary data.
+        if !(cut_ok && bytes[i..].iter().all(|&b| b == 0)) {
+            return Err(binary(i));
+        }
+        nul_tail = bytes.len() - i;
+        bytes.truncate(i);
     }
+    // A byte-order mark (a spreadsheet or an editor saving "UTF-8 with BOM") is not text.
+    let bom = if bytes.starts_with(&[0xEF, 0xBB, 0xBF]) {
+        bytes.drain(..3);
+        3
+    } else {
+        0
+    };
+    let read = |text: String, cut: usize| CutText {
+        text,
+        bom,
+        dropped_tail: cut + nul_tail,
+    };
+    let binary = |offset: usize| binary(offset + bom);
     match String::from_utf8(bytes) {
-        Ok(text) => Ok((text, 0)),
+        Ok(text) => Ok(read(text, 0)),
         // `error_len` is `None` only for a sequence the end of the input cut short.
         Err(e) if cut_ok && e.utf8_error().error_len().is_none() => {
             let valid = e.utf8_error().valid_up_to();
@@ -125,7 +153,7 @@ fn read_limited(
             bytes.truncate(valid);
             let text =
                 String::from_utf8(bytes).map_err(|e| binary(e.utf8_error().valid_up_to()))?;
-            Ok((text, cut))
+            Ok(read(text, cut))
         }
         Err(e) => Err(binary(e.utf8_error().valid_up_to())),
     }
@@ -353,11 +381,28 @@ pub fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
     out.commit().map(|_| ())
 }
 
+/// Creates the output folder `dir` (and its parents). A file where the folder (or one of its
+/// parents) should be is named as such: the OS says only "File exists" or "Not a directory".
+pub fn create_output_dir(dir: &Path) -> Result<(), FileError> {
+    if let Some(file) = dir.ancestors().find(|a| a.is_file()) {
+        return Err(FileError::Io {
+            path: dir.display().to_string(),
+            what: "cannot be created as the output folder".into(),
+            reason: format!(
+                "{} is a file, not a folder: choose another output folder",
+                file.display()
+            ),
+        });
+    }
+    std::fs::create_dir_all(dir)
+        .map_err(|e| io_error(dir, "cannot create it as the output folder", &e))
+}
+
 /// Makes `dir` ready for a new numbered frame sequence (`frame_00000.png`, …): creates it,
 /// and refuses if it holds frames of an earlier run, unless `force`, which deletes them first
 /// (so no stale frame is left after the new ones). Returns how many were deleted.
 pub fn prepare_frame_dir(dir: &Path, force: bool) -> Result<usize, FileError> {
-    std::fs::create_dir_all(dir).map_err(|e| io_error(dir, "cannot create it", &e))?;
+    create_output_dir(dir)?;
     let old: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| io_error(dir, "cannot list it", &e))?
         .filter_map(|e| e.ok().map(|e| e.path()))

@@ -12,6 +12,16 @@ pub enum Format {
     Json,
 }
 
+/// Output format of a report that is not one table (a linear model, a validation summary):
+/// its text form or JSON.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ReportFormat {
+    /// The text report (aligned tables; Markdown for `validate`).
+    Table,
+    /// JSON.
+    Json,
+}
+
 /// Progress on stderr: an `indicatif` bar redrawn in place on a terminal; off a terminal (a
 /// CI log, a file) one line per 10 %, never a carriage return.
 pub struct Progress {

@@ -830,7 +830,10 @@ impl HelicopterParams {
         };
 
         let m = &f.mass;
-        v.positive("mass.mass_kg", m.mass_kg)?;
+        // Sizes of any helicopter, from a small unmanned one to the heaviest lifter (Mi-26:
+        // 56 t, 16 m rotor, 8 blades), with room: outside them the number is a unit or
+        // exponent slip, which would surface only as a trim that does not converge.
+        v.range("mass.mass_kg", m.mass_kg, 10.0, 200_000.0)?;
         v.positive("mass.ixx_kg_m2", m.ixx_kg_m2)?;
         v.positive("mass.iyy_kg_m2", m.iyy_kg_m2)?;
         v.positive("mass.izz_kg_m2", m.izz_kg_m2)?;
@@ -845,10 +848,14 @@ impl HelicopterParams {
         let r = &f.main_rotor;
         v.finite("main_rotor.station_in", r.station_in)?;
         v.finite("main_rotor.waterline_in", r.waterline_in)?;
-        v.positive("main_rotor.radius_m", r.radius_m)?;
+        v.range("main_rotor.radius_m", r.radius_m, 0.3, 30.0)?;
         v.positive("main_rotor.omega_rad_s", r.omega_rad_s)?;
-        if r.blades < 2 {
-            return Err(v.invalid("main_rotor.blades", "need at least 2 blades"));
+        v.tip_speed("main_rotor", r.omega_rad_s, r.radius_m)?;
+        if !(2..=8).contains(&r.blades) {
+            return Err(v.invalid(
+                "main_rotor.blades",
+                &format!("must be 2 to 8, got {}", r.blades),
+            ));
         }
         v.positive("main_rotor.chord_m", r.chord_m)?;
         v.positive("main_rotor.lift_slope_per_rad", r.lift_slope_per_rad)?;
@@ -924,8 +931,9 @@ impl HelicopterParams {
         ] {
             v.finite(k, x)?;
         }
-        v.positive("tail_rotor.radius_m", t.radius_m)?;
+        v.range("tail_rotor.radius_m", t.radius_m, 0.05, 10.0)?;
         v.positive("tail_rotor.omega_rad_s", t.omega_rad_s)?;
+        v.tip_speed("tail_rotor", t.omega_rad_s, t.radius_m)?;
         v.range("tail_rotor.solidity", t.solidity, 0.01, 0.5)?;
         v.positive("tail_rotor.lift_slope_per_rad", t.lift_slope_per_rad)?;
         v.range("tail_rotor.twist_deg", t.twist_deg, -40.0, 40.0)?;
@@ -1079,6 +1087,14 @@ impl HelicopterParams {
         v.positive("controls.collective_travel_in", c.collective_travel_in)?;
         v.positive("controls.cyclic_half_travel_in", c.cyclic_half_travel_in)?;
         v.positive("controls.pedal_half_travel_in", c.pedal_half_travel_in)?;
+        // The cyclic mixing phase: the UH-60A's is 10°; beyond ±45° lateral and longitudinal
+        // would trade places.
+        v.range(
+            "controls.mixing_angle_rad",
+            c.mixing_angle_rad,
+            -std::f64::consts::FRAC_PI_4,
+            std::f64::consts::FRAC_PI_4,
+        )?;
         for (k, x) in [
             (
                 "controls.collective_root_pitch_deg",
@@ -1120,7 +1136,6 @@ impl HelicopterParams {
                 "controls.tail_rotor_collective_coupling",
                 c.tail_rotor_collective_coupling,
             ),
-            ("controls.mixing_angle_rad", c.mixing_angle_rad),
             ("scas.k_theta", f.scas.k_theta),
             ("scas.k_q", f.scas.k_q),
             ("scas.k_phi", f.scas.k_phi),
@@ -1560,12 +1575,35 @@ impl Validator<'_> {
             Err(self.invalid(key, &format!("must be > 0, got {x}")))
         }
     }
+    /// A rotor's tip speed ΩR between 100 and 300 m/s (helicopters fly 190–240; above 300
+    /// the advancing tip would be supersonic in hover-to-cruise flight): names `omega_rad_s`.
+    fn tip_speed(&self, rotor: &str, omega: f64, radius: f64) -> Result<(), ParamsError> {
+        let tip = omega * radius;
+        if (100.0..=300.0).contains(&tip) {
+            Ok(())
+        } else {
+            Err(self.invalid(
+                &format!("{rotor}.omega_rad_s"),
+                &format!(
+                    "gives a tip speed omega x radius of {} m/s with radius_m = {radius}: it \
+                     must be 100 to 300 m/s (check the unit: rad/s, not rpm)",
+                    crate::io::units::readable(tip)
+                ),
+            ))
+        }
+    }
     fn range(&self, key: &str, x: f64, lo: f64, hi: f64) -> Result<(), ParamsError> {
         self.finite(key, x)?;
         if (lo..=hi).contains(&x) {
             Ok(())
         } else {
-            Err(self.invalid(key, &format!("must be within [{lo}, {hi}], got {x}")))
+            Err(self.invalid(
+                key,
+                &format!(
+                    "must be within [{lo}, {hi}], got {}",
+                    crate::io::units::readable(x)
+                ),
+            ))
         }
     }
     fn table(
@@ -1783,6 +1821,46 @@ mod tests {
         }
         for x in xs {
             assert_eq!(t.eval(x).to_bits(), reference(&t, x).to_bits(), "at {x}");
+        }
+    }
+
+    #[test]
+    fn sizes_out_of_any_helicopters_range_are_refused_by_key() {
+        // Each was accepted and surfaced as a trim that did not converge, naming no key, or
+        // (the mixing angle) silently gave other trims.
+        let file = crate::model::UH60A_TOML;
+        for (from, to, key) in [
+            ("mass_kg = 7438.9", "mass_kg = 1.0", "mass.mass_kg"),
+            ("mass_kg = 7438.9", "mass_kg = 1e11", "mass.mass_kg"),
+            ("blades = 4 ", "blades = 1000000 ", "main_rotor.blades"),
+            (
+                "radius_m = 8.178",
+                "radius_m = 1000.0",
+                "main_rotor.radius_m",
+            ),
+            (
+                "omega_rad_s = 27.0",
+                "omega_rad_s = 1e6",
+                "main_rotor.omega_rad_s",
+            ),
+            (
+                "omega_rad_s = 27.0",
+                "omega_rad_s = 257.8",
+                "main_rotor.omega_rad_s",
+            ),
+            ("radius_m = 1.676", "radius_m = 1e-6", "tail_rotor.radius_m"),
+            (
+                "mixing_angle_rad = 0.175",
+                "mixing_angle_rad = 1e6",
+                "controls.mixing_angle_rad",
+            ),
+        ] {
+            let text = file.replacen(from, to, 1);
+            assert_ne!(text, file, "the edit {from} must change the file");
+            let err = super::HelicopterParams::from_toml_str(&text, "f.toml")
+                .expect_err(to)
+                .to_string();
+            assert!(err.contains("f.toml") && err.contains(key), "{to}: {err}");
         }
     }
 

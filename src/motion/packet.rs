@@ -1,7 +1,23 @@
-//! Wire formats: rotorsim's own motion packet RSMO v1 (the contract with motion-base hosts;
-//! `shared/reference/motion.md` §5: 96 bytes, little-endian) and FlightGear's native FDM,
-//! FGNetFDM v24 (`net_fdm.hxx`; 408 bytes, big-endian), so FlightGear can be the outside
-//! visual and the instrument display.
+//! Wire formats: rotorsim's own motion packet RSMO v1 (the contract with motion-base hosts,
+//! below) and FlightGear's native FDM, FGNetFDM v24 (`net_fdm.hxx`; 408 bytes, big-endian),
+//! so FlightGear can be the outside visual and the instrument display.
+//!
+//! RSMO v1 ([`rsmo`]): one UDP datagram of 96 bytes, little-endian, per physics step (or at
+//! the rate the sink asks for):
+//!
+//! | offset | type | field |
+//! |---|---|---|
+//! | 0 | 4 bytes | magic `RSMO` |
+//! | 4 | u16 | version, 1 |
+//! | 6 | u16 | flags: bit 0 paused, bit 1 on ground (weight on wheels), bit 2 reset or crash, bit 3 washout active |
+//! | 8 | u32 | sequence number, +1 per packet, wraps |
+//! | 12 | u32 | reserved, 0 |
+//! | 16 | f64 | simulation time (s) |
+//! | 24 | f32 × 3 | specific force at the pilot station, body x, y, z (m/s²) |
+//! | 36 | f32 × 3 | body angular rate p, q, r (rad/s) |
+//! | 48 | f32 × 3 | body angular acceleration (rad/s²) |
+//! | 60 | f32 × 3 | Euler roll, pitch, yaw (rad) |
+//! | 72 | f32 × 6 | platform command after washout: surge, sway, heave (m), roll, pitch, yaw (rad); zeros when no washout runs |
 
 use super::cues::Cue;
 use super::washout::PlatformCommand;

@@ -403,8 +403,7 @@ pub fn write_outputs(
     figures: crate::viz::figure::FigureFormat,
 ) -> anyhow::Result<Vec<std::path::PathBuf>> {
     use crate::viz::figures::motion::{cue_figure, workspace_figure};
-    std::fs::create_dir_all(dir)
-        .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+    crate::io::files::create_output_dir(dir)?;
     let mut out = Vec::new();
     for (name, bytes) in [
         ("cues.csv", cues_csv(rows)?.into_bytes()),

@@ -281,14 +281,38 @@ impl InputMapping {
             }
         }
         let k = &m.keyboard;
-        for (key, v) in [
-            ("keyboard.deflect_per_s", k.deflect_per_s),
-            ("keyboard.centre_per_s", k.centre_per_s),
-            ("keyboard.collective_pct_per_s", k.collective_pct_per_s),
-            ("beep_per_s", m.beep_per_s),
+        // At most the whole travel in 10 ms (a frame or two): faster is a typo, and the
+        // stick or the trim would jump from end to end.
+        for (key, v, max, unit) in [
+            (
+                "keyboard.deflect_per_s",
+                k.deflect_per_s,
+                100.0,
+                "half travels",
+            ),
+            (
+                "keyboard.centre_per_s",
+                k.centre_per_s,
+                100.0,
+                "half travels",
+            ),
+            (
+                "keyboard.collective_pct_per_s",
+                k.collective_pct_per_s,
+                10_000.0,
+                "%",
+            ),
+            ("beep_per_s", m.beep_per_s, 100.0, "half travels"),
         ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(bad(key.into(), v, "must be a positive number"));
+            }
+            if v > max {
+                return Err(bad(
+                    key.into(),
+                    v,
+                    &format!("must be at most {max} {unit} per second"),
+                ));
             }
         }
         if !(k.max_deflection > 0.0 && k.max_deflection <= 1.0) {
@@ -752,5 +776,13 @@ mod tests {
         .to_string();
         assert!(e.contains("axes.collective.raw_centre"), "{e}");
         assert!(InputMapping::from_toml_str(DEFAULT_MAPPING_TOML, "default").is_ok());
+        // A rate that crosses the travel in less than 10 ms was accepted.
+        let e = InputMapping::from_toml_str("beep_per_s = 1e9\n", "b.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("b.toml") && e.contains("beep_per_s") && e.contains("at most"),
+            "{e}"
+        );
     }
 }

@@ -755,6 +755,21 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
             {
                 return Err(err(line_no, format!("{k} '{v}' is not a finite number")));
             }
+            // In range too: a replay would refuse it as if it were a command-line option.
+            _ if crate::io::config::recorded_condition_range(k).is_some_and(|(lo, hi, _)| {
+                v.parse::<f64>().is_ok_and(|x| !(lo..=hi).contains(&x))
+            }) =>
+            {
+                let (lo, hi, unit) =
+                    crate::io::config::recorded_condition_range(k).unwrap_or_default();
+                return Err(err(
+                    line_no,
+                    format!(
+                        "{k} = {v} is outside {lo}..{hi} {unit}, the range rotorsim records: \
+                         the header is damaged (restore the line from the run that wrote it)"
+                    ),
+                ));
+            }
             "model" if v.parse::<crate::model::ModelPreset>().is_err() => {
                 return Err(err(
                     line_no,
@@ -899,6 +914,19 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                 line_no,
                 format!(
                     "the orientation quaternion (qw, qx, qy, qz) has norm {norm}, not 1: the row is damaged"
+                ),
+            ));
+        }
+        // The controls: the session clamps its inputs to the travel, so a recorded value
+        // outside it is damage (a replay would fly the clamped value and diverge, blaming
+        // the model).
+        if let Some(j) = (1..=4).find(|&j| !(0.0..=100.0).contains(&v[j])) {
+            return Err(err(
+                line_no,
+                format!(
+                    "{} = {} is outside 0..100 % of travel: the row is damaged",
+                    COLUMNS[j],
+                    crate::io::units::readable(v[j])
                 ),
             ));
         }
@@ -1400,22 +1428,24 @@ pub fn append_rating(
             ),
         });
     }
-    let (text, cut_char) = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?;
-    let read = parse(&text, &file)?;
+    let cut = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?;
+    let (text, bom) = (&cut.text, cut.bom);
+    let read = parse(text, &file)?;
     let comment = comment.replace(['\n', '\r'], " ");
     // A last line without its newline: the reader dropped it when it was cut mid-row (drop
     // it here too, so the file stays readable), and kept it when it was whole (end it).
-    // A file cut inside a character: drop the bytes of it that the reader left out, or the
-    // rating after them would make the file not text.
-    if cut_char > 0 {
-        f.set_len(text.len() as u64)
-            .map_err(|e| io("cannot drop the cut-off character", e))?;
+    // A file cut inside a character, or padded with NULs by a power cut: drop the bytes the
+    // reader left out, or the rating after them would make the file not text. (Offsets in
+    // the file are the text's after a byte-order mark.)
+    if cut.dropped_tail > 0 {
+        f.set_len((bom + text.len()) as u64)
+            .map_err(|e| io("cannot drop the cut-off end", e))?;
     }
     let whole = text.rfind('\n').map_or(0, |i| i + 1);
     let mut sep = "";
     if whole < text.len() {
         if read.truncated {
-            f.set_len(whole as u64)
+            f.set_len((bom + whole) as u64)
                 .map_err(|e| io("cannot drop the cut-off last line", e))?;
         } else {
             sep = "\n";
@@ -1466,7 +1496,7 @@ impl Recording {
     pub fn read(path: &std::path::Path) -> Result<Recording, RecordError> {
         let file = path.display().to_string();
         // A writer killed mid-character leaves a file cut inside it: read up to it.
-        let (text, _) = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?;
+        let text = read_text_limited_cut(path, "a recording", RECORDING_LIMIT)?.text;
         parse(&text, &file)
     }
 

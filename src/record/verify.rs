@@ -79,16 +79,36 @@ pub enum Divergence {
         resimulated: f64,
     },
     /// The model stopped while re-simulating.
-    #[error("re-simulating step {step}: {error}")]
+    #[error("re-simulating the step from data row {row}: {}", model_reason(error))]
     Model {
         /// 0-based step.
         step: usize,
+        /// 1-based data row whose state and inputs the step started from.
+        row: usize,
         /// Why.
         error: StepError,
     },
     /// The session could not be set up (bad step in the header).
     #[error("cannot re-simulate: {0}")]
     Setup(String),
+}
+
+/// A step error in a replay's words: nothing is recorded or kept there, and a state the
+/// model cannot step from is more likely a damaged row than a diverging model.
+fn model_reason(e: &StepError) -> String {
+    match e {
+        StepError::NonFinite { time } => format!(
+            "the re-simulated state is or became non-finite at t = {time:.4} s: the recorded \
+             state or inputs there are damaged, or the model differs from the run's"
+        ),
+        StepError::Envelope(x) => format!(
+            "the re-simulated state left the model's validity envelope at t = {:.4} s: {} = \
+             {:.4} beyond the limit {:.4}: the recorded state there is damaged, or the model \
+             differs from the run's",
+            x.time, x.quantity, x.value, x.limit
+        ),
+        other => other.to_string(),
+    }
 }
 
 impl Recording {
@@ -122,7 +142,11 @@ impl Recording {
             match session.step() {
                 Ok(_) => {}
                 Err(SessionError::Model(error)) => {
-                    return Err(Divergence::Model { step: k, error });
+                    return Err(Divergence::Model {
+                        step: k,
+                        row: k + 1,
+                        error,
+                    });
                 }
                 Err(e) => return Err(Divergence::Setup(e.to_string())),
             }

@@ -4,11 +4,7 @@
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
     /// No adapter of the requested kind exists.
-    #[error(
-        "no {wanted} graphics adapter found (adapters seen: {seen}). For the software \
-         (CPU) renderer install Mesa lavapipe: `apt-get install mesa-vulkan-drivers libvulkan1`; \
-         or choose another adapter with ROTORSIM_ADAPTER=auto|gpu|software"
-    )]
+    #[error("{}", no_adapter(wanted, seen))]
     NoAdapter {
         /// What was asked for.
         wanted: String,
@@ -71,4 +67,19 @@ pub enum RenderError {
         /// Why.
         reason: String,
     },
+}
+
+/// What to do when no adapter of the kind asked for exists: a hardware GPU asked for on a
+/// machine with only the software one is a choice to change, not an install.
+fn no_adapter(wanted: &str, seen: &str) -> String {
+    let what = if wanted == "gpu" && seen.contains("Cpu") {
+        "the software (CPU) adapter is there: use --adapter software (or ROTORSIM_ADAPTER=software)"
+            .to_string()
+    } else {
+        "for the software (CPU) renderer install Mesa lavapipe: `apt-get install \
+         mesa-vulkan-drivers libvulkan1`; or choose another adapter with --adapter (or \
+         ROTORSIM_ADAPTER) auto|gpu|software"
+            .to_string()
+    };
+    format!("no {wanted} graphics adapter found (adapters seen: {seen}); {what}")
 }

@@ -26,7 +26,8 @@ pub const OFFSCREEN_SAMPLES: u32 = 4;
 pub enum Msaa {
     /// One sample per pixel: aliased edges, fastest.
     Off,
-    /// Four samples per pixel, resolved into the target (the default).
+    /// Four samples per pixel, resolved into the target (`Msaa::default()`: what
+    /// [`Offscreen::renderer`] and the stills use; `replay` defaults to `off`).
     #[default]
     X4,
 }

@@ -106,13 +106,15 @@ impl BatchArgs {
             &heli,
             "[study] max_duration_s",
         )?;
-        std::fs::create_dir_all(&self.out)
-            .with_context(|| format!("cannot create the output folder {}", self.out.display()))?;
+        crate::io::files::create_output_dir(&self.out)?;
         // An earlier study is its summary or any of its runs (one cut short has no summary).
         let [summary, ..] = super::summary_files(&self.out);
-        let earlier = earlier_runs(&self.out)?;
+        let earlier = earlier_runs(&self.out, ".csv")?;
+        // A study killed mid-run leaves run-NNN.csv.partial files: its data, which a run of
+        // the same number would refuse to write over (failing that run, not the study).
+        let unfinished = earlier_runs(&self.out, ".csv.partial")?;
         anyhow::ensure!(
-            self.force || (!summary.exists() && earlier.is_empty()),
+            self.force || (!summary.exists() && earlier.is_empty() && unfinished.is_empty()),
             "{} holds an earlier study ({}): pass --force to replace it, or choose another --out",
             self.out.display(),
             [
@@ -125,6 +127,11 @@ impl BatchArgs {
                     0 => None,
                     1 => Some("1 run-NNN.csv recording".to_string()),
                     n => Some(format!("{n} run-NNN.csv recordings")),
+                },
+                match unfinished.len() {
+                    0 => None,
+                    1 => Some("1 unfinished run-NNN.csv.partial".to_string()),
+                    n => Some(format!("{n} unfinished run-NNN.csv.partial files")),
                 },
             ]
             .into_iter()
@@ -157,6 +164,12 @@ impl BatchArgs {
             std::fs::remove_file(old)
                 .with_context(|| format!("cannot remove the earlier study's {}", old.display()))?;
         }
+        // The unfinished runs of the study replaced: a new run of the same number took its
+        // over; the rest go with the earlier study's other runs.
+        for old in unfinished.iter().filter(|p| p.is_file()) {
+            std::fs::remove_file(old)
+                .with_context(|| format!("cannot remove the earlier study's {}", old.display()))?;
+        }
         for r in &results {
             if let Err(e) = &r.outcome {
                 eprintln!("run {:03}: {e}", r.spec.index);
@@ -184,8 +197,9 @@ fn remove_earlier_summary(dir: &std::path::Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The `run-NNN.csv` recordings of an earlier study in `dir` (only names of that exact form).
-fn earlier_runs(dir: &std::path::Path) -> anyhow::Result<Vec<std::path::PathBuf>> {
+/// The `run-NNN` files of an earlier study in `dir` ending in `suffix` (`.csv`: its
+/// recordings, `.csv.partial`: its unfinished ones; only names of that exact form).
+fn earlier_runs(dir: &std::path::Path, suffix: &str) -> anyhow::Result<Vec<std::path::PathBuf>> {
     let mut old = Vec::new();
     for e in std::fs::read_dir(dir).with_context(|| format!("cannot list {}", dir.display()))? {
         let p = e
@@ -194,7 +208,7 @@ fn earlier_runs(dir: &std::path::Path) -> anyhow::Result<Vec<std::path::PathBuf>
         let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
         let digits = name
             .strip_prefix("run-")
-            .and_then(|n| n.strip_suffix(".csv"))
+            .and_then(|n| n.strip_suffix(suffix))
             .unwrap_or("");
         if digits.len() >= 3 && digits.bytes().all(|b| b.is_ascii_digit()) && p.is_file() {
             old.push(p);

@@ -353,9 +353,10 @@ fn default_cone_height() -> f64 {
 /// Why a course could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum CourseError {
-    /// The file could not be read (or is too large, or not text).
-    #[error("cannot read the course file: {0} (check the path and its permissions)")]
-    Read(#[from] crate::io::files::FileError),
+    /// The file could not be read (or is too large, or not text). Not a `source`: the
+    /// message holds it already (a chain printer would repeat it).
+    #[error("cannot read the course file: {0}")]
+    Read(crate::io::files::FileError),
     /// The TOML was malformed or did not match the schema.
     #[error("invalid course file {source_name}: {message}")]
     Parse {
@@ -457,6 +458,14 @@ impl Course {
                 ),
             });
         }
+        if let Ok(table) = toml::from_str::<toml::Table>(text)
+            && let Some(message) = bad_point_length(&toml::Value::Table(table), "")
+        {
+            return Err(CourseError::Invalid {
+                source_name: source_name.to_owned(),
+                message,
+            });
+        }
         let mut course: Course = toml::from_str(text).map_err(|e| CourseError::Parse {
             source_name: source_name.to_owned(),
             message: crate::io::files::excerpt(&e.to_string(), 600),
@@ -496,9 +505,58 @@ impl Course {
                     t.quantity, t.desired, t.adequate
                 ));
             }
+            // A ± band is a half-width: at or below zero every sample would fail it (and a
+            // negative desired band graded a sample inside the real one as adequate).
+            if t.bound == Bound::PlusMinus && t.desired <= 0.0 {
+                return Err(format!(
+                    "tolerance '{}' (plus_minus): desired = {} must be > 0 (a half-width in {})",
+                    t.quantity, t.desired, t.unit
+                ));
+            }
+        }
+        if let Some(d) = &self.detection {
+            for (key, v, strict, unit) in [
+                ("start_box_m", d.start_box_m, true, "m"),
+                ("end_box_m", d.end_box_m, true, "m"),
+                ("end_height_box_m", d.end_height_box_m, true, "m"),
+                ("stabilized_speed_m_s", d.stabilized_speed_m_s, true, "m/s"),
+                ("stabilized_for_s", d.stabilized_for_s, false, "s"),
+                ("final_hover_s", d.final_hover_s, true, "s"),
+            ] {
+                if v < 0.0 || (strict && v == 0.0) {
+                    let rel = if strict { ">" } else { ">=" };
+                    return Err(format!("detection.{key} = {v}: must be {rel} 0 ({unit})"));
+                }
+            }
+        }
+        for (i, w) in self.route.iter().enumerate() {
+            for (key, v, unit) in [
+                ("max_speed_m_s", w.max_speed_m_s, "m/s"),
+                ("max_climb_rate_m_s", w.max_climb_rate_m_s, "m/s"),
+                ("capture_m", w.capture_m, "m"),
+            ] {
+                if v <= 0.0 {
+                    return Err(format!(
+                        "route[{i}].{key} = {v}: must be > 0 ({unit}; the scripted pilot \
+                         flies the leg at up to this)"
+                    ));
+                }
+            }
+            if w.wheel_height_m < 0.0 {
+                return Err(format!(
+                    "route[{i}].wheel_height_m = {}: must be >= 0 (m above the ground)",
+                    w.wheel_height_m
+                ));
+            }
         }
         // The start is a trimmed hover: with the wheels on or in the ground the trim has no
         // solution, and that error would not say which number to change.
+        if self.start.wheel_height_m > 1000.0 {
+            return Err(format!(
+                "start.wheel_height_m = {}: an MTE course starts near the ground (at most 1000 m)",
+                self.start.wheel_height_m
+            ));
+        }
         if self.start.wheel_height_m <= 0.0 {
             return Err(format!(
                 "start.wheel_height_m = {}: the run starts in a hover, so give a wheel height \
@@ -572,6 +630,46 @@ fn bad_number(v: &toml::Value, at: &str) -> Option<(String, f64)> {
     }
 }
 
+/// The first point of `v` with the wrong number of coordinates: `observer_ned_m` is a point in
+/// space (3), every other `*_ned_m` a point on the ground, `[north_m, east_m]` (2). The
+/// schema's fixed-size arrays would read the first two of three and ignore the rest.
+fn bad_point_length(v: &toml::Value, at: &str) -> Option<String> {
+    match v {
+        toml::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| bad_point_length(x, &format!("{at}[{i}]"))),
+        toml::Value::Table(t) => t.iter().find_map(|(k, x)| {
+            let key = if at.is_empty() {
+                k.clone()
+            } else {
+                format!("{at}.{k}")
+            };
+            if let toml::Value::Array(a) = x
+                && k.ends_with("_ned_m")
+            {
+                let n = if k == "observer_ned_m" { 3 } else { 2 };
+                if a.len() != n {
+                    let what = if n == 2 {
+                        "[north_m, east_m]"
+                    } else {
+                        "[north_m, east_m, down_m]"
+                    };
+                    return Some(format!("{key} has {} numbers: give {what}", a.len()));
+                }
+            }
+            bad_point_length(x, &key)
+        }),
+        _ => None,
+    }
+}
+
+impl From<crate::io::files::FileError> for CourseError {
+    fn from(e: crate::io::files::FileError) -> Self {
+        CourseError::Read(e)
+    }
+}
+
 impl fmt::Display for Course {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{} ({}; {})", self.title, self.name, self.provenance)
@@ -634,6 +732,45 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(msg.contains("y.toml") && msg.contains("height_m"), "{msg}");
+    }
+
+    #[test]
+    fn nonsense_detection_route_and_band_values_are_refused_by_name() {
+        // `hover.toml` edited one number at a time: each was accepted and flew or scored
+        // wrongly (a negative desired band graded a sample inside the real one adequate).
+        let hover = BUILTIN[2].2;
+        assert!(Course::from_toml_str(hover, "hover.toml").is_ok());
+        for (from, to, key) in [
+            ("desired = 0.91", "desired = -1.0", "desired = -1"),
+            (
+                "start_box_m = 1.52",
+                "start_box_m = 0",
+                "detection.start_box_m",
+            ),
+            (
+                "final_hover_s = 30.0",
+                "final_hover_s = 0",
+                "detection.final_hover_s",
+            ),
+            (
+                "max_speed_m_s = 4.6",
+                "max_speed_m_s = -4.6",
+                "route[0].max_speed_m_s",
+            ),
+            ("capture_m = 0.3", "capture_m = 0", "route[0].capture_m"),
+            (
+                "ground_ned_m = [0.0, 0.0]\nwheel_height_m = 3.05",
+                "ground_ned_m = [0.0, 0.0, 1.0]\nwheel_height_m = 3.05",
+                "route[0].ground_ned_m has 3 numbers",
+            ),
+        ] {
+            let text = hover.replacen(from, to, 1);
+            assert_ne!(text, hover, "the edit {from} must change the file");
+            let msg = Course::from_toml_str(&text, "h.toml")
+                .unwrap_err()
+                .to_string();
+            assert!(msg.contains("h.toml") && msg.contains(key), "{to}: {msg}");
+        }
     }
 
     #[test]

@@ -90,4 +90,14 @@ fn no_adapter_error_names_the_packages_to_install() {
         "{msg}"
     );
     assert!(msg.contains("ROTORSIM_ADAPTER"), "{msg}");
+    // A hardware GPU asked for where only the software adapter is: use it, not an install.
+    let msg = RenderError::NoAdapter {
+        wanted: "gpu".into(),
+        seen: "llvmpipe (LLVM 15.0.6, 256 bits) (Cpu, Vulkan)".into(),
+    }
+    .to_string();
+    assert!(
+        msg.contains("--adapter software") && !msg.contains("apt-get"),
+        "{msg}"
+    );
 }

@@ -185,6 +185,17 @@ fn replay_never_leaves_stale_frames() {
         !ok && err.contains("earlier run") && err.contains("--force"),
         "{err}"
     );
+    // A forced replay that cannot render (a frame size the adapter refuses) keeps them: the
+    // earlier frames were deleted before the size was checked.
+    let mut zero = args("0.2").to_vec();
+    zero[9] = "0";
+    zero.push("--force");
+    let (ok, _, err) = rotorsim(&zero);
+    assert!(
+        !ok && err.contains("not supported") && !err.contains("deleted"),
+        "{err}"
+    );
+    assert_eq!(frames(&dir).len(), 5);
     let mut forced = args("0.2").to_vec();
     forced.push("--force");
     let (ok, _, err) = rotorsim(&forced);

@@ -150,6 +150,40 @@ fn no_display_never_destroys_an_earlier_recording() {
 }
 
 #[test]
+fn a_screenshot_never_overwrites_an_existing_file() {
+    let dir = Scratch::new("window-a_screenshot_never_overwrites_an_existing_file");
+    // `fly --screenshot run.csv` used to write its PNG over whatever was there.
+    let run = dir.join("run.csv");
+    std::fs::write(&run, "an earlier run\n").expect("write");
+    let p = run.to_str().expect("utf8");
+    let no_display = [("DISPLAY", None), ("WAYLAND_DISPLAY", None)];
+    let (ok, out) = rotorsim(&["fly", "--frames", "3", "--screenshot", p], &no_display);
+    assert!(
+        !ok && out.contains("exists") && out.contains("--force"),
+        "{out}"
+    );
+    // The same file for both outputs is refused even with --force.
+    let (ok, out) = rotorsim(
+        &[
+            "fly",
+            "--frames",
+            "3",
+            "--screenshot",
+            p,
+            "--record",
+            p,
+            "--force",
+        ],
+        &no_display,
+    );
+    assert!(!ok && out.contains("choose two files"), "{out}");
+    assert_eq!(
+        std::fs::read_to_string(&run).expect("read"),
+        "an earlier run\n"
+    );
+}
+
+#[test]
 fn bad_input_and_no_display_are_clear_errors() {
     let dir = Scratch::new("window-bad_input_and_no_display_are_clear_errors");
     let bad = dir.join("bad.toml");
@@ -182,6 +216,19 @@ fn bad_input_and_no_display_are_clear_errors() {
     );
     let (ok, out) = rotorsim(&["fly", "--start", "fast"], &[]);
     assert!(!ok && out.contains("--start"), "{out}");
+    // Out-of-range and pointless options were clamped or ignored silently.
+    for scale in ["0", "100"] {
+        let (ok, out) = rotorsim(&["fly", "--time-scale", scale], &[]);
+        assert!(
+            !ok && out.contains("--time-scale") && out.contains("1/16..4"),
+            "{out}"
+        );
+    }
+    let (ok, out) = rotorsim(&["fly", "--rate", "iai"], &[]);
+    assert!(
+        !ok && out.contains("--rate") && out.contains("--record"),
+        "{out}"
+    );
     let (ok, out) = rotorsim(&["fly", "--help"], &[]);
     assert!(
         ok && out.contains("force-trim release") && out.contains("Z/X pedals"),

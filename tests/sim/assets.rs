@@ -91,7 +91,7 @@ fn nan_and_out_of_range_values_name_the_key() {
             "mass_kg = 7438.9",
             "mass.mass_kg",
             "1e-300",
-            "at least 1e-6",
+            "must be within [10, 200000]",
         ),
         (
             "chord_m = 0.527",
@@ -114,7 +114,10 @@ fn nan_and_out_of_range_values_name_the_key() {
     let msg = HelicopterParams::from_toml_str(&text, "neg.toml")
         .expect_err("negative")
         .to_string();
-    assert!(msg.contains("mass.mass_kg") && msg.contains("> 0"), "{msg}");
+    assert!(
+        msg.contains("mass.mass_kg") && msg.contains("within [10, 200000]"),
+        "{msg}"
+    );
     // The optional hub drag (uh60a-ballin.toml): NaN and a negative area name the key.
     for bad in ["nan", "-1.0"] {
         let text = UH60A_TOML.replace(

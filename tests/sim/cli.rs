@@ -194,6 +194,24 @@ fn linearize_json_lists_named_eigenvalues() {
     );
 }
 
+/// `linearize`, `validate` and `analyze` print a report, not one table: they offer the text
+/// form and JSON, and refuse `--format csv` (which they used to accept and print as text).
+#[test]
+fn the_report_commands_refuse_csv_and_say_what_they_take() {
+    for cmd in [
+        &["linearize", "--format", "csv"][..],
+        &["validate", "--out", "/nonexistent/v", "--format", "csv"][..],
+        &["analyze", "--out", "/nonexistent/a", "--format", "csv"][..],
+    ] {
+        let (ok, _, err) = rotorsim(cmd);
+        assert!(!ok, "{cmd:?} accepted csv");
+        assert!(
+            err.contains("invalid value 'csv'") && err.contains("table") && err.contains("json"),
+            "{cmd:?}: {err}"
+        );
+    }
+}
+
 #[test]
 fn score_plot_writes_a_readable_png() {
     let d = Scratch::new("plot");

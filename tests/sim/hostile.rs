@@ -586,6 +586,22 @@ fn a_device_or_pipe_output_is_written_in_place_never_replaced() {
     let kind = std::fs::metadata(&fifo).expect("still there").file_type();
     assert!(kind.is_fifo(), "the pipe was replaced: {kind:?}");
     assert!(!d.join("out.fifo.partial").exists());
+    // `autopilot` scores a course by reading its recording back: to a device it flies,
+    // records and says why there is no score (it failed after the flight).
+    let (ok, out, err) = rotorsim(&[
+        "autopilot",
+        "--course",
+        "hover",
+        "--max-duration-s",
+        "2",
+        "--out",
+        "/dev/null",
+    ]);
+    assert!(ok && out.contains("recorded 2.00 s"), "{out}{err}");
+    assert!(
+        err.contains("no score") && err.contains("rotorsim score"),
+        "{err}"
+    );
 }
 
 /// `cue` wrote NaN cues and reported `within_limits: true` for a recording with an absurd
@@ -638,11 +654,81 @@ fn cue_refuses_non_finite_washouts_a_missing_step_and_its_own_input() {
     std::fs::create_dir_all(&own).expect("dir");
     std::fs::write(own.join("cues.csv"), &text).expect("write");
     let (ok, _, err) = rotorsim(&["cue", s(&own.join("cues.csv")), "--out", s(&own)]);
-    assert!(!ok && err.contains("choose another --out"), "{err}");
+    assert!(!ok && err.contains("choose another output folder"), "{err}");
     assert_eq!(
         std::fs::read_to_string(own.join("cues.csv")).expect("kept"),
         text
     );
+}
+
+/// A file where an output folder should be was reported as the OS's "File exists (os error
+/// 17)" or "Not a directory (os error 20)"; a start height beyond any helicopter's ceiling
+/// failed in the trim without naming the option.
+#[test]
+fn a_file_in_place_of_an_output_folder_and_a_start_in_the_stratosphere_are_named() {
+    let d = Scratch::new("file-for-folder");
+    let f = d.join("afile");
+    std::fs::write(&f, "x").expect("write");
+    let sub = f.join("sub");
+    for args in [
+        vec!["validate", "--out", s(&f)],
+        vec!["validate", "--out", s(&sub)],
+        vec!["trim", "--speeds", "0", "--plot", s(&f)],
+        vec!["batch", "--runs", "1", "--out", s(&f)],
+    ] {
+        let (ok, _, err) = rotorsim(&args);
+        assert!(
+            !ok && err.contains("is a file, not a folder") && err.contains(s(&f)),
+            "{args:?}: {err}"
+        );
+    }
+    assert_eq!(std::fs::read_to_string(&f).expect("kept"), "x");
+    let (ok, _, err) = rotorsim(&[
+        "simulate",
+        "--altitude-m",
+        "1e7",
+        "--out",
+        s(&d.join("high.csv")),
+    ]);
+    assert!(
+        !ok && err.contains("--altitude-m") && err.contains("6000"),
+        "{err}"
+    );
+}
+
+/// `score --plot DIR` and `analyze --input` wrote their outputs over the recording they read
+/// when it lay where they write (`score run/score.png --plot run`, `analyze --input
+/// out/records/sweep_0.csv --out out`): refused now, the recording kept.
+#[test]
+fn a_report_never_replaces_the_recording_it_reads() {
+    let d = Scratch::new("report-over-input");
+    let run = d.join("run.csv");
+    let (ok, _, err) = rotorsim(&["simulate", "--duration", "2", "--out", s(&run)]);
+    assert!(ok, "{err}");
+    let text = std::fs::read_to_string(&run).expect("run");
+    let plots = d.join("plots");
+    std::fs::create_dir_all(&plots).expect("dir");
+    let own = plots.join("score.png");
+    std::fs::write(&own, &text).expect("write");
+    let (ok, _, err) = rotorsim(&["score", s(&own), "--course", "hover", "--plot", s(&plots)]);
+    assert!(!ok && err.contains("choose another output folder"), "{err}");
+    assert_eq!(std::fs::read_to_string(&own).expect("kept"), text);
+    let out = d.join("hq");
+    let inside = out.join("records");
+    std::fs::create_dir_all(&inside).expect("dir");
+    let rec = inside.join("sweep_0.csv");
+    std::fs::write(&rec, &text).expect("write");
+    let (ok, _, err) = rotorsim(&[
+        "analyze",
+        "--axis",
+        "roll",
+        "--input",
+        s(&rec),
+        "--out",
+        s(&out),
+    ]);
+    assert!(!ok && err.contains("inside --out"), "{err}");
+    assert_eq!(std::fs::read_to_string(&rec).expect("kept"), text);
 }
 
 /// `validate` took a malformed parameter file and the condition options and exited 0 (the
@@ -696,6 +782,19 @@ fn validate_and_batch_refuse_bad_input_up_front_and_force_replaces_a_whole_study
     let (ok, _, err) = rotorsim(&["batch", "--out", s(&study), "--runs", "2", "--force"]);
     assert!(ok, "{err}");
     assert!(study.join("run-001.csv").exists() && !study.join("run-002.csv").exists());
+    // A run killed mid-study leaves its .partial: an earlier study too (it failed that run
+    // and exited 0); --force replaces it.
+    let fresh = d.join("b2");
+    std::fs::create_dir_all(&fresh).expect("dir");
+    std::fs::write(fresh.join("run-001.csv.partial"), "a killed run's rows\n").expect("write");
+    let (ok, _, err) = rotorsim(&["batch", "--out", s(&fresh), "--runs", "2"]);
+    assert!(
+        !ok && err.contains("1 unfinished run-NNN.csv.partial") && err.contains("--force"),
+        "{err}"
+    );
+    let (ok, out, err) = rotorsim(&["batch", "--out", s(&fresh), "--runs", "2", "--force"]);
+    assert!(ok && out.contains("failed 0"), "{out}{err}");
+    assert!(fresh.join("run-001.csv").exists() && !fresh.join("run-001.csv.partial").exists());
 }
 
 /// `analyze --input` read a recording cut short without saying so (every other reader warns).

@@ -504,6 +504,90 @@ fn with_cells(text: &str, row: usize, cells: &[(&str, &str)]) -> String {
     lines.join("\n") + "\n"
 }
 
+/// What a power cut leaves on ext4 and XFS: the file cut mid-line and its last block padded
+/// with NULs. It reads up to the NULs as a cut file (every complete row, "incomplete"), and a
+/// rating appended to it drops the NULs so the file stays text. A byte-order mark (a
+/// spreadsheet's "UTF-8 with BOM") reads as the same recording. Both were refused whole.
+#[test]
+fn a_nul_padded_tail_reads_as_a_cut_file_and_a_byte_order_mark_is_dropped() {
+    use rotorsim::record::{RatingScale, Recording, append_rating};
+    let d = crate::common::Scratch::new("nul-tail");
+    let run = d.join("run.csv");
+    let (text, _) = recording(20);
+    let last_row = text.rfind("\n# end").expect("end marker");
+    let cut = last_row - 10;
+    let mut bytes = text.as_bytes()[..cut].to_vec();
+    bytes.extend(std::iter::repeat_n(0u8, 4096));
+    std::fs::write(&run, &bytes).expect("write");
+    let r = Recording::read(&run).expect("reads up to the NULs");
+    assert_eq!(r.rows.len(), 19);
+    assert!(r.truncated && r.incomplete().is_some());
+    append_rating(&run, RatingScale::Iai, 3, "after the cut").expect("rating");
+    let after = std::fs::read(&run).expect("read");
+    assert!(!after.contains(&0), "the NULs are dropped");
+    let r = Recording::read(&run).expect("still readable");
+    assert_eq!(r.rows.len(), 19);
+    assert_eq!(r.ratings(), vec!["scale=iai value=3 comment=after the cut"]);
+    // NULs with text after them are binary data, as before.
+    let mut bytes = text.clone().into_bytes();
+    bytes[cut] = 0;
+    std::fs::write(&run, &bytes).expect("write");
+    let e = Recording::read(&run).unwrap_err().to_string();
+    assert!(
+        e.contains("not a text file") && e.contains(&format!("byte {cut}")),
+        "{e}"
+    );
+    // A byte-order mark: the same rows, and a rating lands after the text.
+    let with_bom = [&[0xEF, 0xBB, 0xBF][..], text.as_bytes()].concat();
+    std::fs::write(&run, &with_bom).expect("write");
+    let r = Recording::read(&run).expect("a BOM is not text");
+    assert_eq!(r.rows.len(), 20);
+    assert!(r.incomplete().is_none());
+    append_rating(&run, RatingScale::Iai, 6, "bom").expect("rating");
+    let r = Recording::read(&run).expect("still readable");
+    assert_eq!((r.rows.len(), r.ratings().len()), (20, 1));
+}
+
+/// A header value outside the range rotorsim records, and a control value outside the
+/// travel: refused naming the file, line and key or column (they were refused as if they
+/// were command-line options, or flew clamped and diverged with the model blamed).
+#[test]
+fn a_damaged_header_condition_or_control_value_is_named_where_it_is() {
+    let (text, _) = recording(20);
+    let meta_end = text.find("\ntime_s").expect("header");
+    for line in [
+        "# weight_kg = 1e9",
+        "# density_altitude_ft = 1e6",
+        "# field_elevation_m = 1e12",
+    ] {
+        let bad = format!("{}\n{line}{}", &text[..meta_end], &text[meta_end..]);
+        let key = line[2..].split(' ').next().expect("key");
+        let e = parse(&bad, "h.csv").unwrap_err().to_string();
+        assert!(
+            e.contains("h.csv:") && e.contains(key) && e.contains("damaged"),
+            "{line}: {e}"
+        );
+    }
+    let data_start = text.find("\ntime_s").expect("header") + 1;
+    let row5 = text[data_start..]
+        .match_indices('\n')
+        .nth(5)
+        .map(|(i, _)| data_start + i + 1)
+        .expect("row");
+    let row_end = row5 + text[row5..].find('\n').expect("nl");
+    for (col, value) in [(1, "150"), (4, "-20"), (2, "1e300")] {
+        let mut cells: Vec<&str> = text[row5..row_end].split(',').collect();
+        cells[col] = value;
+        let bad = format!("{}{}{}", &text[..row5], cells.join(","), &text[row_end..]);
+        let e = parse(&bad, "c.csv").unwrap_err().to_string();
+        assert!(
+            e.contains("c.csv:") && e.contains(COLUMNS[col]) && e.contains("0..100"),
+            "{}: {e}",
+            COLUMNS[col]
+        );
+    }
+}
+
 #[test]
 fn a_file_cut_inside_a_multibyte_character_reads_up_to_it() {
     use rotorsim::record::{RatingScale, Recording, append_rating};
