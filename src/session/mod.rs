@@ -232,6 +232,9 @@ pub struct Session {
     inputs: PilotInputs,
     applied: PilotInputs,
     wind_ned: Vector3<f64>,
+    /// The turbulence's gust of the last step flown (world NED, m/s; zero in calm air): what
+    /// [`Session::outputs`] shows the air doing now.
+    last_gust: Vector3<f64>,
     wheel_brake: bool,
     engines_failed: [bool; 2],
     pilot: Option<ScriptedPilot>,
@@ -309,6 +312,7 @@ impl Session {
             inputs: s.inputs,
             applied: s.inputs,
             wind_ned: Vector3::zeros(),
+            last_gust: Vector3::zeros(),
             wheel_brake: true,
             engines_failed: [false; 2],
             pilot: None,
@@ -499,11 +503,14 @@ impl Session {
         )
     }
 
-    /// Everything displays and outputs read at the current state (evaluates the model once).
+    /// Everything displays and outputs read at the current state (evaluates the model once),
+    /// in the mean wind plus the last step's gust (in turbulence the air data shows it).
     pub fn outputs(&self) -> Outputs<'_> {
-        let env = self
-            .scenario
-            .environment(self.wind_ned, self.wheel_brake, self.engines_failed);
+        let env = self.scenario.environment(
+            self.wind_ned + self.last_gust,
+            self.wheel_brake,
+            self.engines_failed,
+        );
         let inputs = self.applied.clamped().unwrap_or(self.applied);
         Outputs {
             model: &self.heli,
@@ -551,6 +558,7 @@ impl Session {
             u = c;
         }
         let wind = self.step_wind();
+        self.last_gust = wind - self.wind_ned;
         let env = self
             .scenario
             .environment(wind, self.wheel_brake, self.engines_failed);
@@ -684,6 +692,7 @@ impl Session {
         if let Some(t) = self.turbulence.as_mut() {
             t.reset();
         }
+        self.last_gust = Vector3::zeros();
         self.clock.reset();
         self.live = LiveDetector::default();
         self.events = Events::NONE;

@@ -99,9 +99,27 @@ fn intensities_and_scale_lengths_match_the_specification() {
             "component {k}: {es} {el}"
         );
     }
-    // The specification's numbers at 20 ft, moderate (W20 = 30 kt): σw = 3 kt, Lw = 20 ft.
-    assert!((sc.sigma_m_s[2] - 3.0 * 1852.0 / 3600.0).abs() < 1e-12);
+    // The specification's numbers at 20 ft, moderate (W20 = 30 kt), computed here from
+    // MIL-F-8785C's low-altitude forms (h in ft), not from the model's own scales: σw = 0.1
+    // W20 = 3 kt, Lw = h; σu = σv = σw / (0.177 + 0.000823 h)^0.4, Lu = Lv = h / (0.177 +
+    // 0.000823 h)^1.2 (= 5.787 kt and 143.6 ft here).
+    let kt = 1852.0 / 3600.0;
+    let hft = 20.0f64;
+    let base = 0.177 + 0.000823 * hft;
+    let sigma_uv = 3.0 * kt / base.powf(0.4);
+    let length_uv = hft / base.powf(1.2) * 0.3048;
+    assert!((sc.sigma_m_s[2] - 3.0 * kt).abs() < 1e-12);
     assert!((sc.length_m[2] - h).abs() < 1e-12);
+    for k in 0..2 {
+        assert!(
+            (sc.sigma_m_s[k] / sigma_uv - 1.0).abs() < 1e-9,
+            "{k}: {sc:?}"
+        );
+        assert!(
+            (sc.length_m[k] / length_uv - 1.0).abs() < 1e-9,
+            "{k}: {sc:?}"
+        );
+    }
 }
 
 #[test]
@@ -119,18 +137,43 @@ fn the_remask_scores_at_least_adequate_in_light_turbulence() {
         .with_pilot(pilot)
         .with_turbulence(Some(Dryden::new(Intensity::Light, 1)));
     let mut samples = Vec::new();
-    let mut gusty = 0.0f64;
+    // The gust itself, as each step flew it: the air's velocity relative to the aircraft
+    // less the aircraft's own (the wind in body axes; exactly zero in calm air, which has no
+    // mean wind here). A sink sees the step's own evaluation, with the step's gust.
+    struct MaxGust(std::rc::Rc<std::cell::Cell<f64>>);
+    impl rotorsim::session::Sink for MaxGust {
+        fn name(&self) -> &str {
+            "max-gust"
+        }
+        fn on_step(
+            &mut self,
+            d: &rotorsim::session::StepData<'_>,
+        ) -> Result<(), rotorsim::session::SinkError> {
+            let g = (d.eval.air.velocity_air_body - d.state.velocity_body).norm();
+            self.0.set(self.0.get().max(g));
+            Ok(())
+        }
+    }
+    let max_gust = std::rc::Rc::new(std::cell::Cell::new(0.0f64));
+    s.attach(Box::new(MaxGust(max_gust.clone())));
+    // What a display reads between steps (`Session::outputs`) shows the last step's gust
+    // too (it showed calm air).
+    let mut shown = 0.0f64;
     while s.time() < 90.0 {
         samples.push(Sample::from_state(s.state(), heli.wheel_height(s.state())));
         s.step().expect("step");
-        gusty = gusty.max(s.outputs().eval.air.velocity_air_body.norm());
+        let o = s.outputs();
+        shown = shown.max((o.eval.air.velocity_air_body - o.state.velocity_body).norm());
         if s.route_finished() && samples.len() > 256 * 60 {
             break;
         }
     }
     let sc = score(&course, &samples).expect("score");
     eprintln!("remask in light turbulence: {}", sc.overall);
-    assert!(gusty > 1.0, "the air never moved ({gusty} m/s)");
+    let gusty = max_gust.get();
+    eprintln!("largest gust {gusty:.2} m/s");
+    assert!(gusty > 0.5, "the air never moved ({gusty} m/s)");
+    assert!(shown > 0.5, "the displays saw calm air ({shown} m/s)");
     assert!(
         matches!(sc.overall, Rating::Desired | Rating::Adequate),
         "{}",
