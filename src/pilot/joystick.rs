@@ -138,15 +138,12 @@ impl Joysticks {
     }
 
     /// The start-up alerts: each device found (or none: the keyboard flies), and each
-    /// mapped axis whose device is not connected. Empty without a gilrs backend (that case
-    /// has its own message from [`Joysticks::open`]).
+    /// mapped axis whose device is not connected. Without a gilrs backend (its own message
+    /// comes from [`Joysticks::open`]) only the mapped axes' devices, none of them connected.
     pub fn startup_messages(&self, mapping: &InputMapping) -> Vec<String> {
-        if self.gilrs.is_none() {
-            return Vec::new();
-        }
         let names = self.names();
         let mut out: Vec<String> = names.iter().map(|n| format!("JOYSTICK: {n}")).collect();
-        if names.is_empty() {
+        if names.is_empty() && self.gilrs.is_some() {
             out.push("NO JOYSTICK - KEYBOARD (H FOR KEYS)".into());
         }
         for (i, ax) in mapping.axes.as_array().iter().enumerate() {

@@ -121,8 +121,10 @@ fn a_missing_device_falls_back_to_the_keyboard_with_a_message() {
         map.to_str().expect("utf8"),
     ]);
     assert!(ok, "{out}");
+    // The named device's axis says it flies with the keyboard, with or without a joystick
+    // subsystem on the machine (without one, the mapped device was not reported).
     assert!(
-        out.contains("NOT FOUND - KEYBOARD") || out.contains("joysticks unavailable"),
+        out.contains("LON_CYCLIC: DEVICE 'NoSuchStick' NOT FOUND - KEYBOARD"),
         "{out}"
     );
 }
