@@ -251,13 +251,13 @@ mod tests {
 
     #[test]
     fn the_generator_matches_its_reference_values() {
-        // splitmix64(0) and xoshiro256** from seed 42, as published for these generators.
-        let mut x: u64 = 0;
-        x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = x;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        assert_eq!(z ^ (z >> 31), 0xe220_a839_7b1d_cdaf);
+        // The reference C of Vigna's splitmix64.c and xoshiro256starstar.c (prng.di.unimi.it),
+        // compiled and run on 2026-12-24: splitmix64 from 0 gives e220a8397b1dcdaf then
+        // 6e789e6aa1b965f4, which `Rng::new(0)` must take as its first two state words; the
+        // generator seeded so from 42 gives 15780b2e0c2ec716 then 6104d9866d113a7e.
+        let r0 = Rng::new(0);
+        assert_eq!(r0.s[0], 0xe220_a839_7b1d_cdaf);
+        assert_eq!(r0.s[1], 0x6e78_9e6a_a1b9_65f4);
         let mut r = Rng::new(42);
         assert_eq!(r.next_u64(), 0x1578_0b2e_0c2e_c716);
         assert_eq!(r.next_u64(), 0x6104_d986_6d11_3a7e);

@@ -350,10 +350,17 @@ fn analyze_writes_the_report_plots_records_and_json_keys() {
     ]);
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&json).expect("json");
-    assert!(
-        v["w180_rad_s"].is_number() || v["error"].is_string(),
-        "{json}"
-    );
+    // Either the metrics or the reason there are none, never both and never neither; with
+    // a reason, no metric is filled in. (Today the yaw phase does not reach −135° in the
+    // coherent band, so the reason is given.)
+    let (found, reported) = (v["w180_rad_s"].is_number(), v["error"].is_string());
+    assert!(found != reported, "{json}");
+    if reported {
+        assert!(
+            v["bandwidth_rad_s"].is_null() && v["phase_delay_s"].is_null(),
+            "{json}"
+        );
+    }
 }
 
 #[test]

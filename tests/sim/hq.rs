@@ -227,7 +227,8 @@ fn heavy_noise_is_flagged_as_low_coherence() {
     );
     match bw {
         Ok(m) => assert!(!m.coherence_ok, "low coherence must be flagged: {m:?}"),
-        Err(e) => eprintln!("rejected as expected: {e}"),
+        // Refused instead of flagged: only for the noise (not any error).
+        Err(e) => assert!(e.to_string().contains("coheren"), "{e}"),
     }
 }
 
@@ -311,6 +312,7 @@ mod nonlinear {
             &a.frf.omega,
         );
         let (mut db, mut deg) = (0.0f64, 0.0f64);
+        let mut compared = 0usize;
         let mut table = String::new();
         for (k, lk) in lr.iter().enumerate() {
             let w = a.frf.omega[k];
@@ -330,9 +332,15 @@ mod nonlinear {
             if w >= 2.0 {
                 db = db.max(e_db.abs());
                 deg = deg.max(e_deg.abs());
+                compared += 1;
             }
         }
         table += &format!("{:?}\n", a.bandwidth);
+        // A sweep with no coherent point from 2 rad/s would pass with 0 dB and 0°.
+        assert!(
+            compared >= 20,
+            "only {compared} coherent points from 2 rad/s\n{table}"
+        );
         (db, deg, table)
     }
 
@@ -359,7 +367,10 @@ mod nonlinear {
     /// in pitch as `validate` sweeps it (0.3–24 rad/s): with the first drift-hold gain its
     /// pitch wanders 95° from trim (measured 2026-12-17), so `run_sweeps` flies it again with
     /// the gain doubled until the attitude stays within the limit (×4: 12.8°). With a hold
-    /// too weak to be saved by three doublings, the sweep is refused with the excursion.
+    /// too weak to be saved by three doublings, the sweep is refused with the excursion. The
+    /// doubling loop itself (one doubling after each wandering or diverging attempt, no more
+    /// than three) is unit-tested on `retry_with_stronger_hold` in `src/analysis/hq.rs`; this
+    /// test checks what it gives on the real model: a held sweep, and a refusal.
     #[test]
     fn a_sweep_that_wanders_is_flown_again_with_a_stronger_hold_or_refused() {
         use rotorsim::analysis::hq::{SWEEP_ATTITUDE_LIMIT_DEG, SweepError};

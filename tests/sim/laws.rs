@@ -81,9 +81,23 @@ fn quaternion_stays_normalised_through_aggressive_flight() {
     u.lon_cyclic_pct = 0.0;
     let states = fly(&h, t.state, 4 * 256, &env, |_| u);
     for s in &states {
+        // The state renormalises its quaternion when set from the integration vector, so
+        // the norm guards that step; what keeps the integrated quaternion near unit between
+        // renormalisations is q̇ = ½ q ⊗ (0, ω) being orthogonal to q, checked on the
+        // derivative itself (a wrong sign in one term of q̇ breaks it).
         assert!(
             (s.world_from_body.quaternion().norm() - 1.0).abs() < 1e-12,
             "|q| - 1 at t = {}",
+            s.time
+        );
+        let d = h.evaluate(s, &u, &env).derivative;
+        let q = s.world_from_body.quaternion();
+        let (qd, qv) = ([d[6], d[7], d[8], d[9]], [q.w, q.i, q.j, q.k]);
+        let dot: f64 = qd.iter().zip(&qv).map(|(a, b)| a * b).sum();
+        let qd_norm = qd.iter().map(|a| a * a).sum::<f64>().sqrt();
+        assert!(
+            dot.abs() <= 1e-12 * qd_norm.max(1e-3),
+            "q . qdot = {dot} at t = {}",
             s.time
         );
     }

@@ -36,7 +36,8 @@ fn linear_model_tracks_the_nonlinear_response_to_a_small_doublet() {
     let mut max_err: f64 = 0.0;
     for (k, s) in states.iter().enumerate().take(n) {
         let time = k as f64 * DT;
-        // p, q, r deviations (rad/s) compared.
+        // p and q deviations (rad/s) compared: the lateral doublet's roll and its coupling
+        // into pitch (the yaw response of a 1 % lateral doublet is too small to test here).
         let nl = [
             s.angular_velocity_body.x - t.state.angular_velocity_body.x,
             s.angular_velocity_body.y - t.state.angular_velocity_body.y,
@@ -132,6 +133,14 @@ fn hover_modes_of_the_flight_model_include_the_rotor() {
                 "rotor mode {m:?} must be well damped"
             );
         }
+        // The governed rotor speed (TM-85890 governor through the engines' lag): stable and
+        // damped, measured −1.91 and −1.20 ± 2.57j (ζ 0.42).
+        if m.name == "rotor speed / governor" {
+            assert!(
+                m.eigenvalue.re < -0.5 && m.damping_ratio() > 0.3,
+                "rotor speed mode {m:?} must be damped"
+            );
+        }
     }
     let omega = h.params().main_rotor.omega;
     let advancing = lin
@@ -144,14 +153,20 @@ fn hover_modes_of_the_flight_model_include_the_rotor() {
         advancing > 1.5 * omega && advancing < 2.2 * omega,
         "advancing flap at {advancing} rad/s"
     );
+    // Three second-order servos (θ0, θ1s, θ1c): three complex pairs, six eigenvalues at
+    // ωn 29.6 rad/s and ζ 0.70 (one pair moves by 0.05 rad/s with the body coupling).
     let servo = lin
         .modes
         .iter()
-        .filter(|m| m.name == "actuator" && (m.natural_frequency() - 29.6).abs() < 0.5)
+        .filter(|m| {
+            m.name == "actuator"
+                && (m.natural_frequency() - 29.6).abs() < 0.5
+                && (m.damping_ratio() - 0.70).abs() < 0.01
+        })
         .count();
-    assert!(
-        servo >= 4,
-        "three servos at 29.6 rad/s, ζ 0.70: {:#?}",
+    assert_eq!(
+        servo, 6,
+        "three servo pairs at 29.6 rad/s, ζ 0.70: {:#?}",
         lin.modes
     );
 }

@@ -6,10 +6,10 @@
 //! The force and torque averages are exact polynomials in the blade-element model, so the
 //! quadrature (exact for these polynomials) must agree to round-off (1e-9 relative). The
 //! flapping harmonics are a first-harmonic balance: in hover they are exact; in forward flight
-//! the neglected 2/rev harmonics feed back at O(µ²), so the tolerance there is 3 % of the
-//! flapping magnitude, at µ = 0.15 and at µ = 0.32 (the 140 kt trim of the flight-test
-//! condition, the fastest point `rotorsim validate` flies). Each case prints its error
-//! (`--nocapture`).
+//! the neglected 2/rev harmonics feed back at O(µ²), so the tolerance there is 0.2 µ² of the
+//! flapping magnitude (2.1 % at µ = 0.32, the 140 kt trim of the flight-test condition and
+//! the fastest point `rotorsim validate` flies, where the error is 1.41 %; 0.45 % at µ = 0.15,
+//! error 0.10 %; 0.05 % at µ = 0.05). Each case prints its error (`--nocapture`).
 
 use nalgebra::Vector3;
 use rotorsim::model::{HelicopterParams, MainRotor, MainRotorInputs};
@@ -130,11 +130,7 @@ fn run(case: Case) {
         }
     }
     let mag = (out.beta0.abs() + out.beta1c.abs() + out.beta1s.abs()).max(1e-3);
-    let tol = if case.mu == 0.0 {
-        1e-6 * mag
-    } else {
-        0.03 * mag
-    };
+    let tol = (1e-6 + 0.2 * case.mu * case.mu) * mag;
     let err = (out.beta0 - h0).abs() + (out.beta1c - hc).abs() + (out.beta1s - hs).abs();
     println!(
         "µ = {}: flapping (β0, β1c, β1s) quasi-steady ({:.6}, {:.6}, {:.6}), integrated \
@@ -242,8 +238,8 @@ fn the_140_kt_trim_matches_the_numerical_solution() {
 }
 
 #[test]
-fn climbing_descent_and_high_speed_forces_match() {
-    // Only the force quadrature is exact here; the flap tolerance scales with µ.
+fn a_slow_climb_matches_the_numerical_solution() {
+    // Inflow up through the disc (µz > 0) at low speed; the flap tolerance scales with µ².
     run(Case {
         mu: 0.05,
         mu_z: 0.03,

@@ -73,6 +73,7 @@ fn random_flight(h: &Helicopter) {
     let mut total = 0.0;
     let mut rng = Rng(0x5EED);
     let mut max_rate: f64 = 0.0;
+    let mut reseats = 0usize;
     for (kt, climb) in starts {
         let mut req = TrimRequest::level(kt * MPS_PER_KT);
         req.climb_rate = climb;
@@ -121,11 +122,18 @@ fn random_flight(h: &Helicopter) {
             // contact), climbs past the 5.8 km service ceiling or exceeds 150 m/s.
             if s.altitude() < 20.0 || s.altitude() > 5800.0 || s.velocity_body.norm() > 150.0 {
                 s = t.state;
+                reseats += 1;
             }
         }
         total += seconds_each;
     }
+    // Counted: a run re-seated every few seconds would explore little of the envelope.
+    eprintln!("{total} s in {reseats} stretches re-seated at trim");
     assert!(total >= 1e4, "only {total} s simulated");
+    assert!(
+        total / (reseats as f64 + 1.0) >= 20.0,
+        "re-seated {reseats} times in {total} s: the stretches are too short to explore"
+    );
     assert!(
         max_rate > 1.0,
         "inputs were not aggressive enough (max rate {max_rate} rad/s)"

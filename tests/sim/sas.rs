@@ -347,7 +347,9 @@ fn the_fade_stops_at_its_ends() {
 
 /// The scripted remask with the SAS on (README, Studies): at the bundled pilot gains the
 /// lateral loop is at its damping margin and the completion time is not adequate (61.2 s
-/// measured); `--pilot-gain-scale 1.6` flies it adequately (25.4 s). Both ways the recording
+/// measured); `--pilot-gain-scale 1.6` flies it adequately (25.4 s). The two ratings are a
+/// regression snapshot of today's pilot and SAS (no reference says the bundled gains must
+/// fail): a better pilot or SAS changes them, and this test with README. Both ways the recording
 /// says what was flown. A scale outside 0.1..3 is refused, naming the option.
 #[test]
 fn the_scripted_remask_with_the_sas_needs_more_pilot_gain() {

@@ -94,14 +94,27 @@ fn longitudinal_limits_are_sharp() {
     }
 }
 
+/// Each criterion is graded on its own signal: a heading excursion, a high final hover or a
+/// slow completion moves that criterion's rating and leaves the others desired.
 #[test]
-fn heading_final_altitude_and_time_each_fail_alone() {
+fn heading_final_altitude_and_time_each_grade_alone() {
+    let others_desired = |s: &[Sample], except: &str| {
+        let sc = score(&course(), s).expect("score");
+        for c in sc.criteria.iter().filter(|c| c.name != except) {
+            assert_eq!(
+                c.result,
+                Rating::Desired,
+                "{} with only {except} off",
+                c.name
+            );
+        }
+    };
     let mut s = clean(10.0);
     for x in s.iter_mut().filter(|x| (12.0..13.0).contains(&x.time_s)) {
         x.heading_rad = 16f64.to_radians();
     }
     assert_eq!(result(&s, "heading").0, Rating::NotAdequate);
-    assert_eq!(result(&s, "longitudinal_position").0, Rating::Desired);
+    others_desired(&s, "heading");
 
     // Final hover 2 m high (adequate: desired ±1.52, adequate ±3.05); still inside the end box.
     let mut s = clean(10.0);
@@ -110,6 +123,7 @@ fn heading_final_altitude_and_time_each_fail_alone() {
         x.wheel_height_m += 2.0;
     }
     assert_eq!(result(&s, "final_hover_altitude").0, Rating::Adequate);
+    others_desired(&s, "final_hover_altitude");
 
     // Completion (start 3.5 s, end = 13 s + translation): 18 s translation → 27.5 s
     // (adequate), 23 s → 32.5 s (not adequate).

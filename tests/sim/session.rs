@@ -4,8 +4,9 @@
 //! contract: bounded real-time catch-up, reset, a model stop reported once, a failing sink
 //! stopping the run with its name.
 //!
-//! References: the score must match `rotorsim autopilot`'s (adequate on the bundled remask,
-//! README); verification is exact (bits), so there is no tolerance to choose.
+//! References: the score is at least adequate, as the bundled remask's is (README, 26.59 s
+//! adequate with `rotorsim autopilot`; the CLI path itself is tested in `cli.rs`);
+//! verification is exact (bits), so there is no tolerance to choose.
 
 use std::io::Write;
 use std::sync::{Arc, Mutex};

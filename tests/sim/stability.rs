@@ -38,7 +38,7 @@ fn open_loop_bare_airframe_hover_diverges_within_tens_of_seconds() {
 }
 
 #[test]
-fn pid_hover_hold_keeps_position_and_heading_for_60_s() {
+fn pid_hover_hold_keeps_speed_height_and_heading_for_60_s() {
     let h = heli();
     let env = Environment::default();
     let t = trim_at(&h, 0.0);
@@ -50,6 +50,22 @@ fn pid_hover_hold_keeps_position_and_heading_for_60_s() {
         ap.update(s, &targets, &t.inputs, DT)
     });
     let yaw0 = t.state.euler().2;
+    // The holds are on speed and height, not on the point: from the disturbed start the
+    // aircraft coasts a little way and the speed hold stops it. Measured (2026-12-24): at
+    // most 1.08 m from the trim point and 0.11 m in height; the bounds, 3 m and 0.5 m, are
+    // well below the 30 m and 30 m a 0.5 m/s drift would cover in 60 s.
+    let p0 = t.state.position_ned;
+    let (mut horizontal, mut vertical) = (0.0f64, 0.0f64);
+    for s in &states {
+        let d = s.position_ned - p0;
+        horizontal = horizontal.max(d.x.hypot(d.y));
+        vertical = vertical.max(d.z.abs());
+    }
+    eprintln!("hover hold: {horizontal:.3} m from the point, {vertical:.3} m in height");
+    assert!(
+        horizontal < 3.0 && vertical < 0.5,
+        "{horizontal} m, {vertical} m"
+    );
     for s in &states {
         let v = s.velocity_ned();
         assert!(

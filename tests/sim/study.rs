@@ -144,8 +144,15 @@ fn a_study_gives_the_same_summary_for_any_jobs_and_each_row_is_its_recordings_sc
             }
         }
     }
-    // 4 criteria x 3 runs, each a 7x7 marker with a 5x5 interior: 5 such pixels apiece.
-    assert!(interior >= 4 * 3 * 5, "{interior} marker-interior pixels");
+    // 4 criteria x 3 runs, each a 9x9 marker (src/study/figure.rs: −4..4 px) whose 1 px black
+    // edge leaves a 7x7 fill: 3 pixels a row with two fill pixels either side, 21 a marker.
+    // Markers of close values may overlap in their strip; three quarters of the 12 x 21 must
+    // be there (fewer than 9 whole markers fail).
+    eprintln!("{interior} marker-interior pixels");
+    assert!(
+        interior * 4 >= 3 * (4 * 3 * 21),
+        "{interior} marker-interior pixels"
+    );
 
     // An earlier study is never replaced unasked.
     let (ok, _, err) = batch(&study, &d.join("jobs1"), &[]);
@@ -365,7 +372,9 @@ fn a_study_can_draw_the_sas_per_run() {
     }
     assert_eq!(summaries[0], summaries[1], "--jobs changed the draws");
     // The figure splits an A/B study's strips in a band per setting, each tallied on its own
-    // (seed 11: on, on, off, on); a study flown with one setting has no bands.
+    // (seed 11: on, on, off, on); a study flown with one setting has no bands. The band
+    // counts and, below, the run that never ends are regression snapshots of today's seeded
+    // draws and flights: they pin the draw order and the model, not a reference value.
     for (extra, bands) in [(None, true), (Some("off"), false)] {
         let out = d.join(format!("svg-{}", extra.unwrap_or("drawn")));
         let mut args = vec!["--figure-format", "svg"];

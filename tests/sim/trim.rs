@@ -177,10 +177,21 @@ fn trim_converges_in_climb_descent_sideslip_and_turn() {
             t.iterations,
             t.residual
         );
-        // A coordinated right turn at 80 kt and 6°/s banks right by atan(V ψ̇ / g) ≈ 24°.
+        // A right turn at 80 kt and 6°/s banks right by atan(V ψ̇ / g) = 23.72°, give or take
+        // what tilts the level trim at zero sideslip (the tail rotor's and fin's side force:
+        // −0.60° at 80 kt, `rotorsim trim --speeds 80`); a wrong V or ψ̇ factor moves it by
+        // several degrees. The bound is 1.5° about the sum.
         if turn_deg_s > 0.0 {
             let roll = t.state.euler().0.to_degrees();
-            assert!((15.0..35.0).contains(&roll), "turn bank {roll:.1}°");
+            let v = kt * MPS_PER_KT;
+            let expected = (v * f64::to_radians(turn_deg_s) / rotorsim::model::G0)
+                .atan()
+                .to_degrees()
+                - 0.60;
+            assert!(
+                (roll - expected).abs() < 1.5,
+                "turn bank {roll:.2}°, expected {expected:.2}°"
+            );
         }
     }
 }
@@ -223,7 +234,9 @@ fn unreachable_trim_is_an_error_with_a_report() {
         trim(&h, &TrimRequest::level(0.0), &Environment::default()).expect_err("must not trim");
     let msg = err.to_string();
     assert!(
-        msg.contains("did not converge") && msg.contains("residual"),
+        msg.contains("did not converge")
+            && msg.contains("residual")
+            && msg.contains("outside 0-100 % of travel"),
         "{msg}"
     );
 }

@@ -7,11 +7,22 @@
 //! `rotorsim validate` and in the README, not asserted here (asserting them would fail;
 //! loosening them would hide the gap).
 //! - Hover p/δlat and q/δlon (Fletcher 1995 Fig. 3), 1.5–10 rad/s where flight γ² ≥ 0.6:
-//!   mean |gain error| ≤ 3 dB (the issue's bound: the digitized curves and the 14,350 lb /
-//!   sea-level assumption are each worth about 1 dB).
+//!   mean |gain error| ≤ 3 dB and worst phase error ≤ 20°: issue 10's acceptance bounds, set
+//!   against the best validated open UH-60A model (0.9–1.6 dB gain RMS, 6–12° phase RMS on the
+//!   same responses). What they leave room for: the digitized curves (about 1 dB), the
+//!   14,350 lb / sea-level assumption (about 1 dB) and the model's own first-harmonic
+//!   rotor; the model today sits at 1.2 / 1.3 dB and 19.7 / 9.9° (README), so the gain bound
+//!   has slack and the phase bound little.
+//! - Roll in hover: phase delay 0.05–0.12 s and bandwidth within 25 % of 3.5 rad/s, issue
+//!   10's bounds around the flight test's 0.080 s and 3.51 rad/s as the issue gives them (the
+//!   delay window is not symmetric about the flight value: it separates a rotor with its flap
+//!   and inflow lag from the quasi-steady one's 0.018 s); the model's 0.080 s and 3.31 rad/s
+//!   sit inside both.
 //! - Level trims at Ballin's condition (16,000 lb, CG FS 351.0 / WL 231.5 in, 5,250 ft DA)
-//!   against `aefa_test` from 50 kt: lateral within 12 %, pedal within 5.5 % of travel (the
-//!   JSBSim bands the TM-85890 test uses).
+//!   against `aefa_test` from 50 kt: lateral within 12 %, pedal within 5.5 % of travel. These
+//!   are issue 10's bands, taken from an independent JSBSim UH-60 model's agreement with
+//!   GENHEL's Table 4 (the TM-85890 test uses them that way); against flight test, which
+//!   scatters more than a GENHEL table, they are a demand, not a fit of this data.
 //! - `uh60a-ballin.toml` (Ballin's flight-test configuration) meets the same hover, lateral
 //!   and climb criteria (not the pedal band: 6.8 %, nor the longitudinal one at 140 kt: 8.6 %)
 //!   and also the pitch band (within 1.5°) and the main-rotor power band (within 8 % of
@@ -19,7 +30,11 @@
 //!   below uh60a.toml's.
 //! - 100 kt climbs (Fig. B3): collective and power rise with climb rate, slopes within 15 % of
 //!   the flight least-squares slopes (four flight points; B3 gives no weight or altitude, so
-//!   the B1 condition is assumed).
+//!   the B1 condition is assumed). Issue 10 asks for the signs and slopes without a number;
+//!   15 % is ours: the flight slopes themselves are uncertain by 12.8 % (collective, 14.25 %
+//!   per 1000 ft/min) and 11.7 % (power, 483 hp), the standard errors of a least-squares
+//!   slope from the four points' scatter about their line, so 15 % is a little more than
+//!   one standard error.
 //! - The comparison itself on known answers: a model equal to the flight data has zero
 //!   error; one 3 dB high and lagging 10° more has exactly those errors.
 
