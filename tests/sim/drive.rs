@@ -122,7 +122,9 @@ fn one_engine_failed_droops_the_rotor_and_it_stays_finite() {
 
 /// Both engines failed at 80 kt with the collective lowered to 25 % over 2 s (autorotation
 /// entry): NR falls, then the lowered collective lets the air drive the rotor; the state stays
-/// finite and the rotor speed above the 30 % floor for 20 s.
+/// finite. Measured (2026-12-24): NR falls to 83.3 % and recovers to 95.6 % at 20 s; asserted:
+/// it stays above 60 % (far from the model's 30 % floor, which a rotor not driven by the air
+/// would reach) and ends at least 5 % above its lowest.
 #[test]
 fn autorotation_entry_keeps_the_state_finite() {
     let lower = |t: f64, c0: f64| {
@@ -141,7 +143,12 @@ fn autorotation_entry_keeps_the_state_finite() {
         last.velocity_ned().z
     );
     assert!(states.iter().all(|s| s.is_finite()));
-    assert!(min >= 30.0 - 1e-9);
+    assert!(min > 60.0, "NR fell to {min} %");
+    assert!(
+        nr_pct(last) > min + 5.0,
+        "NR did not recover: {min} -> {} %",
+        nr_pct(last)
+    );
     assert!(last.rotor.engine_power.iter().all(|p| p.abs() < 1e3));
     // Held collective: NR decays to the floor but nothing diverges.
     let held = fly_drive(80.0, 10.0, |_, c| c, |t| [t >= 1.0, t >= 1.0]);
