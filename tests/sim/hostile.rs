@@ -364,6 +364,26 @@ fn a_closed_stdout_ends_quietly() {
     assert!(out.status.success(), "{err}");
 }
 
+/// A full stdout (`rotorsim trim > /dev/full`) said only "No space left on device".
+#[cfg(unix)]
+#[test]
+fn a_full_stdout_is_named() {
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+        .args(["trim", "--speeds", "0"])
+        .stdout(full)
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("cannot write to stdout"),
+        "{err}"
+    );
+}
+
 /// The bundled vertical-remask course's text.
 fn remask_course() -> String {
     std::fs::read_to_string(concat!(
