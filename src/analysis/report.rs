@@ -381,8 +381,29 @@ impl HqReport {
         out
     }
 
+    /// Every file [`HqReport::write_to`] writes into `dir`, in its order (a caller checks an
+    /// input against them before anything is written).
+    pub fn output_paths(
+        &self,
+        dir: &std::path::Path,
+        figures: crate::viz::figure::FigureFormat,
+    ) -> Vec<std::path::PathBuf> {
+        let records = (0..self.sweeps.len())
+            .map(|i| format!("records/sweep_{i}.csv"))
+            .chain((0..self.captures.len()).map(|i| format!("records/capture_{i}.csv")));
+        let figs = self
+            .figures()
+            .into_iter()
+            .map(|(name, _)| format!("{name}.{}", figures.extension()));
+        records
+            .chain(figs)
+            .chain(["report.md".to_string(), "results.json".to_string()])
+            .map(|n| dir.join(n))
+            .collect()
+    }
+
     /// Writes the report into `dir` (created): `records/sweep_N.csv` and `capture_N.csv`, the
-    /// figures, `report.md` and `results.json`; returns the JSON.
+    /// figures, `report.md` and `results.json` ([`HqReport::output_paths`]); returns the JSON.
     pub fn write_to(
         &self,
         dir: &std::path::Path,

@@ -74,17 +74,6 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         "--speed must be within 0..150 kt"
     );
     anyhow::ensure!(a.records >= 1 && a.records <= 10, "--records must be 1..10");
-    if let (Some(p), Ok(out)) = (&a.input, a.out.canonicalize()) {
-        // The report writes records/*.csv, report.md, results.json and figures into --out:
-        // a recording there could be one of them.
-        anyhow::ensure!(
-            !p.canonicalize().is_ok_and(|p| p.starts_with(&out)),
-            "{} is inside --out {}, where analyze writes its report and records: keep the \
-             recording elsewhere or choose another --out",
-            p.display(),
-            a.out.display()
-        );
-    }
     let input = match &a.input {
         Some(p) => Some(TimeHistory::from_flight(&super::mte::read_recording(p)?)),
         None => None,
@@ -109,6 +98,15 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         field_elevation_m: a.model.conditions.trim_field_elevation_m()?,
     };
     let rep = HqReport::run(&a.model.helicopter()?, &req, &mut Progress::labelled())?;
+    // The report writes records, figures, report.md and results.json into --out: the input
+    // recording must not be one of them (it was rewritten as a sweep record).
+    if let Some(p) = &a.input {
+        super::refuse_output_over_input(
+            p,
+            rep.output_paths(&a.out, a.figures.figure_format),
+            "analyze",
+        )?;
+    }
     let json = rep.write_to(&a.out, a.figures.figure_format)?;
     let mut so = std::io::stdout().lock();
     match a.format {

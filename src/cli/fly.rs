@@ -378,10 +378,21 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
     a.record.as_ref().map(check).transpose()?;
     a.screenshot.as_ref().map(check).transpose()?;
     if let (Some(r), Some(s)) = (&a.record, &a.screenshot) {
+        // The same file by another spelling (`run.csv`, `./run.csv`) too: the folders as the
+        // OS resolves them, and the names.
+        let place = |p: &PathBuf| {
+            let dir = p.parent().filter(|d| !d.as_os_str().is_empty());
+            let dir = dir.map_or_else(
+                || std::path::Path::new(".").canonicalize(),
+                |d| d.canonicalize(),
+            );
+            (dir.ok(), p.file_name().map(|n| n.to_owned()))
+        };
         anyhow::ensure!(
-            r != s,
-            "--record and --screenshot are both {}: choose two files",
-            r.display()
+            r != s && place(r) != place(s),
+            "--record {} and --screenshot {} are the same file: choose two files",
+            r.display(),
+            s.display()
         );
     }
     let event_loop = EventLoop::new().map_err(|e| {

@@ -171,7 +171,13 @@ pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
         super::refuse_output_over_input(&a.run, names, "score --plot")?;
     }
     let r = read_recording(&a.run)?;
-    let c = match (&a.course, r.course()?) {
+    // With --course the recorded course only says whether it is the same one: one today's
+    // rules refuse does not stop the scoring.
+    let flown = match &a.course {
+        Some(_) => r.course().ok().flatten(),
+        None => r.course()?,
+    };
+    let c = match (&a.course, flown) {
         (Some(name), flown) => {
             let c = Course::by_name_or_file(name)?;
             if flown.is_some_and(|f| f.source_text != c.source_text) {

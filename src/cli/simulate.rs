@@ -97,7 +97,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let cg = heli.params().gear.cg_above_wheels;
     anyhow::ensure!(
         a.altitude_m <= 6000.0,
-        "--altitude-m must be at most 6000 m above the ground (about the UH-60A's ceiling), got {}",
+        "--altitude-m must be at most 6000 m above the ground, got {}",
         rotorsim::io::units::readable(a.altitude_m)
     );
     anyhow::ensure!(

@@ -87,10 +87,9 @@ pub struct CutText {
 
 /// [`read_text_limited`] for a file a writer may have been killed in the middle of (a
 /// recording): a file that ends inside a multi-byte character reads up to the character
-/// before it, as a file cut at that byte would, and the second value is how many bytes of
-/// the cut character were left out (0 when the file ends on a whole character); a file that
-/// ends in a run of NUL bytes (what a power cut leaves) reads up to the first of them.
-/// Invalid UTF-8 or a NUL anywhere else is still refused as binary.
+/// before it, as a file cut at that byte would; a file that ends in a run of NUL bytes (what
+/// a power cut leaves) reads up to the first of them. [`CutText`] says how many bytes were
+/// left out at either end. Invalid UTF-8 or a NUL anywhere else is still refused as binary.
 pub fn read_text_limited_cut(path: &Path, what: &str, limit: u64) -> Result<CutText, FileError> {
     read_limited(path, what, limit, true)
 }
@@ -384,7 +383,11 @@ pub fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
 /// Creates the output folder `dir` (and its parents). A file where the folder (or one of its
 /// parents) should be is named as such: the OS says only "File exists" or "Not a directory".
 pub fn create_output_dir(dir: &Path) -> Result<(), FileError> {
-    if let Some(file) = dir.ancestors().find(|a| a.is_file()) {
+    // A file, a device or a pipe where a folder should be (`--plot /dev/null`).
+    if let Some(file) = dir
+        .ancestors()
+        .find(|a| !a.as_os_str().is_empty() && a.exists() && !a.is_dir())
+    {
         return Err(FileError::Io {
             path: dir.display().to_string(),
             what: "cannot be created as the output folder".into(),

@@ -281,8 +281,8 @@ impl InputMapping {
             }
         }
         let k = &m.keyboard;
-        // At most the whole travel in 10 ms (a frame or two): faster is a typo, and the
-        // stick or the trim would jump from end to end.
+        // At most half the travel (or all of the collective) in 10 ms, a frame or two: faster
+        // is a typo, and the stick or the trim would jump from end to end.
         for (key, v, max, unit) in [
             (
                 "keyboard.deflect_per_s",

@@ -164,11 +164,22 @@ impl BatchArgs {
             std::fs::remove_file(old)
                 .with_context(|| format!("cannot remove the earlier study's {}", old.display()))?;
         }
-        // The unfinished runs of the study replaced: a new run of the same number took its
-        // over; the rest go with the earlier study's other runs.
-        for old in unfinished.iter().filter(|p| p.is_file()) {
-            std::fs::remove_file(old)
-                .with_context(|| format!("cannot remove the earlier study's {}", old.display()))?;
+        // The unfinished runs of the study replaced, beyond this study's runs (a run of the
+        // same number wrote its own over it, or failed on it and keeps its data there), and
+        // only one no other process is writing now.
+        for old in &unfinished {
+            let index = old
+                .file_name()
+                .and_then(|n| n.to_str())
+                .and_then(|n| n.strip_prefix("run-")?.strip_suffix(".csv.partial"))
+                .and_then(|d| d.parse::<usize>().ok());
+            let beyond = index.is_some_and(|i| i >= runs);
+            let idle = std::fs::File::open(old).is_ok_and(|f| crate::io::files::lock_exclusive(&f));
+            if beyond && idle {
+                std::fs::remove_file(old).with_context(|| {
+                    format!("cannot remove the earlier study's {}", old.display())
+                })?;
+            }
         }
         for r in &results {
             if let Err(e) = &r.outcome {

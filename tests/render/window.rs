@@ -179,6 +179,22 @@ fn a_screenshot_never_overwrites_an_existing_file() {
         &no_display,
     );
     assert!(!ok && out.contains("choose two files"), "{out}");
+    // Also spelt differently, before either exists.
+    let fresh = dir.join("fresh.csv");
+    let dotted = dir.join(".").join("fresh.csv");
+    let (ok, out) = rotorsim(
+        &[
+            "fly",
+            "--frames",
+            "3",
+            "--screenshot",
+            dotted.to_str().expect("utf8"),
+            "--record",
+            fresh.to_str().expect("utf8"),
+        ],
+        &no_display,
+    );
+    assert!(!ok && out.contains("the same file"), "{out}");
     assert_eq!(
         std::fs::read_to_string(&run).expect("read"),
         "an earlier run\n"

@@ -703,6 +703,14 @@ fn a_file_in_place_of_an_output_folder_and_a_start_in_the_stratosphere_are_named
         );
     }
     assert_eq!(std::fs::read_to_string(&f).expect("kept"), "x");
+    #[cfg(unix)]
+    for dir in ["/dev/null", "/dev/null/x"] {
+        let (ok, _, err) = rotorsim(&["trim", "--speeds", "0", "--plot", dir]);
+        assert!(
+            !ok && err.contains("/dev/null is a file, not a folder"),
+            "{err}"
+        );
+    }
     let (ok, _, err) = rotorsim(&[
         "simulate",
         "--altitude-m",
@@ -718,7 +726,8 @@ fn a_file_in_place_of_an_output_folder_and_a_start_in_the_stratosphere_are_named
 
 /// `score --plot DIR` and `analyze --input` wrote their outputs over the recording they read
 /// when it lay where they write (`score run/score.png --plot run`, `analyze --input
-/// out/records/sweep_0.csv --out out`): refused now, the recording kept.
+/// out/records/sweep_0.csv --out out`): refused now, the recording kept; a recording merely
+/// kept in the folder is read.
 #[test]
 fn a_report_never_replaces_the_recording_it_reads() {
     let d = Scratch::new("report-over-input");
@@ -734,21 +743,29 @@ fn a_report_never_replaces_the_recording_it_reads() {
     assert!(!ok && err.contains("choose another output folder"), "{err}");
     assert_eq!(std::fs::read_to_string(&own).expect("kept"), text);
     let out = d.join("hq");
-    let inside = out.join("records");
-    std::fs::create_dir_all(&inside).expect("dir");
-    let rec = inside.join("sweep_0.csv");
+    std::fs::create_dir_all(&out).expect("dir");
+    let rec = out.join("report.md");
     std::fs::write(&rec, &text).expect("write");
-    let (ok, _, err) = rotorsim(&[
-        "analyze",
-        "--axis",
-        "roll",
-        "--input",
-        s(&rec),
-        "--out",
-        s(&out),
-    ]);
-    assert!(!ok && err.contains("inside --out"), "{err}");
+    let analyze = |input: &std::path::Path| {
+        rotorsim(&[
+            "analyze",
+            "--axis",
+            "roll",
+            "--input",
+            s(input),
+            "--out",
+            s(&out),
+        ])
+    };
+    let (ok, _, err) = analyze(&rec);
+    assert!(!ok && err.contains("choose another output folder"), "{err}");
     assert_eq!(std::fs::read_to_string(&rec).expect("kept"), text);
+    // A recording kept in the folder under a name the report does not write is fine.
+    let kept = out.join("run.csv");
+    std::fs::write(&kept, &text).expect("write");
+    let (ok, _, err) = analyze(&kept);
+    assert!(ok, "{err}");
+    assert_eq!(std::fs::read_to_string(&kept).expect("kept"), text);
 }
 
 /// `validate` took a malformed parameter file and the condition options and exited 0 (the

@@ -546,6 +546,21 @@ fn a_nul_padded_tail_reads_as_a_cut_file_and_a_byte_order_mark_is_dropped() {
     append_rating(&run, RatingScale::Iai, 6, "bom").expect("rating");
     let r = Recording::read(&run).expect("still readable");
     assert_eq!((r.rows.len(), r.ratings().len()), (20, 1));
+    // A byte-order mark, a cut last row and a NUL tail: the rating drops the cut row and the
+    // NULs at their place in the file (three bytes on from the text's), keeping the mark.
+    let mut bytes = with_bom[..3 + cut].to_vec();
+    bytes.extend(std::iter::repeat_n(0u8, 1000));
+    std::fs::write(&run, &bytes).expect("write");
+    append_rating(&run, RatingScale::Iai, 7, "bom cut").expect("rating");
+    let after = std::fs::read(&run).expect("read");
+    let whole = text[..cut].rfind('\n').expect("nl") + 1;
+    assert_eq!(
+        &after[..3 + whole],
+        &with_bom[..3 + whole],
+        "the rows before the cut are kept"
+    );
+    let r = Recording::read(&run).expect("still readable");
+    assert_eq!((r.rows.len(), r.ratings().len()), (19, 1));
 }
 
 /// A header value outside the range rotorsim records, and a control value outside the
@@ -562,10 +577,11 @@ fn a_damaged_header_condition_or_control_value_is_named_where_it_is() {
     ] {
         let bad = format!("{}\n{line}{}", &text[..meta_end], &text[meta_end..]);
         let key = line[2..].split(' ').next().expect("key");
+        let at = format!("h.csv:{}:", text[..meta_end].lines().count() + 1);
         let e = parse(&bad, "h.csv").unwrap_err().to_string();
         assert!(
-            e.contains("h.csv:") && e.contains(key) && e.contains("damaged"),
-            "{line}: {e}"
+            e.contains(&at) && e.contains(key) && e.contains("damaged"),
+            "{line}: {e} (expected {at})"
         );
     }
     let data_start = text.find("\ntime_s").expect("header") + 1;
@@ -579,10 +595,11 @@ fn a_damaged_header_condition_or_control_value_is_named_where_it_is() {
         let mut cells: Vec<&str> = text[row5..row_end].split(',').collect();
         cells[col] = value;
         let bad = format!("{}{}{}", &text[..row5], cells.join(","), &text[row_end..]);
+        let at = format!("c.csv:{}:", text[..row5].lines().count() + 1);
         let e = parse(&bad, "c.csv").unwrap_err().to_string();
         assert!(
-            e.contains("c.csv:") && e.contains(COLUMNS[col]) && e.contains("0..100"),
-            "{}: {e}",
+            e.contains(&at) && e.contains(COLUMNS[col]) && e.contains("0..100"),
+            "{}: {e} (expected {at})",
             COLUMNS[col]
         );
     }
