@@ -582,26 +582,31 @@ mod tests {
         );
     }
 
-    #[test]
-    fn the_needles_point_where_the_scales_say() {
-        // The needle's white pixels: their centroid angle from the dial centre.
-        let angle = |r: &InstrumentReadings, col: u32, row: u32| {
-            let c = draw_panel(r);
-            let o = cell_centre(col, row);
-            let (mut sx, mut sy) = (0.0, 0.0);
-            for y in row * CELL..(row + 1) * CELL {
-                for x in col * CELL..(col + 1) * CELL {
-                    let i = ((y * c.width + x) * 4) as usize;
-                    let (dx, dy) = (f64::from(x) + 0.5 - o.0, f64::from(y) + 0.5 - o.1);
-                    let d = dx.hypot(dy);
-                    if c.pixels[i..i + 4] == NEEDLE && (30.0..R - 20.0).contains(&d) {
-                        sx += dx;
-                        sy += dy;
-                    }
+    /// The angle (from 12 o'clock, clockwise) of the centroid of the needle's white pixels in
+    /// dial (`col`, `row`), between 30 px from the centre and 20 px inside the rim (clear of
+    /// the hub and the scale's white marks); NaN when there are none.
+    fn needle_angle(r: &InstrumentReadings, col: u32, row: u32) -> f64 {
+        let c = draw_panel(r);
+        let o = cell_centre(col, row);
+        let (mut sx, mut sy, mut n) = (0.0, 0.0, 0);
+        for y in row * CELL..(row + 1) * CELL {
+            for x in col * CELL..(col + 1) * CELL {
+                let i = ((y * c.width + x) * 4) as usize;
+                let (dx, dy) = (f64::from(x) + 0.5 - o.0, f64::from(y) + 0.5 - o.1);
+                let d = dx.hypot(dy);
+                if c.pixels[i..i + 4] == NEEDLE && (30.0..R - 20.0).contains(&d) {
+                    sx += dx;
+                    sy += dy;
+                    n += 1;
                 }
             }
-            sx.atan2(-sy)
-        };
+        }
+        if n == 0 { f64::NAN } else { sx.atan2(-sy) }
+    }
+
+    #[test]
+    fn the_needles_point_where_the_scales_say() {
+        let angle = needle_angle;
         let r = InstrumentReadings {
             airspeed_kt: 60.0,
             radar_altitude_ft: 50.0,
@@ -634,5 +639,21 @@ mod tests {
         };
         let c = draw_panel(&r);
         assert_eq!(c.pixels.len(), (CELL * GRID.0 * CELL * GRID.1 * 4) as usize);
+        // A reading beyond its scale pins the needle at the scale's end (it did not check
+        // where the needles went, only that nothing panicked).
+        let close = |got: f64, want: f64| {
+            let d = (got - want + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            d.abs() < 3f64.to_radians()
+        };
+        let a = needle_angle(&r, 0, 0);
+        assert!(close(a, airspeed_angle(200.0)), "airspeed needle at {a}");
+        let a = needle_angle(&r, 2, 0);
+        assert!(
+            close(a, radar_altitude_angle(0.0)),
+            "radar altitude needle at {a}"
+        );
+        let a = needle_angle(&r, 2, 1);
+        assert!(close(a, vertical_speed_angle(2000.0)), "VSI needle at {a}");
     }
 }
