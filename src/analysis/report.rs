@@ -381,50 +381,48 @@ impl HqReport {
         out
     }
 
-    /// Every file [`HqReport::write_to`] writes into `dir`, in its order (a caller checks an
-    /// input against them before anything is written).
-    pub fn output_paths(
-        &self,
-        dir: &std::path::Path,
-        figures: crate::viz::figure::FigureFormat,
-    ) -> Vec<std::path::PathBuf> {
-        let records = (0..self.sweeps.len())
-            .map(|i| format!("records/sweep_{i}.csv"))
-            .chain((0..self.captures.len()).map(|i| format!("records/capture_{i}.csv")));
-        let figs = self
-            .figures()
-            .into_iter()
-            .map(|(name, _)| format!("{name}.{}", figures.extension()));
-        records
-            .chain(figs)
-            .chain(["report.md".to_string(), "results.json".to_string()])
-            .map(|n| dir.join(n))
-            .collect()
-    }
-
     /// Writes the report into `dir` (created): `records/sweep_N.csv` and `capture_N.csv`, the
-    /// figures, `report.md` and `results.json` ([`HqReport::output_paths`]); returns the JSON.
+    /// figures, `report.md` and `results.json`; returns the JSON. With `input` (the recording
+    /// analysed), nothing is written when it is one of those files.
     pub fn write_to(
         &self,
         dir: &std::path::Path,
         figures: crate::viz::figure::FigureFormat,
+        input: Option<&std::path::Path>,
     ) -> anyhow::Result<String> {
         use crate::io::files::write_whole;
-        crate::io::files::create_output_dir(&dir.join("records"))?;
         let records = self.sweeps.iter().map(|r| ("sweep", r));
+        let mut files = Vec::new();
         for (i, (kind, r)) in records
             .enumerate()
             .chain(self.captures.iter().map(|r| ("capture", r)).enumerate())
         {
-            let path = dir.join(format!("records/{kind}_{i}.csv"));
-            write_whole(&path, r.to_csv()?.as_bytes())?;
+            files.push((
+                dir.join(format!("records/{kind}_{i}.csv")),
+                r.to_csv()?.into_bytes(),
+            ));
         }
         for (name, fig) in self.figures() {
-            fig.save(dir, name, figures)?;
+            let path = dir.join(format!("{name}.{}", figures.extension()));
+            files.push((path, fig.encode(figures)?));
         }
-        write_whole(&dir.join("report.md"), self.to_markdown(figures).as_bytes())?;
+        files.push((
+            dir.join("report.md"),
+            self.to_markdown(figures).into_bytes(),
+        ));
         let json = serde_json::to_string_pretty(self)?;
-        write_whole(&dir.join("results.json"), json.as_bytes())?;
+        files.push((dir.join("results.json"), json.clone().into_bytes()));
+        if let Some(input) = input {
+            crate::io::files::refuse_output_over_input(
+                input,
+                files.iter().map(|f| f.0.clone()),
+                "analyze",
+            )?;
+        }
+        crate::io::files::create_output_dir(&dir.join("records"))?;
+        for (path, bytes) in &files {
+            write_whole(path, bytes)?;
+        }
         Ok(json)
     }
 

@@ -98,16 +98,9 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
         field_elevation_m: a.model.conditions.trim_field_elevation_m()?,
     };
     let rep = HqReport::run(&a.model.helicopter()?, &req, &mut Progress::labelled())?;
-    // The report writes records, figures, report.md and results.json into --out: the input
-    // recording must not be one of them (it was rewritten as a sweep record).
-    if let Some(p) = &a.input {
-        super::refuse_output_over_input(
-            p,
-            rep.output_paths(&a.out, a.figures.figure_format),
-            "analyze",
-        )?;
-    }
-    let json = rep.write_to(&a.out, a.figures.figure_format)?;
+    // The input recording must not be one of the report's files (it was rewritten as a
+    // sweep record).
+    let json = rep.write_to(&a.out, a.figures.figure_format, a.input.as_deref())?;
     let mut so = std::io::stdout().lock();
     match a.format {
         ReportFormat::Json => writeln!(so, "{json}")?,

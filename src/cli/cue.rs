@@ -38,7 +38,7 @@ pub fn run(a: &CueArgs) -> anyhow::Result<()> {
     let names = ["cues.csv".to_string(), "summary.json".to_string()]
         .into_iter()
         .chain(figures);
-    super::refuse_output_over_input(&a.run, names.map(|n| a.out.join(n)), "cue")?;
+    rotorsim::io::files::refuse_output_over_input(&a.run, names.map(|n| a.out.join(n)), "cue")?;
     let rec = read_recording(&a.run)?;
     let model = a.model.or_recorded(&rec.meta);
     let heli = model.helicopter()?;

@@ -336,11 +336,14 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         a.screenshot.is_none() || a.frames.is_some(),
         "--screenshot needs --frames N (the screenshot is the last of N scripted frames)"
     );
-    anyhow::ensure!(
-        a.time_scale.is_finite() && (1.0 / 16.0..=4.0).contains(&a.time_scale),
-        "--time-scale must be within 1/16..4 simulated seconds per wall second, got {}",
-        a.time_scale
-    );
+    rotorsim::io::units::check_range(
+        "--time-scale",
+        a.time_scale,
+        rotorsim::session::clock::TIME_SCALE_RANGE,
+        false,
+        "simulated seconds per wall second",
+    )
+    .map_err(anyhow::Error::msg)?;
     anyhow::ensure!(
         a.rate.is_none() || a.record.is_some(),
         "--rate attaches the rating to the recording: it needs --record FILE"
@@ -381,15 +384,17 @@ pub fn run(a: FlyArgs) -> anyhow::Result<()> {
         // The same file by another spelling (`run.csv`, `./run.csv`) too: the folders as the
         // OS resolves them, and the names.
         let place = |p: &PathBuf| {
-            let dir = p.parent().filter(|d| !d.as_os_str().is_empty());
-            let dir = dir.map_or_else(
-                || std::path::Path::new(".").canonicalize(),
-                |d| d.canonicalize(),
-            );
-            (dir.ok(), p.file_name().map(|n| n.to_owned()))
+            let dir = p
+                .parent()
+                .filter(|d| !d.as_os_str().is_empty())
+                .unwrap_or(std::path::Path::new("."));
+            (
+                dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf()),
+                p.file_name().map(|n| n.to_owned()),
+            )
         };
         anyhow::ensure!(
-            r != s && place(r) != place(s),
+            place(r) != place(s),
             "--record {} and --screenshot {} are the same file: choose two files",
             r.display(),
             s.display()

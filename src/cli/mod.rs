@@ -186,24 +186,3 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Input(a) => input_cmd::run(&a),
     }
 }
-
-/// Refuses a run whose input recording `input` is one of the files it would write
-/// (`outputs`): the report would replace the data it was made from.
-pub fn refuse_output_over_input(
-    input: &std::path::Path,
-    outputs: impl IntoIterator<Item = PathBuf>,
-    what: &str,
-) -> anyhow::Result<()> {
-    let Ok(canon) = input.canonicalize() else {
-        return Ok(());
-    };
-    for o in outputs {
-        anyhow::ensure!(
-            o.canonicalize().ok().as_ref() != Some(&canon),
-            "{} is the recording and {what}'s output {}: choose another output folder",
-            input.display(),
-            o.display()
-        );
-    }
-    Ok(())
-}

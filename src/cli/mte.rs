@@ -168,7 +168,7 @@ pub struct ScoreArgs {
 pub fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
     if let Some(dir) = &a.plot {
         let names = ["score.png", "score.svg"].map(|n| dir.join(n));
-        super::refuse_output_over_input(&a.run, names, "score --plot")?;
+        rotorsim::io::files::refuse_output_over_input(&a.run, names, "score --plot")?;
     }
     let r = read_recording(&a.run)?;
     // With --course the recorded course only says whether it is the same one: one today's

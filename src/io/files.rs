@@ -401,6 +401,29 @@ pub fn create_output_dir(dir: &Path) -> Result<(), FileError> {
         .map_err(|e| io_error(dir, "cannot create it as the output folder", &e))
 }
 
+/// Refuses a run whose input recording `input` is one of the files it would write
+/// (`outputs`; `what` names the command): the report would replace the data it was made from.
+pub fn refuse_output_over_input(
+    input: &Path,
+    outputs: impl IntoIterator<Item = PathBuf>,
+    what: &str,
+) -> Result<(), FileError> {
+    let Ok(canon) = input.canonicalize() else {
+        return Ok(());
+    };
+    match outputs
+        .into_iter()
+        .find(|o| o.canonicalize().ok().as_ref() == Some(&canon))
+    {
+        Some(o) => Err(FileError::Io {
+            path: input.display().to_string(),
+            what: format!("is the recording and {what}'s output {}", o.display()),
+            reason: "choose another output folder".into(),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// Makes `dir` ready for a new numbered frame sequence (`frame_00000.png`, …): creates it,
 /// and refuses if it holds frames of an earlier run, unless `force`, which deletes them first
 /// (so no stale frame is left after the new ones). Returns how many were deleted.

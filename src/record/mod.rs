@@ -693,6 +693,20 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                 }
             }
         }
+        // A flight condition in range too: a replay would refuse it as if it were a
+        // command-line option (a non-finite one is refused below, naming it as such).
+        if let Some((lo, hi, unit)) = crate::io::config::recorded_condition_range(k)
+            && v.parse::<f64>()
+                .is_ok_and(|x| x.is_finite() && !(lo..=hi).contains(&x))
+        {
+            return Err(err(
+                line_no,
+                format!(
+                    "{k} = {v} is outside {lo}..{hi} {unit}, the range rotorsim records: \
+                     the header is damaged (restore the line from the run that wrote it)"
+                ),
+            ));
+        }
         match k {
             "format_version" => {
                 let n: u32 = v
@@ -754,21 +768,6 @@ pub fn parse(text: &str, file: &str) -> Result<Recording, RecordError> {
                 if !v.parse::<f64>().is_ok_and(f64::is_finite) =>
             {
                 return Err(err(line_no, format!("{k} '{v}' is not a finite number")));
-            }
-            // In range too: a replay would refuse it as if it were a command-line option.
-            _ if crate::io::config::recorded_condition_range(k).is_some_and(|(lo, hi, _)| {
-                v.parse::<f64>().is_ok_and(|x| !(lo..=hi).contains(&x))
-            }) =>
-            {
-                let (lo, hi, unit) =
-                    crate::io::config::recorded_condition_range(k).unwrap_or_default();
-                return Err(err(
-                    line_no,
-                    format!(
-                        "{k} = {v} is outside {lo}..{hi} {unit}, the range rotorsim records: \
-                         the header is damaged (restore the line from the run that wrote it)"
-                    ),
-                ));
             }
             "model" if v.parse::<crate::model::ModelPreset>().is_err() => {
                 return Err(err(

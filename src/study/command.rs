@@ -160,22 +160,19 @@ impl BatchArgs {
             .iter()
             .filter_map(|r| r.recording.as_deref())
             .collect();
-        for old in earlier.iter().filter(|p| !written.contains(&p.as_path())) {
+        for (_, old) in earlier
+            .iter()
+            .filter(|(_, p)| !written.contains(&p.as_path()))
+        {
             std::fs::remove_file(old)
                 .with_context(|| format!("cannot remove the earlier study's {}", old.display()))?;
         }
         // The unfinished runs of the study replaced, beyond this study's runs (a run of the
         // same number wrote its own over it, or failed on it and keeps its data there), and
         // only one no other process is writing now.
-        for old in &unfinished {
-            let index = old
-                .file_name()
-                .and_then(|n| n.to_str())
-                .and_then(|n| n.strip_prefix("run-")?.strip_suffix(".csv.partial"))
-                .and_then(|d| d.parse::<usize>().ok());
-            let beyond = index.is_some_and(|i| i >= runs);
+        for (index, old) in &unfinished {
             let idle = std::fs::File::open(old).is_ok_and(|f| crate::io::files::lock_exclusive(&f));
-            if beyond && idle {
+            if *index >= runs && idle {
                 std::fs::remove_file(old).with_context(|| {
                     format!("cannot remove the earlier study's {}", old.display())
                 })?;
@@ -209,8 +206,12 @@ fn remove_earlier_summary(dir: &std::path::Path) -> anyhow::Result<()> {
 }
 
 /// The `run-NNN` files of an earlier study in `dir` ending in `suffix` (`.csv`: its
-/// recordings, `.csv.partial`: its unfinished ones; only names of that exact form).
-fn earlier_runs(dir: &std::path::Path, suffix: &str) -> anyhow::Result<Vec<std::path::PathBuf>> {
+/// recordings, `.csv.partial`: its unfinished ones; only names of that exact form), with
+/// their run numbers.
+fn earlier_runs(
+    dir: &std::path::Path,
+    suffix: &str,
+) -> anyhow::Result<Vec<(usize, std::path::PathBuf)>> {
     let mut old = Vec::new();
     for e in std::fs::read_dir(dir).with_context(|| format!("cannot list {}", dir.display()))? {
         let p = e
@@ -222,7 +223,8 @@ fn earlier_runs(dir: &std::path::Path, suffix: &str) -> anyhow::Result<Vec<std::
             .and_then(|n| n.strip_suffix(suffix))
             .unwrap_or("");
         if digits.len() >= 3 && digits.bytes().all(|b| b.is_ascii_digit()) && p.is_file() {
-            old.push(p);
+            // Too many digits for a run number: beyond any study's runs.
+            old.push((digits.parse().unwrap_or(usize::MAX), p));
         }
     }
     Ok(old)

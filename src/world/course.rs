@@ -447,19 +447,12 @@ impl Course {
 
     /// Parse a course from TOML text; `source_name` names the file in error messages.
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Course, CourseError> {
-        // Every number at once, before the schema: finite and of airfield size.
-        if let Ok(table) = toml::from_str::<toml::Table>(text)
-            && let Some((key, x)) = bad_number(&toml::Value::Table(table), "")
-        {
-            return Err(CourseError::Invalid {
-                source_name: source_name.to_owned(),
-                message: format!(
-                    "{key} = {x}: every number in a course file must be finite and within ±{MAX_COURSE_NUMBER} (m, s, deg)"
-                ),
-            });
-        }
-        if let Ok(table) = toml::from_str::<toml::Table>(text)
-            && let Some(message) = bad_point_length(&toml::Value::Table(table), "")
+        // Before the schema, every value at once: numbers finite and of airfield size, points
+        // with their number of coordinates.
+        // (The numbers first, all of them: a point holding an infinity names the infinity.)
+        if let Ok(table) = toml::from_str::<toml::Table>(text).map(toml::Value::Table)
+            && let Some(message) = first_in(&table, "", &|key, _, v| bad_number(key, v))
+                .or_else(|| first_in(&table, "", &bad_point_length))
         {
             return Err(CourseError::Invalid {
                 source_name: source_name.to_owned(),
@@ -604,64 +597,63 @@ impl Marker {
 /// course, and small enough for the obstacle grid.
 pub const MAX_COURSE_NUMBER: f64 = 1e5;
 
-/// The first number in `v` (key path `at`) that is not finite or beyond
-/// [`MAX_COURSE_NUMBER`].
-fn bad_number(v: &toml::Value, at: &str) -> Option<(String, f64)> {
+/// The first `Some` of `visit(key path, key, value)` over every value of `v` (depth first, in
+/// the file's order; an array element's path is `key[i]` and its key the array's).
+fn first_in<T>(
+    v: &toml::Value,
+    at: &str,
+    visit: &impl Fn(&str, &str, &toml::Value) -> Option<T>,
+) -> Option<T> {
+    let name = at.rsplit('.').next().unwrap_or(at);
+    let name = name.split('[').next().unwrap_or(name);
+    if let Some(found) = visit(at, name, v) {
+        return Some(found);
+    }
     match v {
-        toml::Value::Float(x) if x.is_nan() || x.abs() > MAX_COURSE_NUMBER => {
-            Some((at.to_owned(), *x))
-        }
-        toml::Value::Integer(i) if i.unsigned_abs() > MAX_COURSE_NUMBER as u64 => {
-            Some((at.to_owned(), *i as f64))
-        }
         toml::Value::Array(a) => a
             .iter()
             .enumerate()
-            .find_map(|(i, x)| bad_number(x, &format!("{at}[{i}]"))),
+            .find_map(|(i, x)| first_in(x, &format!("{at}[{i}]"), visit)),
         toml::Value::Table(t) => t.iter().find_map(|(k, x)| {
             let key = if at.is_empty() {
                 k.clone()
             } else {
                 format!("{at}.{k}")
             };
-            bad_number(x, &key)
+            first_in(x, &key, visit)
         }),
         _ => None,
     }
 }
 
-/// The first point of `v` with the wrong number of coordinates: `observer_ned_m` is a point in
-/// space (3), every other `*_ned_m` a point on the ground, `[north_m, east_m]` (2). The
-/// schema's fixed-size arrays would read the first two of three and ignore the rest.
-fn bad_point_length(v: &toml::Value, at: &str) -> Option<String> {
-    match v {
-        toml::Value::Array(a) => a
-            .iter()
-            .enumerate()
-            .find_map(|(i, x)| bad_point_length(x, &format!("{at}[{i}]"))),
-        toml::Value::Table(t) => t.iter().find_map(|(k, x)| {
-            let key = if at.is_empty() {
-                k.clone()
-            } else {
-                format!("{at}.{k}")
-            };
-            if let toml::Value::Array(a) = x
-                && k.ends_with("_ned_m")
-            {
-                let n = if k == "observer_ned_m" { 3 } else { 2 };
-                if a.len() != n {
-                    let what = if n == 2 {
-                        "[north_m, east_m]"
-                    } else {
-                        "[north_m, east_m, down_m]"
-                    };
-                    return Some(format!("{key} has {} numbers: give {what}", a.len()));
-                }
-            }
-            bad_point_length(x, &key)
-        }),
-        _ => None,
+/// A number that is NaN or beyond ±[`MAX_COURSE_NUMBER`], with what to do.
+fn bad_number(key: &str, v: &toml::Value) -> Option<String> {
+    let x = match v {
+        toml::Value::Float(x) if x.is_nan() || x.abs() > MAX_COURSE_NUMBER => *x,
+        toml::Value::Integer(i) if i.unsigned_abs() > MAX_COURSE_NUMBER as u64 => *i as f64,
+        _ => return None,
+    };
+    Some(format!(
+        "{key} = {x}: every number in a course file must be finite and within ±{MAX_COURSE_NUMBER} (m, s, deg)"
+    ))
+}
+
+/// A point with the wrong number of coordinates: `observer_ned_m` is a point in space (3),
+/// every other `*_ned_m` a point on the ground, `[north_m, east_m]` (2). The schema's
+/// fixed-size arrays would read the first two of three and ignore the rest.
+fn bad_point_length(key: &str, name: &str, v: &toml::Value) -> Option<String> {
+    let toml::Value::Array(a) = v else {
+        return None;
+    };
+    if !name.ends_with("_ned_m") || key.ends_with(']') {
+        return None;
     }
+    let (n, what) = if name == "observer_ned_m" {
+        (3, "[north_m, east_m, down_m]")
+    } else {
+        (2, "[north_m, east_m]")
+    };
+    (a.len() != n).then(|| format!("{key} has {} numbers: give {what}", a.len()))
 }
 
 impl From<crate::io::files::FileError> for CourseError {

@@ -238,7 +238,7 @@ fn bad_input_and_no_display_are_clear_errors() {
     for scale in ["0", "100"] {
         let (ok, out) = rotorsim(&["fly", "--time-scale", scale], &[]);
         assert!(
-            !ok && out.contains("--time-scale") && out.contains("1/16..4"),
+            !ok && out.contains("--time-scale") && out.contains("[0.0625, 4]"),
             "{out}"
         );
     }
