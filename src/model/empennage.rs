@@ -16,6 +16,43 @@ use super::params::{FinParams, TailplaneParams};
 /// finite-difference linearisation well posed.
 const WAKE_EDGE: f64 = 2.0 * std::f64::consts::PI / 180.0;
 
+/// The main rotor's wake skew χ = atan2(µ, λ0 − µz) from the shaft, kept as its two flow
+/// components: the empennage takes the arctangent only where the wash depends on it (inside
+/// the wake window, or with a wash table), which saves an atan2 per evaluation in hover and
+/// cruise and gives the same bits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WakeSkew {
+    /// The in-plane flow µ (≥ 0).
+    pub in_plane: f64,
+    /// The flow through the disc λ0 − µz (+ down).
+    pub through: f64,
+}
+
+impl WakeSkew {
+    /// The skew from an angle χ (rad): its (sin, cos). `angle` returns χ to about an ulp.
+    pub fn from_angle(chi: f64) -> Self {
+        let (in_plane, through) = chi.sin_cos();
+        Self { in_plane, through }
+    }
+
+    /// χ (rad), 0 in hover, π/2 edgewise.
+    pub fn angle(self) -> f64 {
+        self.in_plane.atan2(self.through)
+    }
+
+    /// Whether χ < `bound` for sure: `bound` = (sin, cos) of an angle in (0, π) set a margin
+    /// inside the real limit. The cross product's sign is that of sin(angle − χ) for µ ≥ 0;
+    /// its rounding (about 1e-16 of the flow) is far inside a 1e-9 rad margin. NaN: false.
+    fn below(self, (s, c): (f64, f64)) -> bool {
+        self.through * s > self.in_plane * c
+    }
+
+    /// Whether χ > `bound` for sure (as `below`).
+    fn above(self, (s, c): (f64, f64)) -> bool {
+        self.through * s < self.in_plane * c
+    }
+}
+
 /// Inputs of the empennage.
 #[derive(Debug, Clone, Copy)]
 pub struct EmpennageInputs {
@@ -27,8 +64,8 @@ pub struct EmpennageInputs {
     pub density: f64,
     /// Main-rotor downwash λ0 ΩR (m/s, + down).
     pub main_rotor_downwash: f64,
-    /// Main-rotor wake skew angle χ (rad).
-    pub wake_skew: f64,
+    /// Main-rotor wake skew χ, as its two flow components.
+    pub wake_skew: WakeSkew,
     /// Equivalent airspeed (m/s), for the stabilator schedule.
     pub equivalent_airspeed: f64,
     /// Collective stick (% of travel), for the stabilator schedule.
@@ -69,6 +106,10 @@ pub struct Empennage {
     fin: FinParams,
     /// Wake-window limits χ1, χ2 (eq. 2-88).
     chi: (f64, f64),
+    /// (sin, cos) of the angles beyond which the window's weight is 0 for sure (χ1 − edge and
+    /// χ2 + edge, each 1e-9 rad further out); `None` where that angle is outside (0, π), which
+    /// χ = atan2(µ ≥ 0, ·) cannot cross.
+    wash_off: [Option<(f64, f64)>; 2],
     /// (sin, cos) of the fixed stabilator incidence and of the fin's zero-lift sideslip.
     tp_incidence_sc: (f64, f64),
     fin_sideslip_sc: (f64, f64),
@@ -84,6 +125,12 @@ impl Empennage {
         let l_tp = hub_body.x - tp.ac_body.x; // hub-to-tailplane distance aft (m)
         let h = tp.ac_body.z - hub_body.z; // tailplane below the hub (m)
         let chi = ((l_tp - radius).atan2(h), l_tp.atan2(h));
+        let margin = 1e-9;
+        let bound = |a: f64| (a > 0.0 && a < std::f64::consts::PI).then(|| a.sin_cos());
+        let wash_off = [
+            bound(chi.0 - WAKE_EDGE - margin),
+            bound(chi.1 + WAKE_EDGE + margin),
+        ];
         let tp_incidence_sc = tp.incidence.sin_cos();
         let fin_sideslip_sc = fin.zero_lift_sideslip.sin_cos();
         let tp_limits_sc = [tp.incidence_min.sin_cos(), tp.incidence_max.sin_cos()];
@@ -91,6 +138,7 @@ impl Empennage {
             tp,
             fin,
             chi,
+            wash_off,
             tp_incidence_sc,
             fin_sideslip_sc,
             tp_limits_sc,
@@ -123,6 +171,17 @@ impl Empennage {
         ramp(chi - self.chi.0) * ramp(self.chi.1 - chi)
     }
 
+    /// `wake_weight` of the skew, without its arctangent where the skew is clear of the
+    /// window's edges (the weight is then 0.0, as `wake_weight` computes it: a ramp's
+    /// argument is negative by more than its rounding, so it clamps to +0).
+    fn wake_weight_of(&self, skew: WakeSkew) -> f64 {
+        let [low, high] = self.wash_off;
+        if low.is_some_and(|b| skew.below(b)) || high.is_some_and(|b| skew.above(b)) {
+            return 0.0;
+        }
+        self.wake_weight(skew.angle())
+    }
+
     /// Evaluates both surfaces.
     pub fn evaluate(&self, inp: &EmpennageInputs) -> EmpennageOutput {
         let (incidence, incidence_sc) = if self.tp.schedule {
@@ -145,8 +204,8 @@ impl Empennage {
         // Tailplane (eq. 2-84…2-89, 2-95, 2-97).
         let mut v = inp.velocity_body + inp.angular_velocity_body.cross(&self.tp.ac_body);
         let k = match &self.tp.downwash_table {
-            Some(table) => table.eval(inp.wake_skew),
-            None => self.tp.downwash_factor * self.wake_weight(inp.wake_skew),
+            Some(table) => table.eval(inp.wake_skew.angle()),
+            None => self.tp.downwash_factor * self.wake_weight_of(inp.wake_skew),
         };
         v.z -= k * inp.main_rotor_downwash;
         let v2 = v.x * v.x + v.z * v.z;
@@ -200,13 +259,61 @@ mod tests {
             angular_velocity_body: Vector3::zeros(),
             density: 1.1,
             main_rotor_downwash: downwash,
-            wake_skew: chi_deg.to_radians(),
+            wake_skew: WakeSkew::from_angle(chi_deg.to_radians()),
             equivalent_airspeed: 40.0,
             collective_pct: 50.0,
         })
         .tailplane
         .force
         .z
+    }
+
+    #[test]
+    fn the_wake_weight_without_its_arctangent_is_the_same_bits() {
+        // Clear of the window's edges the weight is 0 without an atan2; it must be the bits
+        // `wake_weight` gives at the angle, across the edges (to 1e-12 rad of each, where
+        // the margin decides), at flows from 1e-6 to 10 and in reverse flow.
+        let e = empennage(None, 1.8);
+        let (chi1, chi2) = e.wake_window();
+        let mut angles: Vec<f64> = (0..=3600)
+            .map(|i| i as f64 * std::f64::consts::PI / 3600.0)
+            .collect();
+        for edge in [
+            chi1 - WAKE_EDGE,
+            chi1 + WAKE_EDGE,
+            chi2 - WAKE_EDGE,
+            chi2 + WAKE_EDGE,
+        ] {
+            for k in -40i32..=40 {
+                angles.push(edge + k as f64 * 1e-12 * 10f64.powi(k.abs() / 4));
+            }
+        }
+        let mut zeros = 0;
+        for &chi in &angles {
+            for scale in [1e-6, 0.05, 0.3, 10.0] {
+                let (s, c) = chi.sin_cos();
+                let skew = WakeSkew {
+                    in_plane: (scale * s).abs(),
+                    through: scale * c,
+                };
+                let exact = e.wake_weight(skew.angle());
+                assert_eq!(
+                    e.wake_weight_of(skew).to_bits(),
+                    exact.to_bits(),
+                    "χ {chi}, ×{scale}"
+                );
+                zeros += usize::from(exact == 0.0);
+            }
+        }
+        // Most angles are clear of the window (weight 0); its middle has the whole weight.
+        assert!(zeros > 4 * 2000, "{zeros}");
+        assert!(e.wake_weight_of(WakeSkew::from_angle(0.5 * (chi1 + chi2))) == 1.0);
+        // NaN flows reach the arctangent (and come out NaN), as before.
+        let nan = WakeSkew {
+            in_plane: f64::NAN,
+            through: 0.1,
+        };
+        assert!(e.wake_weight_of(nan).is_nan());
     }
 
     #[test]
@@ -221,7 +328,7 @@ mod tests {
         // Inside the window (factor 1 there), the table's factor times the downwash is the
         // same wash, to the bit.
         let mid = 0.5 * (chi1 + chi2).to_degrees();
-        let k = table.eval(mid.to_radians());
+        let k = table.eval(WakeSkew::from_angle(mid.to_radians()).angle());
         assert_eq!(at(&with, mid, 3.0), at(&window, mid, k * 3.0));
         // Beyond the window the thesis's model has no wash; the table still washes the tail
         // (air from above: less lift, so less upward force, z less negative).
@@ -269,7 +376,7 @@ mod tests {
                 angular_velocity_body: Vector3::new(0.01, -0.02, 0.0),
                 density: 1.1,
                 main_rotor_downwash: 10.0,
-                wake_skew: 0.1,
+                wake_skew: WakeSkew::from_angle(0.1),
                 equivalent_airspeed: veq,
                 collective_pct,
             };

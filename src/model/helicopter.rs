@@ -672,7 +672,7 @@ impl Helicopter {
             angular_velocity_body: w,
             density: rho,
             main_rotor_downwash: downwash,
-            wake_skew: mr.wake_skew,
+            wake_skew: mr.wake_skew(),
             equivalent_airspeed,
             collective_pct: inputs.collective_pct,
         });
@@ -998,8 +998,10 @@ impl Helicopter {
         let eval_stage =
             |s: &mut State, k: &StateVector, ks: Option<&SasStates>, h: f64| -> Stage {
                 let mut x = x0;
-                for i in 0..n {
-                    x[i] += h * k[i];
+                // Slices of the live length: no bounds check per element, so the loop
+                // vectorises (the same operations, element by element: the same bits).
+                for (x, k) in x[..n].iter_mut().zip(&k[..n]) {
+                    *x += h * k;
                 }
                 s.set_vector(&x);
                 s.time = state.time + h;
@@ -1050,8 +1052,9 @@ impl Helicopter {
         };
         let (k2, k3, k4) = (&e2.derivative, &e3.derivative, &e4.derivative);
         let mut x = x0;
-        for i in 0..n {
-            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        let (k1, k2, k3, k4) = (&k1[..n], &k2[..n], &k3[..n], &k4[..n]);
+        for (i, x) in x[..n].iter_mut().enumerate() {
+            *x += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
         let next = &mut out.state;
         // Renormalises the quaternion. The SAS states are the step's end already (without

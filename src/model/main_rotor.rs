@@ -29,6 +29,7 @@
 use nalgebra::Vector3;
 
 use super::compressibility::CompressibilityDrag;
+use super::empennage::WakeSkew;
 use super::loads::Loads;
 use super::params::{MainRotorParams, Table1};
 
@@ -100,8 +101,6 @@ pub struct MainRotorOutput {
     pub beta1c: f64,
     /// Lateral flapping β1s (rad), hub axes, + to port.
     pub beta1s: f64,
-    /// Wake skew angle χ from the shaft (rad), 0 in hover.
-    pub wake_skew: f64,
     /// Ground-effect inflow factor λ_IGE/λ_OGE (1 out of ground effect).
     pub ground_effect_factor: f64,
     /// Newton iterations used; 0 when the fallback solved the inflow or the inflow is a state.
@@ -115,6 +114,17 @@ pub struct MainRotorOutput {
     pub inflow_rate: [f64; 3],
     /// Elastic tip twist θ_tip (rad, + nose up; zero without dynamic twist).
     pub tip_twist: f64,
+}
+
+impl MainRotorOutput {
+    /// The wake skew χ = atan2(µ, λ0 − µz) from the shaft (0 in hover), as its two flow
+    /// components (`WakeSkew::angle` gives the angle).
+    pub fn wake_skew(&self) -> WakeSkew {
+        WakeSkew {
+            in_plane: self.mu,
+            through: self.lambda0 - self.mu_z,
+        }
+    }
 }
 
 /// 1/3 and 1/6 as factors: the harmonic averages below divide by 3 and 6 about forty times
@@ -323,7 +333,6 @@ impl MainRotor {
         };
         let lz = mu_z - lambda0;
         let through = lambda0 - mu_z; // inflow through the disc, + down
-        let wake_skew = mu.atan2(through);
         let wc = qw - l1cw;
         let ct = ct_at_zero - ct_slope * lambda0;
         let ground_effect_factor = ge.factor(lambda0);
@@ -557,7 +566,6 @@ impl MainRotor {
             beta0: b0,
             beta1c,
             beta1s,
-            wake_skew,
             ground_effect_factor,
             inflow_iterations: iters,
             flap_quasi_steady,

@@ -23,7 +23,7 @@ use ground::{gear, terrain};
 
 pub use atmosphere::{Air, G0, RHO0, density_altitude, isa, speed_of_sound};
 pub use controls::{BladePitch, FlightControls, InputError, PilotInputs, StickInches};
-pub use empennage::{Empennage, EmpennageInputs, EmpennageOutput};
+pub use empennage::{Empennage, EmpennageInputs, EmpennageOutput, WakeSkew};
 pub use fuselage::{Fuselage, FuselageOutput};
 pub use gear::{ContactEvents, GearMemory, GearOutput, LandingGear, WheelMemory, WheelOutput};
 pub use helicopter::{
