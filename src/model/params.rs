@@ -408,7 +408,10 @@ impl Table1 {
         // The first breakpoint > x (1 <= i <= n-1 here, as xs[n-1] > x): a forward scan, which
         // beats a binary search on the model's tables of at most a dozen points. A NaN fails
         // every comparison, stops at i = 1 and comes out as NaN through `t`.
-        let mut i = 1;
+        // Past the middle breakpoint the answer is past it too: one comparison halves the
+        // scan in the upper half (the fuselage's angles sit near +90° in hover).
+        let mid = n / 2;
+        let mut i = if x >= xs[mid] { mid + 1 } else { 1 };
         while xs[i] <= x {
             i += 1;
         }
