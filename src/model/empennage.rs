@@ -41,8 +41,11 @@ impl WakeSkew {
     }
 
     /// Whether χ < `bound` for sure: `bound` = (sin, cos) of an angle in (0, π) set a margin
-    /// inside the real limit. The cross product's sign is that of sin(angle − χ) for µ ≥ 0;
-    /// its rounding (about 1e-16 of the flow) is far inside a 1e-9 rad margin. NaN: false.
+    /// inside the real limit. The cross product's sign is that of sin(angle − χ) for µ ≥ 0
+    /// (as the rotor gives it: a norm over ΩR); its rounding (about 1e-16 of the flow) is far
+    /// inside a 1e-9 rad margin, for flows above the subnormal range (below it, about
+    /// 1e-308, the rounding is absolute: the rotor's flows are never there unless exactly 0,
+    /// where the test is exact). NaN: false.
     fn below(self, (s, c): (f64, f64)) -> bool {
         self.through * s > self.in_plane * c
     }
