@@ -65,12 +65,12 @@
 //! ```
 
 /// `println!` that returns the write's error (a closed pipe: `rotorsim trim | head -1`)
-/// instead of panicking.
+/// instead of panicking, as an [`io::table::StdoutError`] that says it was stdout.
 #[macro_export]
 macro_rules! outln {
     ($($t:tt)*) => {{
         use std::io::Write as _;
-        writeln!(std::io::stdout().lock(), $($t)*)
+        writeln!(std::io::stdout().lock(), $($t)*).map_err($crate::io::table::StdoutError)
     }};
 }
 
@@ -79,7 +79,7 @@ macro_rules! outln {
 macro_rules! out {
     ($($t:tt)*) => {{
         use std::io::Write as _;
-        write!(std::io::stdout().lock(), $($t)*)
+        write!(std::io::stdout().lock(), $($t)*).map_err($crate::io::table::StdoutError)
     }};
 }
 

@@ -26,12 +26,6 @@ fn main() -> std::process::ExitCode {
         {
             std::process::ExitCode::SUCCESS
         }
-        // A bare I/O error, with no file named: every file's errors carry its path, so this
-        // is the terminal output (`rotorsim trim > /dev/full`).
-        Err(e) if e.chain().count() == 1 && e.downcast_ref::<std::io::Error>().is_some() => {
-            eprintln!("error: cannot write to stdout: {e}");
-            std::process::ExitCode::FAILURE
-        }
         Err(e) => {
             eprintln!("error: {e:#}");
             std::process::ExitCode::FAILURE

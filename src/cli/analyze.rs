@@ -2,7 +2,6 @@
 //! response, bandwidth / phase delay, attitude quickness. The report is the library's
 //! [`HqReport`]; this file writes its Markdown, JSON, figures and records.
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use rotorsim::analysis::boundaries::MteCategory;
@@ -101,12 +100,11 @@ pub fn run(a: &AnalyzeArgs) -> anyhow::Result<()> {
     // The input recording must not be one of the report's files (it was rewritten as a
     // sweep record).
     let json = rep.write_to(&a.out, a.figures.figure_format, a.input.as_deref())?;
-    let mut so = std::io::stdout().lock();
     match a.format {
-        ReportFormat::Json => writeln!(so, "{json}")?,
+        ReportFormat::Json => rotorsim::outln!("{json}")?,
         ReportFormat::Table => {
-            write!(so, "{}", rep.to_table())?;
-            writeln!(so, "report: {}", a.out.join("report.md").display())?;
+            rotorsim::out!("{}", rep.to_table())?;
+            rotorsim::outln!("report: {}", a.out.join("report.md").display())?;
         }
     }
     Ok(())

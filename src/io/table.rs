@@ -113,6 +113,13 @@ pub fn title(v: impl clap::ValueEnum) -> String {
         .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
 }
 
+/// A write to stdout (the terminal, or the pipe or file it was redirected to) that failed:
+/// "cannot write to stdout: No space left on device". The I/O error is its source, so a
+/// closed pipe (`rotorsim trim | head -1`) can still be told apart and end quietly.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot write to stdout")]
+pub struct StdoutError(#[source] pub std::io::Error);
+
 /// Prints `rows` as JSON, CSV (`columns` then `cells`) or aligned text columns.
 pub fn print_table<T: serde::Serialize>(
     format: Format,
@@ -121,15 +128,15 @@ pub fn print_table<T: serde::Serialize>(
     rows: &T,
 ) -> anyhow::Result<()> {
     use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    match format {
-        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(rows)?)?,
+    // Everything is formatted first, then written once: one place where stdout can fail.
+    let text = match format {
+        Format::Json => format!("{}\n", serde_json::to_string_pretty(rows)?),
         Format::Csv => {
             let mut t = crate::io::csvfile::Table::new(columns.iter().copied());
             for r in cells {
                 t.push(r.iter().map(String::as_str));
             }
-            write!(out, "{}", t.to_csv()?)?;
+            t.to_csv()?
         }
         Format::Table => {
             let widths: Vec<usize> = columns.iter().map(|c| c.len().max(8) + 1).collect();
@@ -139,11 +146,18 @@ pub fn print_table<T: serde::Serialize>(
                     .map(|(c, w)| format!("{c:>w$}"))
                     .collect::<String>()
             };
-            writeln!(out, "{}", line(&mut columns.iter().copied()))?;
+            let mut text = line(&mut columns.iter().copied());
+            text.push('\n');
             for r in cells {
-                writeln!(out, "{}", line(&mut r.iter().map(String::as_str)))?;
+                text.push_str(&line(&mut r.iter().map(String::as_str)));
+                text.push('\n');
             }
+            text
         }
-    }
+    };
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(StdoutError)?;
     Ok(())
 }

@@ -364,24 +364,35 @@ fn a_closed_stdout_ends_quietly() {
     assert!(out.status.success(), "{err}");
 }
 
-/// A full stdout (`rotorsim trim > /dev/full`) said only "No space left on device".
+/// A full stdout (`rotorsim trim > /dev/full`) said only "No space left on device". Each way
+/// to stdout (a table in each format, and the `outln!` of a report) says it was stdout, from
+/// the write's own error rather than from a guess at an error without context.
 #[cfg(unix)]
 #[test]
 fn a_full_stdout_is_named() {
-    let full = std::fs::OpenOptions::new()
-        .write(true)
-        .open("/dev/full")
-        .expect("/dev/full");
-    let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
-        .args(["trim", "--speeds", "0"])
-        .stdout(full)
-        .output()
-        .expect("run");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        !out.status.success() && err.contains("cannot write to stdout"),
-        "{err}"
-    );
+    let runs: [&[&str]; 4] = [
+        &["trim", "--speeds", "0"],
+        &["trim", "--speeds", "0", "--format", "json"],
+        &["trim", "--speeds", "0", "--format", "csv"],
+        &["linearize", "--speed", "0", "--format", "json"],
+    ];
+    for args in runs {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .expect("/dev/full");
+        let out = Command::new(env!("CARGO_BIN_EXE_rotorsim"))
+            .args(args)
+            .stdout(full)
+            .output()
+            .expect("run");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success()
+                && err.contains("error: cannot write to stdout: No space left on device"),
+            "{args:?}: {err}"
+        );
+    }
 }
 
 /// The bundled vertical-remask course's text.
