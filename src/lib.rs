@@ -74,12 +74,17 @@ macro_rules! outln {
     }};
 }
 
-/// `print!` that returns the write's error instead of panicking (see [`outln!`]).
+/// `print!` that returns the write's error instead of panicking (see [`outln!`]), and flushes:
+/// text after the last newline would otherwise wait in stdout's buffer for the exit, whose
+/// flush drops its error.
 #[macro_export]
 macro_rules! out {
     ($($t:tt)*) => {{
         use std::io::Write as _;
-        write!(std::io::stdout().lock(), $($t)*).map_err($crate::io::table::StdoutError)
+        let mut stdout = std::io::stdout().lock();
+        write!(stdout, $($t)*)
+            .and_then(|()| stdout.flush())
+            .map_err($crate::io::table::StdoutError)
     }};
 }
 

@@ -11,9 +11,13 @@ fn main() -> std::process::ExitCode {
         return std::process::ExitCode::from(2);
     }
     let command = command();
-    let args = match cli::Cli::from_arg_matches(&command.get_matches_from(argv)) {
+    let matches = match command.try_get_matches_from(argv) {
+        Ok(m) => m,
+        Err(e) => return clap_exit(&e),
+    };
+    let args = match cli::Cli::from_arg_matches(&matches) {
         Ok(a) => a,
-        Err(e) => e.exit(),
+        Err(e) => return clap_exit(&e),
     };
     match cli::run(args) {
         Ok(()) => std::process::ExitCode::SUCCESS,
@@ -28,6 +32,25 @@ fn main() -> std::process::ExitCode {
         }
         Err(e) => {
             eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// clap's own exit (a usage error on stderr, or `--help` / `--version` on stdout), except that
+/// help or version text that cannot be written says so: clap's `exit` drops that error.
+fn clap_exit(e: &clap::Error) -> std::process::ExitCode {
+    use std::io::Write as _;
+    if e.use_stderr() {
+        e.exit();
+    }
+    let written = e.print().and_then(|()| std::io::stdout().flush());
+    match written {
+        Ok(()) => std::process::ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(1)),
+        // `rotorsim --help | head -1`: quiet, as for the commands' own output.
+        Err(io) if io.kind() == std::io::ErrorKind::BrokenPipe => std::process::ExitCode::SUCCESS,
+        Err(io) => {
+            eprintln!("error: cannot write to stdout: {io}");
             std::process::ExitCode::FAILURE
         }
     }

@@ -365,16 +365,20 @@ fn a_closed_stdout_ends_quietly() {
 }
 
 /// A full stdout (`rotorsim trim > /dev/full`) said only "No space left on device". Each way
-/// to stdout (a table in each format, and the `outln!` of a report) says it was stdout, from
-/// the write's own error rather than from a guess at an error without context.
+/// to stdout (a table in each format, the `outln!` and `out!` of a report, clap's help and
+/// version) says it was stdout, from the write's own error rather than from a guess at an
+/// error without context.
 #[cfg(unix)]
 #[test]
 fn a_full_stdout_is_named() {
-    let runs: [&[&str]; 4] = [
+    let runs: [&[&str]; 7] = [
         &["trim", "--speeds", "0"],
         &["trim", "--speeds", "0", "--format", "json"],
         &["trim", "--speeds", "0", "--format", "csv"],
         &["linearize", "--speed", "0", "--format", "json"],
+        &["linearize", "--speed", "0"],
+        &["--help"],
+        &["--version"],
     ];
     for args in runs {
         let full = std::fs::OpenOptions::new()
