@@ -998,8 +998,8 @@ impl Helicopter {
         let eval_stage =
             |s: &mut State, k: &StateVector, ks: Option<&SasStates>, h: f64| -> Stage {
                 let mut x = x0;
-                // Slices of the live length: no bounds check per element, so the loop
-                // vectorises (the same operations, element by element: the same bits).
+                // Slices of the live length: no bounds check per element (the same
+                // operations, element by element: the same bits).
                 for (x, k) in x[..n].iter_mut().zip(&k[..n]) {
                     *x += h * k;
                 }
