@@ -19,7 +19,7 @@ const WAKE_EDGE: f64 = 2.0 * std::f64::consts::PI / 180.0;
 /// The main rotor's wake skew χ = atan2(µ, λ0 − µz) from the shaft, kept as its two flow
 /// components: the empennage takes the arctangent only where the wash depends on it (inside
 /// the wake window, or with a wash table), which saves an atan2 per evaluation in hover and
-/// cruise and gives the same bits.
+/// at 100 kt (README, Benchmarks) and gives the same bits.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WakeSkew {
     /// The in-plane flow µ (≥ 0).
